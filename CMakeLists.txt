@@ -1,0 +1,96 @@
+cmake_minimum_required(VERSION 3.25)
+project(mhs VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Multi-heuristic search: A*, weighted A*, SMHA*, IMHA*, bidirectional")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MHS_BUILD_TESTS "Build the tests" ON)
+option(MHS_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
+option(MHS_BUILD_APPS "Build the mhs command-line tool" ON)
+option(MHS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(MHS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+set(MHS_WARNINGS -Wall -Wextra -Wpedantic -Werror)
+
+# Header-only layers
+add_library(mhs_search INTERFACE)
+target_include_directories(mhs_search INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/search/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(mhs_search INTERFACE cxx_std_20)
+set_target_properties(mhs_search PROPERTIES EXPORT_NAME search)
+add_library(mhs::search ALIAS mhs_search)
+
+add_library(mhs_heuristics INTERFACE)
+target_include_directories(mhs_heuristics INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/heuristics/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(mhs_heuristics INTERFACE mhs_search)
+set_target_properties(mhs_heuristics PROPERTIES EXPORT_NAME heuristics)
+add_library(mhs::heuristics ALIAS mhs_heuristics)
+
+add_library(mhs_common INTERFACE)
+target_include_directories(mhs_common INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/domains/common/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(mhs_common INTERFACE cxx_std_20)
+set_target_properties(mhs_common PROPERTIES EXPORT_NAME common)
+add_library(mhs::common ALIAS mhs_common)
+
+# Domains
+add_library(mhs_grid domains/grid/src/movingai.cpp)
+target_include_directories(mhs_grid PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/domains/grid/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(mhs_grid PUBLIC mhs_search mhs_heuristics mhs_common)
+target_compile_options(mhs_grid PRIVATE ${MHS_WARNINGS})
+set_target_properties(mhs_grid PROPERTIES EXPORT_NAME grid POSITION_INDEPENDENT_CODE ON)
+add_library(mhs::grid ALIAS mhs_grid)
+
+add_library(mhs_puzzle domains/puzzle/src/instances.cpp)
+target_include_directories(mhs_puzzle PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/domains/puzzle/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(mhs_puzzle PUBLIC mhs_search mhs_heuristics mhs_common)
+target_compile_options(mhs_puzzle PRIVATE ${MHS_WARNINGS})
+set_target_properties(mhs_puzzle PROPERTIES EXPORT_NAME puzzle POSITION_INDEPENDENT_CODE ON)
+add_library(mhs::puzzle ALIAS mhs_puzzle)
+
+if(MHS_BUILD_APPS)
+  add_subdirectory(apps/mhs)
+endif()
+
+# Install and export
+install(TARGETS mhs_search mhs_heuristics mhs_common mhs_grid mhs_puzzle EXPORT mhsTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY search/include/ heuristics/include/ domains/common/include/
+                  domains/grid/include/ domains/puzzle/include/
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT mhsTargets NAMESPACE mhs:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mhs)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/mhsConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/mhsConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mhs)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mhsConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mhsConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/mhsConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mhs)
+
+if(MHS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MHS_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

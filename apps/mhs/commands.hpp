@@ -1,0 +1,29 @@
+// The subcommands of the mhs tool. Each registers its options on the CLI11 app and returns the
+// callback that runs it; the callback returns the process exit status
+// (0 done, 1 some problem not solved, 2 bad input or usage).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+
+namespace mhs::app {
+
+using command = std::function<int()>;
+
+command add_grid_command(CLI::App& app);
+command add_puzzle_command(CLI::App& app);
+
+/// Planner names shared by the grid and puzzle commands.
+enum class planner { astar, wastar, smha, imha, bidirectional };
+
+/// The options every subcommand shares: planner and weights, validated by CLI11.
+struct planner_options {
+  planner which = planner::astar;
+  double w1 = 1.0;
+  double w2 = 1.0;
+  double time_limit_s = 0.0;  ///< 0 = none
+};
+void add_planner_options(CLI::App& cmd, planner_options& o, bool with_bidirectional);
+
+}  // namespace mhs::app

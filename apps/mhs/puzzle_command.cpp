@@ -1,0 +1,121 @@
+// mhs puzzle INSTANCES: solves sliding-tile instances and prints
+// id,cost,optimal,expansions,time_ms,moves (moves of the blank as U/D/L/R).
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <set>
+#include <sstream>
+
+#include "commands.hpp"
+#include "mhs/common/input_error.hpp"
+#include "mhs/puzzle/instances.hpp"
+#include "mhs/puzzle/puzzle_heuristics.hpp"
+#include "mhs/puzzle/sliding_puzzle.hpp"
+#include "mhs/search/bidirectional.hpp"
+#include "run_planner.hpp"
+
+namespace mhs::app {
+
+namespace {
+
+struct puzzle_args {
+  std::string path;
+  std::string ids;
+  planner_options planner;
+};
+
+/// Parses "1,5-9" into a set of ids; throws input_error on anything else.
+std::set<int> parse_ids(const std::string& text) {
+  std::set<int> ids;
+  for (auto part : split_fields(text, ",")) {
+    const auto dash = part.find('-');
+    const auto lo = parse_count(part.substr(0, dash));
+    const auto hi = dash == std::string_view::npos ? lo : parse_count(part.substr(dash + 1));
+    if (!lo || !hi || *hi < *lo || *hi - *lo > 1'000'000)
+      throw make_input_error("--ids", 0, "bad id range '" + std::string(part) + "'");
+    for (long long i = *lo; i <= *hi; ++i) ids.insert(static_cast<int>(i));
+  }
+  if (ids.empty()) throw make_input_error("--ids", 0, "no ids given");
+  return ids;
+}
+
+template <int N>
+int solve_all(const puzzle_args& a, const std::vector<puzzle::puzzle_instance>& instances,
+              const std::set<int>& ids) {
+  using state = puzzle::puzzle_state<N>;
+  const puzzle::sliding_puzzle<N> problem;
+  const state goal = state::goal();
+  const auto is_goal = [&goal](const state& s) { return s == goal; };
+  std::cout << "id,cost,optimal,expansions,time_ms,moves\n";
+  std::size_t attempted = 0, solved = 0, optimal_matches = 0;
+  for (const auto& inst : instances) {
+    if (!ids.empty() && !ids.count(inst.id)) continue;
+    ++attempted;
+    const state start = state::from(inst.tiles);
+    search_result<state, int> r;
+    if (!puzzle::solvable(start)) {
+      r.status = status::no_solution;
+    } else if (a.planner.which == planner::bidirectional) {
+      // Manhattan distance toward an arbitrary target board.
+      struct to_board {
+        state target;
+        int operator()(const state& s) const {
+          int h = 0;
+          for (int i = 0; i < N * N; ++i) {
+            if (s.tiles[i] == 0) continue;
+            int j = 0;
+            while (target.tiles[j] != s.tiles[i]) ++j;
+            h += std::abs(i / N - j / N) + std::abs(i % N - j % N);
+          }
+          return h;
+        }
+      };
+      r = bidirectional_search(problem, problem, start, goal, puzzle::manhattan{}, to_board{start},
+                               same_key_connector<puzzle::sliding_puzzle<N>>{&problem},
+                               {.weight = a.planner.w1, .stop = stop_for(a.planner)});
+    } else {
+      r = run_planner(a.planner, problem, start, is_goal, puzzle::manhattan{},
+                      std::tuple{puzzle::linear_conflict{}, puzzle::manhattan_plus_misplaced{}});
+    }
+    std::cout << inst.id << ',';
+    if (r.solved()) std::cout << r.cost;
+    std::cout << ',';
+    if (inst.optimal >= 0) std::cout << inst.optimal;
+    std::cout << ',' << r.stats.expansions << ',' << std::fixed << std::setprecision(3)
+              << r.stats.time_ms << std::defaultfloat << ',' << (r.solved() ? puzzle::moves_of<N>(r.path) : "")
+              << '\n';
+    if (r.solved()) {
+      ++solved;
+      if (r.cost == inst.optimal) ++optimal_matches;
+    } else {
+      std::cerr << "mhs puzzle: instance " << inst.id << ": " << to_string(r.status)
+                << (puzzle::solvable(start) ? "" : " (unsolvable parity)") << "\n";
+    }
+  }
+  std::cerr << "mhs puzzle: " << solved << "/" << attempted << " solved, " << optimal_matches
+            << " at the published optimum\n";
+  return solved == attempted ? 0 : 1;
+}
+
+int run_puzzle(const puzzle_args& a) {
+  const auto instances = puzzle::load_instances(a.path);
+  const std::set<int> ids = a.ids.empty() ? std::set<int>{} : parse_ids(a.ids);
+  switch (instances.front().n) {
+    case 3: return solve_all<3>(a, instances, ids);
+    case 4: return solve_all<4>(a, instances, ids);
+    default: return solve_all<5>(a, instances, ids);
+  }
+}
+
+}  // namespace
+
+command add_puzzle_command(CLI::App& app) {
+  auto args = std::make_shared<puzzle_args>();
+  CLI::App* cmd = app.add_subcommand("puzzle", "solve sliding-tile instances (Korf's format or one board per line)");
+  cmd->add_option("INSTANCES", args->path, "instance file")->required();
+  add_planner_options(*cmd, args->planner, true);
+  cmd->add_option("--ids", args->ids, "instance ids to solve, e.g. 1,5-9 (default: all)");
+  return [args] { return run_puzzle(*args); };
+}
+
+}  // namespace mhs::app

@@ -1,0 +1,57 @@
+// Internal: the relaxation step shared by every engine.
+// A node that has been expanded is never changed again, so every node's g is exactly its parent's
+// g plus the edge cost, and a path's cost is the g of its last node. When such a node is reached
+// more cheaply, a fresh node takes over its key (inheriting its flags); an unexpanded node is
+// improved in place. For problems whose state differs from its key (hybrid states), the new state
+// replaces the old one and the heuristics are evaluated again.
+#pragma once
+
+#include <concepts>
+#include <cstdint>
+
+#include "mhs/search/node_table.hpp"
+
+namespace mhs::detail {
+
+inline constexpr std::uint8_t flag_expanded = 1u << 0;
+
+struct relax_outcome {
+  node_index node = no_node;
+  bool improved = false;
+  bool created = false;  ///< first time this key is seen
+};
+
+/// Offers (state s, cost g via parent) to the table; `eval_h(state, h_array&)` fills heuristics.
+/// With Reopen false, an expanded node is left alone whatever g is offered.
+template <bool Reopen, class P, std::size_t NH, class EvalH>
+relax_outcome relax(node_table<P, NH>& table, const typename P::key_type& k,
+                    const typename P::state_type& s, typename P::cost_type g, node_index parent,
+                    const EvalH& eval_h) {
+  using table_t = node_table<P, NH>;
+  using node = typename table_t::node;
+  const node_index existing = table.find(k);
+  if (existing == no_node) {
+    node n{s, g, {}, parent, 0};
+    eval_h(s, n.h);
+    return {table.add(k, std::move(n)), true, true};
+  }
+  node& old = table[existing];
+  if (!(g < old.g)) return {existing, false, false};
+  constexpr bool same_state = std::same_as<typename P::state_type, typename P::key_type>;
+  if (old.flags & flag_expanded) {
+    if constexpr (!Reopen) return {existing, false, false};
+    node n{s, g, old.h, parent, old.flags};
+    n.flags &= static_cast<std::uint8_t>(~flag_expanded);
+    if constexpr (!same_state) eval_h(s, n.h);
+    return {table.add(k, std::move(n)), true, false};
+  }
+  old.g = g;
+  old.parent = parent;
+  if constexpr (!same_state) {
+    old.state = s;
+    eval_h(s, old.h);
+  }
+  return {existing, true, false};
+}
+
+}  // namespace mhs::detail

@@ -1,0 +1,113 @@
+// What a search returns and how it is told to stop: status, path, cost, statistics,
+// the stop condition (time, expansions, node memory, cancel) and the visitor protocol.
+// Stopping is never an exception: an engine checks the condition and returns status::stopped.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace mhs {
+
+enum class status { solved, no_solution, stopped };
+
+constexpr std::string_view to_string(status s) {
+  switch (s) {
+    case status::solved: return "solved";
+    case status::no_solution: return "no_solution";
+    case status::stopped: return "stopped";
+  }
+  return "unknown";
+}
+
+/// Why a stopped search stopped.
+enum class stop_reason { none, time_limit, expansion_limit, node_limit, cancelled };
+
+struct search_stats {
+  std::uint64_t expansions = 0;  ///< states expanded (a state expanded twice counts twice)
+  std::uint64_t generated = 0;   ///< successors produced by the problem
+  std::uint64_t iterations = 0;  ///< main-loop rounds: queue pops, including discarded ones
+  std::vector<std::uint64_t> expansions_per_queue;  ///< anchor first, then each inadmissible queue
+  std::size_t nodes = 0;  ///< search nodes allocated
+  double time_ms = 0.0;
+  stop_reason stopped_by = stop_reason::none;
+};
+
+/// One stop condition for every engine. It is checked every `check_every` expansions for the
+/// clock and on every expansion for the counters.
+struct stop_condition {
+  std::optional<std::chrono::duration<double>> time_limit{};
+  std::uint64_t max_expansions = std::numeric_limits<std::uint64_t>::max();
+  std::size_t max_nodes = std::numeric_limits<std::size_t>::max();
+  const std::atomic<bool>* cancel = nullptr;
+  std::uint32_t check_every = 64;
+};
+
+/// Tracks elapsed time and evaluates a stop_condition.
+class stop_watch {
+ public:
+  using clock = std::chrono::steady_clock;
+  explicit stop_watch(const stop_condition& c) : cond_(&c), begin_(clock::now()) {}
+
+  double elapsed_ms() const {
+    return std::chrono::duration<double, std::milli>(clock::now() - begin_).count();
+  }
+
+  /// Returns the reason to stop now, or stop_reason::none.
+  stop_reason check(std::uint64_t expansions, std::size_t nodes) {
+    if (expansions >= cond_->max_expansions) return stop_reason::expansion_limit;
+    if (nodes >= cond_->max_nodes) return stop_reason::node_limit;
+    if (++tick_ < cond_->check_every) return stop_reason::none;
+    tick_ = 0;
+    if (cond_->cancel && cond_->cancel->load(std::memory_order_relaxed))
+      return stop_reason::cancelled;
+    if (cond_->time_limit && clock::now() - begin_ >= *cond_->time_limit)
+      return stop_reason::time_limit;
+    return stop_reason::none;
+  }
+
+ private:
+  const stop_condition* cond_;
+  clock::time_point begin_;
+  std::uint32_t tick_ = 0;
+};
+
+template <class State, class Cost>
+struct search_result {
+  mhs::status status = mhs::status::no_solution;
+  std::vector<State> path;  ///< start first, goal last; empty unless solved
+  Cost cost{};              ///< sum of edge costs along path
+  search_stats stats;
+
+  bool solved() const { return status == mhs::status::solved; }
+};
+
+/// Visitor protocol. Every member is optional and detected at compile time:
+///   on_generate(const state&, cost g)          a successor was produced (before any pruning)
+///   on_expand(const state&, cost g, queue)     a state is about to be expanded by queue q
+///   on_goal(const state&, cost g)              a goal state was found with a new best g
+/// For one expansion the order is on_expand, then on_generate for each successor, then on_goal
+/// if one of them is the best goal so far.
+struct null_visitor {};
+
+namespace detail {
+template <class V, class S, class C>
+void notify_generate(V& v, const S& s, C g) {
+  if constexpr (requires { v.on_generate(s, g); }) v.on_generate(s, g);
+}
+template <class V, class S, class C>
+void notify_expand(V& v, const S& s, C g, std::size_t queue) {
+  if constexpr (requires { v.on_expand(s, g, queue); }) v.on_expand(s, g, queue);
+}
+template <class V, class S, class C>
+void notify_goal(V& v, const S& s, C g) {
+  if constexpr (requires { v.on_goal(s, g); }) v.on_goal(s, g);
+}
+}  // namespace detail
+
+}  // namespace mhs

@@ -1,0 +1,39 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+set(MHS_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+function(mhs_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE mhs_grid mhs_puzzle GTest::gtest_main)
+  target_compile_options(${name} PRIVATE ${MHS_WARNINGS})
+  target_compile_definitions(${name} PRIVATE MHS_DATA_DIR="${MHS_TEST_DATA}")
+  # Suites named Large/* or Slow* are exhaustive: they carry the "slow" label, the rest "unit".
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-Large/*:Slow*"
+                       PROPERTIES LABELS "unit")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "Large/*:Slow*"
+                       PROPERTIES LABELS "slow")
+endfunction()
+
+mhs_test(search_tests search/open_list_test.cpp search/engines_test.cpp)
+mhs_test(grid_tests grid/movingai_test.cpp grid/grid_search_test.cpp grid/bgl_test.cpp)
+mhs_test(puzzle_tests puzzle/puzzle_test.cpp)
+
+# A type that does not model the concept must fail with the readable message.
+add_executable(compile_fail_not_a_problem EXCLUDE_FROM_ALL compile_fail/not_a_problem.cpp)
+target_link_libraries(compile_fail_not_a_problem PRIVATE mhs_search)
+add_test(NAME CompileFail.NotAProblem
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target compile_fail_not_a_problem)
+set_tests_properties(CompileFail.NotAProblem PROPERTIES LABELS "unit"
+  PASS_REGULAR_EXPRESSION "the problem type must model mhs::search_problem")
+
+# Install into a scratch prefix, then build and run a consumer with find_package(mhs).
+add_test(NAME Install.FindPackageConsumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+set_tests_properties(Install.FindPackageConsumer PROPERTIES LABELS "unit")
+
+# The command-line tool: exit codes and one-line errors.
+add_test(NAME Cli.BadInput COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:mhs_cli> ${MHS_TEST_DATA})
+set_tests_properties(Cli.BadInput PROPERTIES LABELS "unit")

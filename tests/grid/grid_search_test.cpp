@@ -1,0 +1,141 @@
+// Grid search against MovingAI's published optimal lengths (8-connected, no corner cutting):
+// A* exactly, WA*/SMHA*/IMHA* within [opt, w1*w2*opt], bidirectional search exactly.
+// Four small maps run by default; the four 512-cell maps run under the "slow" label.
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "mhs/grid/grid_heuristics.hpp"
+#include "mhs/grid/grid_problem.hpp"
+#include "mhs/grid/movingai.hpp"
+#include "mhs/search/astar.hpp"
+#include "mhs/search/bidirectional.hpp"
+#include "mhs/search/mha_star.hpp"
+
+namespace {
+
+using namespace mhs::grid;
+const std::string data = std::string(MHS_DATA_DIR) + "/movingai/";
+
+/// Scen files round to 6 significant digits or 8 decimals.
+double tolerance(double opt) { return 5e-3 + 1e-5 * opt; }
+
+struct loaded {
+  grid_map map;
+  std::vector<scenario> scen;
+  explicit loaded(const std::string& name)
+      : map(load_movingai_map(data + name + ".map")),
+        scen(load_movingai_scen(data + name + ".map.scen", &map)) {}
+};
+
+double path_cost_checked(const grid_map& m, const std::vector<std::uint32_t>& path) {
+  double sum = 0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const int x0 = static_cast<int>(path[i - 1] % m.width), y0 = static_cast<int>(path[i - 1] / m.width);
+    const int x1 = static_cast<int>(path[i] % m.width), y1 = static_cast<int>(path[i] / m.width);
+    const int dx = std::abs(x1 - x0), dy = std::abs(y1 - y0);
+    EXPECT_TRUE(m.free(x1, y1));
+    EXPECT_TRUE(dx <= 1 && dy <= 1 && dx + dy > 0);
+    if (dx == 1 && dy == 1) {
+      EXPECT_TRUE(m.free(x0, y1) && m.free(x1, y0)) << "corner cut";
+      sum += std::sqrt(2.0);
+    } else {
+      sum += 1.0;
+    }
+  }
+  return sum;
+}
+
+class MovingAiMap : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(MovingAiMap, AStarMatchesPublishedOptimum) {
+  const loaded l(GetParam());
+  const grid_problem problem(l.map);
+  for (const auto& s : l.scen) {
+    const auto goal = l.map.index(s.goal_x, s.goal_y);
+    const auto r = mhs::astar(problem, l.map.index(s.start_x, s.start_y),
+                              [goal](std::uint32_t c) { return c == goal; },
+                              octile_distance{{l.map.width, s.goal_x, s.goal_y}});
+    ASSERT_TRUE(r.solved()) << "line " << s.line;
+    EXPECT_NEAR(r.cost, s.optimal, tolerance(s.optimal)) << GetParam() << " line " << s.line;
+    EXPECT_NEAR(path_cost_checked(l.map, r.path), r.cost, 1e-6);
+  }
+}
+
+TEST_P(MovingAiMap, BoundedEnginesStayWithinBound) {
+  const loaded l(GetParam());
+  const grid_problem problem(l.map);
+  const differential_tables pivots(l.map, 4);
+  const std::pair<double, double> weights[] = {{1, 1}, {1.5, 1.5}, {2, 2}, {3, 1.5}};
+  for (const auto& s : l.scen) {
+    const auto start = l.map.index(s.start_x, s.start_y);
+    const auto goal = l.map.index(s.goal_x, s.goal_y);
+    const auto is_goal = [goal](std::uint32_t c) { return c == goal; };
+    const octile_distance anchor{{l.map.width, s.goal_x, s.goal_y}};
+    const auto inad = std::tuple{pivots.to(goal), manhattan_distance{{l.map.width, s.goal_x, s.goal_y}}};
+    for (auto [w1, w2] : weights) {
+      const double lo = s.optimal - tolerance(s.optimal), hi = w1 * w2 * s.optimal + tolerance(s.optimal);
+      const auto wa = mhs::astar(problem, start, is_goal, anchor, {.weight = w1 * w2});
+      const auto sm = mhs::smha_star(problem, start, is_goal, anchor, inad, {.w1 = w1, .w2 = w2});
+      const auto im = mhs::imha_star(problem, start, is_goal, anchor, inad, {.w1 = w1, .w2 = w2});
+      for (const auto* r : {&wa, &sm, &im}) {
+        ASSERT_TRUE(r->solved()) << "line " << s.line;
+        EXPECT_GE(r->cost, lo) << GetParam() << " line " << s.line << " w " << w1 << "," << w2;
+        EXPECT_LE(r->cost, hi) << GetParam() << " line " << s.line << " w " << w1 << "," << w2;
+        EXPECT_NEAR(path_cost_checked(l.map, r->path), r->cost, 1e-6);
+      }
+    }
+  }
+}
+
+TEST_P(MovingAiMap, BidirectionalMatchesPublishedOptimum) {
+  const loaded l(GetParam());
+  const grid_problem problem(l.map);
+  for (const auto& s : l.scen) {
+    const auto start = l.map.index(s.start_x, s.start_y);
+    const auto goal = l.map.index(s.goal_x, s.goal_y);
+    const auto r = mhs::bidirectional_search(
+        problem, problem, start, goal, octile_distance{{l.map.width, s.goal_x, s.goal_y}},
+        octile_distance{{l.map.width, s.start_x, s.start_y}},
+        mhs::same_key_connector<grid_problem<>>{&problem});
+    ASSERT_TRUE(r.solved()) << "line " << s.line;
+    EXPECT_NEAR(r.cost, s.optimal, tolerance(s.optimal)) << GetParam() << " line " << s.line;
+    ASSERT_EQ(r.path.front(), start);
+    ASSERT_EQ(r.path.back(), goal);
+    EXPECT_NEAR(path_cost_checked(l.map, r.path), r.cost, 1e-6);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Small, MovingAiMap,
+                         ::testing::Values("arena", "den312d", "Boston_0_256", "Berlin_0_256"));
+INSTANTIATE_TEST_SUITE_P(Large, MovingAiMap,
+                         ::testing::Values("brc202d", "8room_000", "maze512-32-9", "random512-40-5"));
+
+TEST(GridProblem, FourConnectedMatchesManhattanOnOpenMap) {
+  const auto m = parse_movingai_map("type octile\nheight 5\nwidth 6\nmap\n......\n......\n......\n......\n......\n", "open");
+  const grid_problem<connectivity::four> p(m);
+  const auto r = mhs::astar(p, m.index(0, 0), [&](std::uint32_t c) { return c == m.index(5, 4); },
+                            manhattan_distance{{m.width, 5, 4}});
+  ASSERT_TRUE(r.solved());
+  EXPECT_EQ(r.cost, 9.0);
+}
+
+TEST(GridProblem, NoCornerCutting) {
+  // From (0,0) to (1,1) past a wall at (1,0): the diagonal is forbidden, cost 2.
+  const auto m = parse_movingai_map("type octile\nheight 2\nwidth 2\nmap\n.@\n..\n", "c");
+  const grid_problem p(m);
+  const auto r = mhs::astar(p, m.index(0, 0), [&](std::uint32_t c) { return c == m.index(1, 1); },
+                            octile_distance{{2, 1, 1}});
+  ASSERT_TRUE(r.solved());
+  EXPECT_EQ(r.cost, 2.0);
+}
+
+TEST(GridProblem, WalledOffGoalHasNoSolution) {
+  const auto m = parse_movingai_map("type octile\nheight 3\nwidth 3\nmap\n.@.\n@@.\n...\n", "w");
+  const grid_problem p(m);
+  const auto r = mhs::astar(p, m.index(0, 0), [&](std::uint32_t c) { return c == m.index(2, 2); },
+                            octile_distance{{3, 2, 2}});
+  EXPECT_EQ(r.status, mhs::status::no_solution);
+}
+
+}  // namespace

@@ -1,0 +1,268 @@
+// Invariants every engine must keep, on random graphs whose exact distances come from a plain
+// Dijkstra written here (independent of the engines): A* is optimal, the weighted engines stay
+// within their bound, paths are real paths whose edge costs add up to the reported cost, stop
+// conditions stop, and an unreachable goal gives no_solution.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <random>
+#include <vector>
+
+#include "mhs/search/astar.hpp"
+#include "mhs/search/bidirectional.hpp"
+#include "mhs/search/mha_star.hpp"
+
+namespace {
+
+struct edge {
+  std::uint32_t to;
+  double w;
+};
+
+/// A random directed graph on points in the plane; edge weights are at least the Euclidean
+/// distance, so Euclidean distance to the goal is a consistent heuristic.
+struct random_graph {
+  using state_type = std::uint32_t;
+  using key_type = std::uint32_t;
+  using cost_type = double;
+  std::vector<std::vector<edge>> out;
+  std::vector<std::pair<double, double>> pos;
+
+  key_type key(state_type s) const { return s; }
+  template <class Sink>
+  void successors(state_type s, Sink&& sink) const {
+    for (const edge& e : out[s]) sink(e.to, e.w);
+  }
+
+  random_graph reversed() const {
+    random_graph r;
+    r.pos = pos;
+    r.out.resize(out.size());
+    for (std::uint32_t u = 0; u < out.size(); ++u)
+      for (const edge& e : out[u]) r.out[e.to].push_back({u, e.w});
+    return r;
+  }
+
+  static random_graph make(std::uint32_t n, int degree, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> coord(0, 100), stretch(1.0, 2.0);
+    random_graph g;
+    g.out.resize(n);
+    for (std::uint32_t i = 0; i < n; ++i) g.pos.emplace_back(coord(rng), coord(rng));
+    for (std::uint32_t u = 0; u < n; ++u)
+      for (int k = 0; k < degree; ++k) {
+        const auto v = static_cast<std::uint32_t>(rng() % n);
+        if (v == u) continue;
+        g.out[u].push_back({v, g.dist(u, v) * stretch(rng)});
+      }
+    return g;
+  }
+  double dist(std::uint32_t a, std::uint32_t b) const {
+    return std::hypot(pos[a].first - pos[b].first, pos[a].second - pos[b].second);
+  }
+  double edge_cost(std::uint32_t a, std::uint32_t b) const {
+    double best = std::numeric_limits<double>::infinity();
+    for (const edge& e : out[a])
+      if (e.to == b) best = std::min(best, e.w);
+    return best;
+  }
+};
+
+std::vector<double> dijkstra(const random_graph& g, std::uint32_t src) {
+  std::vector<double> d(g.out.size(), std::numeric_limits<double>::infinity());
+  using item = std::pair<double, std::uint32_t>;
+  std::priority_queue<item, std::vector<item>, std::greater<>> q;
+  d[src] = 0;
+  q.emplace(0, src);
+  while (!q.empty()) {
+    auto [du, u] = q.top();
+    q.pop();
+    if (du > d[u]) continue;
+    for (const edge& e : g.out[u])
+      if (du + e.w < d[e.to]) q.emplace(d[e.to] = du + e.w, e.to);
+  }
+  return d;
+}
+
+struct to_node {
+  const random_graph* g;
+  std::uint32_t target;
+  double operator()(std::uint32_t s) const { return g->dist(s, target); }
+};
+struct scaled {  // inadmissible: 3x Euclidean
+  to_node h;
+  double operator()(std::uint32_t s) const { return 3.0 * h(s); }
+};
+struct zero {
+  double operator()(std::uint32_t) const { return 0.0; }
+};
+
+// The engines under test, each with its suboptimality bound for (w1, w2).
+struct astar_engine {
+  static double bound(double w1, double w2) { return w1 * w2; }
+  static auto run(const random_graph& g, std::uint32_t s, std::uint32_t t, double w1, double w2,
+                  mhs::stop_condition stop = {}) {
+    return mhs::astar(g, s, [t](std::uint32_t x) { return x == t; }, to_node{&g, t},
+                      {.weight = w1 * w2, .stop = stop});
+  }
+};
+struct smha_engine {
+  static double bound(double w1, double w2) { return w1 * w2; }
+  static auto run(const random_graph& g, std::uint32_t s, std::uint32_t t, double w1, double w2,
+                  mhs::stop_condition stop = {}) {
+    return mhs::smha_star(g, s, [t](std::uint32_t x) { return x == t; }, to_node{&g, t},
+                          std::tuple{scaled{{&g, t}}, zero{}}, {.w1 = w1, .w2 = w2, .stop = stop});
+  }
+};
+struct imha_engine {
+  static double bound(double w1, double w2) { return w1 * w2; }
+  static auto run(const random_graph& g, std::uint32_t s, std::uint32_t t, double w1, double w2,
+                  mhs::stop_condition stop = {}) {
+    return mhs::imha_star(g, s, [t](std::uint32_t x) { return x == t; }, to_node{&g, t},
+                          std::tuple{scaled{{&g, t}}, zero{}}, {.w1 = w1, .w2 = w2, .stop = stop});
+  }
+};
+struct bidirectional_engine {
+  static double bound(double w1, double w2) { return w1 * w2; }
+  static auto run(const random_graph& g, std::uint32_t s, std::uint32_t t, double w1, double w2,
+                  mhs::stop_condition stop = {}) {
+    const random_graph back = g.reversed();
+    return mhs::bidirectional_search(g, back, s, t, to_node{&g, t}, to_node{&g, s},
+                                     mhs::same_key_connector<random_graph>{&g},
+                                     {.weight = w1 * w2, .stop = stop});
+  }
+};
+
+template <class E>
+class EngineInvariants : public ::testing::Test {};
+using engines = ::testing::Types<astar_engine, smha_engine, imha_engine, bidirectional_engine>;
+TYPED_TEST_SUITE(EngineInvariants, engines);
+
+TYPED_TEST(EngineInvariants, CostWithinBoundAndPathIsReal) {
+  const random_graph g = random_graph::make(400, 4, 11);
+  const std::pair<double, double> weights[] = {{1, 1}, {1.5, 1.5}, {2, 2}, {3, 1.5}};
+  std::mt19937 rng(3);
+  int checked = 0;
+  for (int q = 0; q < 40; ++q) {
+    const auto s = static_cast<std::uint32_t>(rng() % 400), t = static_cast<std::uint32_t>(rng() % 400);
+    const double opt = dijkstra(g, s)[t];
+    for (auto [w1, w2] : weights) {
+      const auto r = TypeParam::run(g, s, t, w1, w2);
+      if (!std::isfinite(opt)) {
+        EXPECT_EQ(r.status, mhs::status::no_solution);
+        continue;
+      }
+      ASSERT_TRUE(r.solved()) << s << "->" << t;
+      ++checked;
+      EXPECT_GE(r.cost, opt - 1e-9);
+      EXPECT_LE(r.cost, TypeParam::bound(w1, w2) * opt + 1e-9);
+      if (w1 * w2 == 1.0) {
+        EXPECT_NEAR(r.cost, opt, 1e-9);
+      }
+      ASSERT_EQ(r.path.front(), s);
+      ASSERT_EQ(r.path.back(), t);
+      double sum = 0;
+      for (std::size_t i = 1; i < r.path.size(); ++i) sum += g.edge_cost(r.path[i - 1], r.path[i]);
+      EXPECT_NEAR(sum, r.cost, 1e-9);
+    }
+  }
+  EXPECT_GT(checked, 40);
+}
+
+TYPED_TEST(EngineInvariants, ExpansionLimitStops) {
+  const random_graph g = random_graph::make(2000, 3, 5);
+  // Find a far, reachable pair.
+  const auto d = dijkstra(g, 0);
+  std::uint32_t far = 0;
+  for (std::uint32_t i = 0; i < d.size(); ++i)
+    if (std::isfinite(d[i]) && d[i] > d[far]) far = i;
+  const auto r = TypeParam::run(g, 0, far, 1, 1, {.max_expansions = 5});
+  EXPECT_EQ(r.status, mhs::status::stopped);
+  EXPECT_EQ(r.stats.stopped_by, mhs::stop_reason::expansion_limit);
+  EXPECT_LE(r.stats.expansions, 5u);
+}
+
+TYPED_TEST(EngineInvariants, CancelStops) {
+  const random_graph g = random_graph::make(2000, 3, 5);
+  std::atomic<bool> cancel{true};
+  const auto r = TypeParam::run(g, 0, 1999, 1, 1, {.cancel = &cancel, .check_every = 1});
+  EXPECT_EQ(r.status, mhs::status::stopped);
+  EXPECT_EQ(r.stats.stopped_by, mhs::stop_reason::cancelled);
+}
+
+TYPED_TEST(EngineInvariants, StartIsGoal) {
+  const random_graph g = random_graph::make(50, 3, 2);
+  const auto r = TypeParam::run(g, 7, 7, 2, 2);
+  ASSERT_TRUE(r.solved());
+  EXPECT_EQ(r.cost, 0.0);
+  EXPECT_EQ(r.path, std::vector<std::uint32_t>{7});
+}
+
+TEST(Visitor, EventsFireInDocumentedOrder) {
+  const random_graph g = random_graph::make(200, 4, 9);
+  struct recorder {
+    std::vector<char> events;
+    void on_expand(std::uint32_t, double, std::size_t) { events.push_back('e'); }
+    void on_generate(std::uint32_t, double) { events.push_back('g'); }
+    void on_goal(std::uint32_t, double) { events.push_back('G'); }
+  } rec;
+  std::uint32_t t = 0;
+  const auto d = dijkstra(g, 1);
+  for (std::uint32_t i = 0; i < d.size(); ++i)
+    if (std::isfinite(d[i]) && d[i] > d[t]) t = i;
+  const auto r = mhs::astar(g, 1u, [t](std::uint32_t x) { return x == t; }, to_node{&g, t}, {}, rec);
+  ASSERT_TRUE(r.solved());
+  ASSERT_FALSE(rec.events.empty());
+  EXPECT_EQ(rec.events.front(), 'e');
+  const auto expands = std::count(rec.events.begin(), rec.events.end(), 'e');
+  const auto gens = std::count(rec.events.begin(), rec.events.end(), 'g');
+  EXPECT_EQ(static_cast<std::uint64_t>(expands), r.stats.expansions);
+  EXPECT_EQ(static_cast<std::uint64_t>(gens), r.stats.generated);
+  // on_goal only ever follows an on_generate of the same expansion.
+  for (std::size_t i = 0; i < rec.events.size(); ++i)
+    if (rec.events[i] == 'G') {
+      EXPECT_TRUE(i > 0 && (rec.events[i - 1] == 'g' || rec.events[i - 1] == 'G'));
+    }
+}
+
+// A hybrid-state problem: continuous positions on a line, keyed by 1-wide cells. The engines keep
+// one state per cell, and the path they return must still be a chain of real moves.
+struct line_world {
+  using state_type = double;
+  using key_type = long;
+  using cost_type = double;
+  key_type key(double x) const { return static_cast<long>(std::floor(x)); }
+  template <class Sink>
+  void successors(double x, Sink&& sink) const {
+    for (double step : {0.7, 1.3, 2.9, -0.7}) sink(x + step, std::abs(step));
+  }
+};
+
+TEST(HybridState, PathIsAChainOfMoves) {
+  const line_world w;
+  const auto goal = [](double x) { return x >= 40.0; };
+  const auto h = [](double x) { return std::max(0.0, 40.0 - x); };
+  const auto check = [&](const auto& r) {
+    ASSERT_TRUE(r.solved());
+    double sum = 0;
+    for (std::size_t i = 1; i < r.path.size(); ++i) {
+      const double d = r.path[i] - r.path[i - 1];
+      const bool legal = std::abs(d - 0.7) < 1e-9 || std::abs(d - 1.3) < 1e-9 ||
+                         std::abs(d - 2.9) < 1e-9 || std::abs(d + 0.7) < 1e-9;
+      EXPECT_TRUE(legal) << d;
+      sum += std::abs(d);
+    }
+    EXPECT_NEAR(sum, r.cost, 1e-9);
+    EXPECT_GE(r.path.back(), 40.0);
+  };
+  check(mhs::astar(w, 0.0, goal, h));
+  check(mhs::smha_star(w, 0.0, goal, h, std::tuple{[](double x) { return std::max(0.0, 3 * (40.0 - x)); }},
+                       {.w1 = 2, .w2 = 2}));
+  check(mhs::imha_star(w, 0.0, goal, h, std::tuple{[](double x) { return std::max(0.0, 3 * (40.0 - x)); }},
+                       {.w1 = 2, .w2 = 2}));
+}
+
+}  // namespace
