@@ -34,13 +34,14 @@ const map_fixture& fixture(const std::string& name) {
 void BM_AStar_Grid(benchmark::State& st, const std::string& name) {
   const auto& f = fixture(name);
   const grid_problem problem(f.map);
+  mhs::astar_engine engine(problem);
   std::uint64_t expansions = 0;
   for (auto _ : st) {
     for (const auto& s : f.scen) {
-      const auto goal = f.map.index(s.goal_x, s.goal_y);
-      const auto r = mhs::astar(problem, f.map.index(s.start_x, s.start_y),
+      const auto goal = problem.cell(s.goal_x, s.goal_y);
+      const auto r = engine.solve(problem.cell(s.start_x, s.start_y),
                                 [goal](std::uint32_t c) { return c == goal; },
-                                octile_distance{{f.map.width, s.goal_x, s.goal_y}});
+                                octile_distance{{problem.layout(), s.goal_x, s.goal_y}});
       expansions += r.stats.expansions;
       benchmark::DoNotOptimize(r.cost);
     }
@@ -67,15 +68,16 @@ struct bgl_octile : boost::astar_heuristic<boost_grid_graph, double> {
 
 void BM_BoostAStar_Grid(benchmark::State& st, const std::string& name) {
   const auto& f = fixture(name);
-  const boost_grid_graph g = to_boost_graph(f.map);
+  const grid_problem problem(f.map);
+  const boost_grid_graph g = to_boost_graph(problem);
   std::vector<double> dist(num_vertices(g));
   std::uint64_t expansions = 0;
   for (auto _ : st) {
     for (const auto& s : f.scen) {
-      const std::size_t goal = f.map.index(s.goal_x, s.goal_y);
+      const std::size_t goal = problem.cell(s.goal_x, s.goal_y);
       try {
-        boost::astar_search(g, f.map.index(s.start_x, s.start_y),
-                            bgl_octile(octile_distance{{f.map.width, s.goal_x, s.goal_y}}),
+        boost::astar_search(g, problem.cell(s.start_x, s.start_y),
+                            bgl_octile(octile_distance{{problem.layout(), s.goal_x, s.goal_y}}),
                             boost::distance_map(dist.data()).visitor(goal_visitor{{}, goal, &expansions}));
       } catch (const found_goal&) {
       }
@@ -93,11 +95,12 @@ void BM_Smha_Grid(benchmark::State& st, const std::string& name) {
   std::uint64_t expansions = 0;
   for (auto _ : st) {
     for (const auto& s : f.scen) {
-      const auto goal = f.map.index(s.goal_x, s.goal_y);
-      const auto r = mhs::smha_star(problem, f.map.index(s.start_x, s.start_y),
+      const auto goal = problem.cell(s.goal_x, s.goal_y);
+      const auto r = mhs::smha_star(problem, problem.cell(s.start_x, s.start_y),
                                     [goal](std::uint32_t c) { return c == goal; },
-                                    octile_distance{{f.map.width, s.goal_x, s.goal_y}},
-                                    std::tuple{pivots.to(goal), manhattan_distance{{f.map.width, s.goal_x, s.goal_y}}},
+                                    octile_distance{{problem.layout(), s.goal_x, s.goal_y}},
+                                    std::tuple{pivots.to(problem.layout(), s.goal_x, s.goal_y),
+                                               manhattan_distance{{problem.layout(), s.goal_x, s.goal_y}}},
                                     {.w1 = 1.5, .w2 = 1.5});
       expansions += r.stats.expansions;
       benchmark::DoNotOptimize(r.cost);

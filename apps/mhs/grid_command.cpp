@@ -45,19 +45,20 @@ int run_grid(const grid_args& a) {
   double total_us = 0;
   for (std::size_t i = 0; i < scen.size(); ++i) {
     const auto& s = scen[i];
-    const std::uint32_t start = map.index(s.start_x, s.start_y);
-    const std::uint32_t goal = map.index(s.goal_x, s.goal_y);
-    const grid::octile_distance to_goal{{map.width, s.goal_x, s.goal_y}};
+    const std::uint32_t start = problem.cell(s.start_x, s.start_y);
+    const std::uint32_t goal = problem.cell(s.goal_x, s.goal_y);
+    const grid::octile_distance to_goal{{problem.layout(), s.goal_x, s.goal_y}};
     const auto is_goal = [goal](std::uint32_t c) { return c == goal; };
     search_result<std::uint32_t, double> r;
     if (a.planner.which == planner::bidirectional) {
-      const grid::octile_distance to_start{{map.width, s.start_x, s.start_y}};
+      const grid::octile_distance to_start{{problem.layout(), s.start_x, s.start_y}};
       r = bidirectional_search(problem, problem, start, goal, to_goal, to_start,
                                same_key_connector<grid::grid_problem<grid::connectivity::eight>>{&problem},
                                {.weight = a.planner.w1, .stop = stop_for(a.planner)});
     } else if (multi) {
       r = run_planner(a.planner, problem, start, is_goal, to_goal,
-                      std::tuple{pivots->to(goal), grid::manhattan_distance{{map.width, s.goal_x, s.goal_y}}});
+                      std::tuple{pivots->to(problem.layout(), s.goal_x, s.goal_y),
+                                 grid::manhattan_distance{{problem.layout(), s.goal_x, s.goal_y}}});
     } else {
       r = run_planner(a.planner, problem, start, is_goal, to_goal, std::tuple<>{});
     }

@@ -31,13 +31,14 @@ struct bgl_octile : boost::astar_heuristic<boost_grid_graph, double> {
 TEST(BoostGraph, EngineAgreesWithBoostAstarAndDijkstra) {
   const auto map = load_movingai_map(std::string(MHS_DATA_DIR) + "/movingai/den312d.map");
   const auto scen = load_movingai_scen(std::string(MHS_DATA_DIR) + "/movingai/den312d.map.scen", &map);
-  const boost_grid_graph g = to_boost_graph(map);
+  const grid_problem grid(map);
+  const boost_grid_graph g = to_boost_graph(grid);
   const auto weights = get(boost::edge_weight, g);
   const bgl_problem problem(g, weights);
   for (std::size_t i = 0; i < scen.size(); i += 7) {
     const auto& s = scen[i];
-    const std::size_t start = map.index(s.start_x, s.start_y), goal = map.index(s.goal_x, s.goal_y);
-    const octile_distance h{{map.width, s.goal_x, s.goal_y}};
+    const std::size_t start = grid.cell(s.start_x, s.start_y), goal = grid.cell(s.goal_x, s.goal_y);
+    const octile_distance h{{grid.layout(), s.goal_x, s.goal_y}};
 
     const auto mine = mhs::astar(problem, start, [goal](std::size_t v) { return v == goal; },
                                  [&h](std::size_t v) { return h(static_cast<std::uint32_t>(v)); });

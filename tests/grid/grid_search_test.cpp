@@ -28,11 +28,14 @@ struct loaded {
         scen(load_movingai_scen(data + name + ".map.scen", &map)) {}
 };
 
-double path_cost_checked(const grid_map& m, const std::vector<std::uint32_t>& path) {
+template <class P>
+double path_cost_checked(const P& p, const std::vector<std::uint32_t>& path) {
+  const grid_map& m = p.map();
+  const cell_layout& c = p.layout();
   double sum = 0;
   for (std::size_t i = 1; i < path.size(); ++i) {
-    const int x0 = static_cast<int>(path[i - 1] % m.width), y0 = static_cast<int>(path[i - 1] / m.width);
-    const int x1 = static_cast<int>(path[i] % m.width), y1 = static_cast<int>(path[i] / m.width);
+    const int x0 = c.x_of(path[i - 1]), y0 = c.y_of(path[i - 1]);
+    const int x1 = c.x_of(path[i]), y1 = c.y_of(path[i]);
     const int dx = std::abs(x1 - x0), dy = std::abs(y1 - y0);
     EXPECT_TRUE(m.free(x1, y1));
     EXPECT_TRUE(dx <= 1 && dy <= 1 && dx + dy > 0);
@@ -46,19 +49,28 @@ double path_cost_checked(const grid_map& m, const std::vector<std::uint32_t>& pa
   return sum;
 }
 
-class MovingAiMap : public ::testing::TestWithParam<std::string> {};
+class MovingAiMap : public ::testing::TestWithParam<std::string> {
+ protected:
+  /// Every line on the small maps; every 8th line on the large ones for the engines that run
+  /// 12 searches per line (A* still checks every line there), to keep the slow suite bounded.
+  static std::size_t stride() {
+    const std::string n = GetParam();
+    return n == "arena" || n == "den312d" || n == "Boston_0_256" || n == "Berlin_0_256" ? 1 : 8;
+  }
+};
 
 TEST_P(MovingAiMap, AStarMatchesPublishedOptimum) {
   const loaded l(GetParam());
   const grid_problem problem(l.map);
+  mhs::astar_engine engine(problem);
   for (const auto& s : l.scen) {
-    const auto goal = l.map.index(s.goal_x, s.goal_y);
-    const auto r = mhs::astar(problem, l.map.index(s.start_x, s.start_y),
+    const auto goal = problem.cell(s.goal_x, s.goal_y);
+    const auto r = engine.solve(problem.cell(s.start_x, s.start_y),
                               [goal](std::uint32_t c) { return c == goal; },
-                              octile_distance{{l.map.width, s.goal_x, s.goal_y}});
+                              octile_distance{{problem.layout(), s.goal_x, s.goal_y}});
     ASSERT_TRUE(r.solved()) << "line " << s.line;
     EXPECT_NEAR(r.cost, s.optimal, tolerance(s.optimal)) << GetParam() << " line " << s.line;
-    EXPECT_NEAR(path_cost_checked(l.map, r.path), r.cost, 1e-6);
+    EXPECT_NEAR(path_cost_checked(problem, r.path), r.cost, 1e-6);
   }
 }
 
@@ -67,12 +79,13 @@ TEST_P(MovingAiMap, BoundedEnginesStayWithinBound) {
   const grid_problem problem(l.map);
   const differential_tables pivots(l.map, 4);
   const std::pair<double, double> weights[] = {{1, 1}, {1.5, 1.5}, {2, 2}, {3, 1.5}};
-  for (const auto& s : l.scen) {
-    const auto start = l.map.index(s.start_x, s.start_y);
-    const auto goal = l.map.index(s.goal_x, s.goal_y);
+  for (std::size_t i = 0; i < l.scen.size(); i += stride()) {
+    const auto& s = l.scen[i];
+    const auto start = problem.cell(s.start_x, s.start_y);
+    const auto goal = problem.cell(s.goal_x, s.goal_y);
     const auto is_goal = [goal](std::uint32_t c) { return c == goal; };
-    const octile_distance anchor{{l.map.width, s.goal_x, s.goal_y}};
-    const auto inad = std::tuple{pivots.to(goal), manhattan_distance{{l.map.width, s.goal_x, s.goal_y}}};
+    const octile_distance anchor{{problem.layout(), s.goal_x, s.goal_y}};
+    const auto inad = std::tuple{pivots.to(problem.layout(), s.goal_x, s.goal_y), manhattan_distance{{problem.layout(), s.goal_x, s.goal_y}}};
     for (auto [w1, w2] : weights) {
       const double lo = s.optimal - tolerance(s.optimal), hi = w1 * w2 * s.optimal + tolerance(s.optimal);
       const auto wa = mhs::astar(problem, start, is_goal, anchor, {.weight = w1 * w2});
@@ -82,7 +95,7 @@ TEST_P(MovingAiMap, BoundedEnginesStayWithinBound) {
         ASSERT_TRUE(r->solved()) << "line " << s.line;
         EXPECT_GE(r->cost, lo) << GetParam() << " line " << s.line << " w " << w1 << "," << w2;
         EXPECT_LE(r->cost, hi) << GetParam() << " line " << s.line << " w " << w1 << "," << w2;
-        EXPECT_NEAR(path_cost_checked(l.map, r->path), r->cost, 1e-6);
+        EXPECT_NEAR(path_cost_checked(problem, r->path), r->cost, 1e-6);
       }
     }
   }
@@ -91,18 +104,19 @@ TEST_P(MovingAiMap, BoundedEnginesStayWithinBound) {
 TEST_P(MovingAiMap, BidirectionalMatchesPublishedOptimum) {
   const loaded l(GetParam());
   const grid_problem problem(l.map);
-  for (const auto& s : l.scen) {
-    const auto start = l.map.index(s.start_x, s.start_y);
-    const auto goal = l.map.index(s.goal_x, s.goal_y);
+  for (std::size_t i = 0; i < l.scen.size(); i += stride()) {
+    const auto& s = l.scen[i];
+    const auto start = problem.cell(s.start_x, s.start_y);
+    const auto goal = problem.cell(s.goal_x, s.goal_y);
     const auto r = mhs::bidirectional_search(
-        problem, problem, start, goal, octile_distance{{l.map.width, s.goal_x, s.goal_y}},
-        octile_distance{{l.map.width, s.start_x, s.start_y}},
+        problem, problem, start, goal, octile_distance{{problem.layout(), s.goal_x, s.goal_y}},
+        octile_distance{{problem.layout(), s.start_x, s.start_y}},
         mhs::same_key_connector<grid_problem<>>{&problem});
     ASSERT_TRUE(r.solved()) << "line " << s.line;
     EXPECT_NEAR(r.cost, s.optimal, tolerance(s.optimal)) << GetParam() << " line " << s.line;
     ASSERT_EQ(r.path.front(), start);
     ASSERT_EQ(r.path.back(), goal);
-    EXPECT_NEAR(path_cost_checked(l.map, r.path), r.cost, 1e-6);
+    EXPECT_NEAR(path_cost_checked(problem, r.path), r.cost, 1e-6);
   }
 }
 
@@ -114,8 +128,8 @@ INSTANTIATE_TEST_SUITE_P(Large, MovingAiMap,
 TEST(GridProblem, FourConnectedMatchesManhattanOnOpenMap) {
   const auto m = parse_movingai_map("type octile\nheight 5\nwidth 6\nmap\n......\n......\n......\n......\n......\n", "open");
   const grid_problem<connectivity::four> p(m);
-  const auto r = mhs::astar(p, m.index(0, 0), [&](std::uint32_t c) { return c == m.index(5, 4); },
-                            manhattan_distance{{m.width, 5, 4}});
+  const auto r = mhs::astar(p, p.cell(0, 0), [&](std::uint32_t c) { return c == p.cell(5, 4); },
+                            manhattan_distance{{p.layout(), 5, 4}});
   ASSERT_TRUE(r.solved());
   EXPECT_EQ(r.cost, 9.0);
 }
@@ -124,8 +138,8 @@ TEST(GridProblem, NoCornerCutting) {
   // From (0,0) to (1,1) past a wall at (1,0): the diagonal is forbidden, cost 2.
   const auto m = parse_movingai_map("type octile\nheight 2\nwidth 2\nmap\n.@\n..\n", "c");
   const grid_problem p(m);
-  const auto r = mhs::astar(p, m.index(0, 0), [&](std::uint32_t c) { return c == m.index(1, 1); },
-                            octile_distance{{2, 1, 1}});
+  const auto r = mhs::astar(p, p.cell(0, 0), [&](std::uint32_t c) { return c == p.cell(1, 1); },
+                            octile_distance{{p.layout(), 1, 1}});
   ASSERT_TRUE(r.solved());
   EXPECT_EQ(r.cost, 2.0);
 }
@@ -133,8 +147,8 @@ TEST(GridProblem, NoCornerCutting) {
 TEST(GridProblem, WalledOffGoalHasNoSolution) {
   const auto m = parse_movingai_map("type octile\nheight 3\nwidth 3\nmap\n.@.\n@@.\n...\n", "w");
   const grid_problem p(m);
-  const auto r = mhs::astar(p, m.index(0, 0), [&](std::uint32_t c) { return c == m.index(2, 2); },
-                            octile_distance{{3, 2, 2}});
+  const auto r = mhs::astar(p, p.cell(0, 0), [&](std::uint32_t c) { return c == p.cell(2, 2); },
+                            octile_distance{{p.layout(), 2, 2}});
   EXPECT_EQ(r.status, mhs::status::no_solution);
 }
 

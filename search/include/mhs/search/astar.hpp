@@ -22,6 +22,102 @@ struct astar_options {
   stop_condition stop{};
 };
 
+/// A* with memory kept between queries: the node table and open list are cleared, not freed,
+/// so repeated queries on one problem (a benchmark, a planner in a loop) allocate once.
+template <search_problem P>
+class astar_engine {
+ public:
+  using state = typename P::state_type;
+  using cost = typename P::cost_type;
+
+  explicit astar_engine(const P& problem) : problem_(&problem), table_(problem) {}
+
+  template <class Goal, class H, class Visitor = null_visitor>
+  search_result<state, cost> solve(const state& start, const Goal& is_goal, const H& h,
+                                   const astar_options& options = {}, Visitor&& visitor = {}) {
+    MHS_CHECK_HEURISTIC(H, P);
+    MHS_CHECK_GOAL(Goal, P);
+    const P& problem = *problem_;
+    table_.clear();
+    open_.clear();
+    auto& table = table_;
+    auto& open = open_;
+    search_result<state, cost> result;
+    result.stats.expansions_per_queue.assign(1, 0);
+    stop_watch watch(options.stop);
+    const double w = options.weight;
+    const auto eval_h = [&](const state& s, auto& hv) { hv[0] = static_cast<cost>(h(s)); };
+    const auto key_of = [&](const auto& n) {
+      return static_cast<double>(n.g) + w * static_cast<double>(n.h[0]);
+    };
+
+    node_index best_goal = no_node;
+    const auto consider_goal = [&](node_index i) {
+      const auto& n = table[i];
+      if ((best_goal == no_node || n.g < table[best_goal].g) && is_goal(n.state)) {
+        best_goal = i;
+        detail::notify_goal(visitor, n.state, n.g);
+      }
+    };
+
+    {
+      const auto r = detail::relax<false>(table, problem.key(start), start, cost{}, no_node, eval_h);
+      open.push_or_update(r.node, key_of(table[r.node]), 0.0);
+      consider_goal(r.node);
+    }
+
+    for (;;) {
+      if (best_goal != no_node && static_cast<double>(table[best_goal].g) <= open.min_key()) {
+        result.status = status::solved;
+        break;
+      }
+      if (open.empty()) {
+        result.status = status::no_solution;
+        break;
+      }
+      if (const stop_reason why = watch.check(result.stats.expansions, table.size());
+          why != stop_reason::none) {
+        result.status = status::stopped;
+        result.stats.stopped_by = why;
+        break;
+      }
+      ++result.stats.iterations;
+      const node_index cur = open.pop();
+      table[cur].flags |= detail::flag_expanded;
+      const state s = table[cur].state;
+      const cost g = table[cur].g;
+      ++result.stats.expansions;
+      ++result.stats.expansions_per_queue[0];
+      detail::notify_expand(visitor, s, g, std::size_t{0});
+
+      problem.successors(s, [&](const state& next, cost c) {
+        ++result.stats.generated;
+        const cost g2 = static_cast<cost>(g + c);
+        detail::notify_generate(visitor, next, g2);
+        const auto r = detail::relax<false>(table, problem.key(next), next, g2, cur, eval_h);
+        if (!r.improved) return;
+        const auto& n = table[r.node];
+        open.push_or_update(r.node, key_of(n), static_cast<double>(n.g));
+        consider_goal(r.node);
+      });
+    }
+
+    if (result.status == status::solved) {
+      result.path = table.path_to(best_goal);
+      result.cost = table[best_goal].g;
+    }
+    result.stats.nodes = table.size();
+    result.stats.time_ms = watch.elapsed_ms();
+    return result;
+  }
+
+ private:
+  const P* problem_;
+  node_table<P, 1> table_;
+  open_list<double> open_;
+};
+
+/// One A* query (see astar_engine to reuse memory across queries).
 template <class P, class Goal, class H, class Visitor = null_visitor>
 search_result<typename P::state_type, typename P::cost_type> astar(
     const P& problem, const typename P::state_type& start, const Goal& is_goal, const H& h,
@@ -29,78 +125,12 @@ search_result<typename P::state_type, typename P::cost_type> astar(
   MHS_CHECK_PROBLEM(P);
   MHS_CHECK_HEURISTIC(H, P);
   MHS_CHECK_GOAL(Goal, P);
-  using state = typename P::state_type;
-  using cost = typename P::cost_type;
-
-  search_result<state, cost> result;
-  result.stats.expansions_per_queue.assign(1, 0);
-  stop_watch watch(options.stop);
-  node_table<P, 1> table(problem);
-  open_list<double> open;
-  const double w = options.weight;
-  const auto eval_h = [&](const state& s, auto& hv) { hv[0] = static_cast<cost>(h(s)); };
-  const auto key_of = [&](const auto& n) {
-    return static_cast<double>(n.g) + w * static_cast<double>(n.h[0]);
-  };
-
-  node_index best_goal = no_node;
-  const auto consider_goal = [&](node_index i) {
-    const auto& n = table[i];
-    if ((best_goal == no_node || n.g < table[best_goal].g) && is_goal(n.state)) {
-      best_goal = i;
-      detail::notify_goal(visitor, n.state, n.g);
-    }
-  };
-
-  {
-    const auto r = detail::relax<false>(table, problem.key(start), start, cost{}, no_node, eval_h);
-    open.push_or_update(r.node, key_of(table[r.node]), 0.0);
-    consider_goal(r.node);
+  if constexpr (search_problem<P>) {
+    return astar_engine<P>(problem).solve(start, is_goal, h, options,
+                                          std::forward<Visitor>(visitor));
+  } else {
+    return {};
   }
-
-  for (;;) {
-    if (best_goal != no_node && static_cast<double>(table[best_goal].g) <= open.min_key()) {
-      result.status = status::solved;
-      break;
-    }
-    if (open.empty()) {
-      result.status = status::no_solution;
-      break;
-    }
-    if (const stop_reason why = watch.check(result.stats.expansions, table.size());
-        why != stop_reason::none) {
-      result.status = status::stopped;
-      result.stats.stopped_by = why;
-      break;
-    }
-    ++result.stats.iterations;
-    const node_index cur = open.pop();
-    table[cur].flags |= detail::flag_expanded;
-    const state s = table[cur].state;
-    const cost g = table[cur].g;
-    ++result.stats.expansions;
-    ++result.stats.expansions_per_queue[0];
-    detail::notify_expand(visitor, s, g, std::size_t{0});
-
-    problem.successors(s, [&](const state& next, cost c) {
-      ++result.stats.generated;
-      const cost g2 = static_cast<cost>(g + c);
-      detail::notify_generate(visitor, next, g2);
-      const auto r = detail::relax<false>(table, problem.key(next), next, g2, cur, eval_h);
-      if (!r.improved) return;
-      const auto& n = table[r.node];
-      open.push_or_update(r.node, key_of(n), static_cast<double>(n.g));
-      consider_goal(r.node);
-    });
-  }
-
-  if (result.status == status::solved) {
-    result.path = table.path_to(best_goal);
-    result.cost = table[best_goal].g;
-  }
-  result.stats.nodes = table.size();
-  result.stats.time_ms = watch.elapsed_ms();
-  return result;
 }
 
 }  // namespace mhs

@@ -97,6 +97,18 @@ class node_table {
     if constexpr (dense_key_problem<P>) dense_.assign(problem.key_bound(), no_node);
   }
 
+  /// Forgets every node but keeps the memory, so a table reused across queries allocates
+  /// (and faults in pages) only once. O(nodes) for dense keys.
+  void clear() {
+    if constexpr (dense_key_problem<P>) {
+      for (const key_type& k : keys_) dense_[static_cast<std::size_t>(k)] = no_node;
+    } else {
+      hashed_ = {};
+    }
+    nodes_.clear();
+    keys_.clear();
+  }
+
   /// The node that currently owns key k, or no_node.
   node_index find(const key_type& k) const {
     if constexpr (dense_key_problem<P>) {
@@ -111,10 +123,10 @@ class node_table {
   node_index add(const key_type& k, node n) {
     const auto i = static_cast<node_index>(nodes_.size());
     nodes_.push_back(std::move(n));
+    keys_.push_back(k);
     if constexpr (dense_key_problem<P>) {
       dense_[static_cast<std::size_t>(k)] = i;
     } else {
-      keys_.push_back(k);
       hashed_.assign(k, i, keys_);
     }
     return i;
@@ -133,7 +145,7 @@ class node_table {
 
  private:
   std::vector<node> nodes_;
-  std::vector<key_type> keys_;  // only for hashed keys
+  std::vector<key_type> keys_;  // key of every node, for hashing and for clear()
   std::vector<node_index> dense_;
   detail::hashed_key_index<key_type, typename key_hash_of<P>::type> hashed_;
 };

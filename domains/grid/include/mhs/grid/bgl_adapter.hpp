@@ -45,13 +45,12 @@ using boost_grid_graph =
     boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS, boost::no_property,
                           boost::property<boost::edge_weight_t, double>>;
 
-/// One vertex per cell (index y * width + x), one directed edge per move of grid_problem<C>.
+/// One vertex per state of grid_problem<C> (its padded cell index), one directed edge per move.
 template <connectivity C = connectivity::eight>
-boost_grid_graph to_boost_graph(const grid_map& map) {
-  boost_grid_graph g(map.passable.size());
-  const grid_problem<C> p(map);
-  for (std::uint32_t s = 0; s < map.passable.size(); ++s) {
-    if (!map.passable[s]) continue;
+boost_grid_graph to_boost_graph(const grid_problem<C>& p) {
+  boost_grid_graph g(p.key_bound());
+  for (std::uint32_t s = 0; s < p.key_bound(); ++s) {
+    if (!p.free(s)) continue;
     p.successors(s, [&](std::uint32_t t, double c) { add_edge(s, t, c, g); });
   }
   return g;

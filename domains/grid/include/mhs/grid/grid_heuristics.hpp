@@ -13,21 +13,18 @@
 #include <span>
 #include <vector>
 
+#include "mhs/grid/grid_problem.hpp"
 #include "mhs/grid/movingai.hpp"
 #include "mhs/heuristics/grid_dijkstra.hpp"
 
 namespace mhs::grid {
 
-/// Decodes cell indices of a map of the given width.
+/// A goal cell and the layout that decodes grid_problem states.
 struct cell_target {
-  int width;
+  cell_layout layout;
   int gx, gy;
-  int dx(std::uint32_t s) const {
-    return std::abs(static_cast<int>(s % static_cast<std::uint32_t>(width)) - gx);
-  }
-  int dy(std::uint32_t s) const {
-    return std::abs(static_cast<int>(s / static_cast<std::uint32_t>(width)) - gy);
-  }
+  int dx(std::uint32_t s) const { return std::abs(layout.x_of(s) - gx); }
+  int dy(std::uint32_t s) const { return std::abs(layout.y_of(s) - gy); }
 };
 
 struct octile_distance : cell_target {
@@ -50,7 +47,7 @@ struct manhattan_distance : cell_target {
 /// Pivot tables built once per map (farthest-point pivots); `to(goal)` makes the heuristic.
 class differential_tables {
  public:
-  differential_tables(const grid_map& map, int pivots) {
+  differential_tables(const grid_map& map, int pivots) : width_(static_cast<std::size_t>(map.width)) {
     // First pivot: the free cell farthest from the first free cell; then farthest from all pivots.
     std::size_t seed = 0;
     while (seed < map.passable.size() && !map.passable[seed]) ++seed;
@@ -70,19 +67,24 @@ class differential_tables {
 
   std::size_t pivots() const { return tables_.size(); }
 
+  /// The heuristic toward goal cell (gx, gy), for states in the given layout.
   struct heuristic {
     const differential_tables* t;
-    std::uint32_t goal;
+    cell_layout layout;
+    std::size_t goal;  // row-major index in the map
     double operator()(std::uint32_t s) const {
+      const auto i = static_cast<std::size_t>(layout.y_of(s)) * t->width_ + layout.x_of(s);
       double best = 0.0;
       for (const auto& d : t->tables_) {
-        const double a = d.at(s), b = d.at(goal);
+        const double a = d.at(i), b = d.at(goal);
         if (std::isfinite(a) && std::isfinite(b)) best = std::max(best, std::abs(a - b));
       }
       return best;
     }
   };
-  heuristic to(std::uint32_t goal) const { return {this, goal}; }
+  heuristic to(cell_layout layout, int gx, int gy) const {
+    return {this, layout, static_cast<std::size_t>(gy) * width_ + gx};
+  }
 
  private:
   static std::size_t farthest(const std::vector<double>& d) {
@@ -92,6 +94,7 @@ class differential_tables {
       if (std::isfinite(d[i]) && d[i] > bd) bd = d[i], best = i;
     return best;
   }
+  std::size_t width_;
   std::vector<grid_dijkstra> tables_;
 };
 

@@ -19,7 +19,6 @@ struct grid_map {
   bool free(int x, int y) const {
     return in_bounds(x, y) && passable[static_cast<std::size_t>(y) * width + x] != 0;
   }
-  std::uint32_t index(int x, int y) const { return static_cast<std::uint32_t>(y * width + x); }
 };
 
 /// One scenario line.
