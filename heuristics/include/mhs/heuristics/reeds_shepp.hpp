@@ -1,0 +1,282 @@
+// Shortest Reeds-Shepp paths (Reeds & Shepp 1990): a car with minimum turning radius r that may
+// drive forward and reverse. The optimum is one of 48 words of at most five arcs (L, R) and
+// straights (S); the 12 base formulas of the paper (8.1-8.11), with time-flip, reflection and
+// backwards symmetry, cover them all. O(1) per query, no allocation, no obstacles.
+// Poses are (x, y, theta) with theta counter-clockwise from +x.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <vector>
+
+namespace mhs {
+
+struct pose2d {
+  double x = 0, y = 0, theta = 0;
+};
+
+/// Normalises an angle to (-pi, pi].
+inline double wrap_angle(double a) {
+  a = std::fmod(a, 2 * std::numbers::pi);
+  if (a <= -std::numbers::pi) a += 2 * std::numbers::pi;
+  if (a > std::numbers::pi) a -= 2 * std::numbers::pi;
+  return a;
+}
+
+enum class rs_segment : char { left = 'L', straight = 'S', right = 'R', none = 0 };
+
+/// A Reeds-Shepp word. lengths[i] is in units of the turning radius (radians for arcs), negative
+/// for reverse motion.
+struct reeds_shepp_path {
+  std::array<rs_segment, 5> type{rs_segment::none, rs_segment::none, rs_segment::none,
+                                 rs_segment::none, rs_segment::none};
+  std::array<double, 5> lengths{};
+  double radius = 1.0;
+
+  std::size_t size() const {
+    std::size_t n = 0;
+    while (n < 5 && type[n] != rs_segment::none) ++n;
+    return n;
+  }
+  /// Total length in metres.
+  double length() const {
+    double l = 0;
+    for (std::size_t i = 0; i < size(); ++i) l += std::abs(lengths[i]);
+    return l * radius;
+  }
+  /// The word with directions, e.g. "L+R-S-L-"; zero-length segments are dropped.
+  std::string word() const {
+    std::string w;
+    for (std::size_t i = 0; i < size(); ++i) {
+      if (std::abs(lengths[i]) < 1e-10) continue;
+      w += static_cast<char>(type[i]);
+      w += lengths[i] >= 0 ? '+' : '-';
+    }
+    return w;
+  }
+
+  /// The pose reached after driving `s` metres (0 <= s <= length()) from `start`.
+  pose2d at(const pose2d& start, double s) const {
+    pose2d p = start;
+    double left = s / radius;
+    for (std::size_t i = 0; i < size() && left > 0; ++i) {
+      const double seg = std::min(left, std::abs(lengths[i]));
+      left -= seg;
+      p = advance(p, type[i], lengths[i] >= 0 ? seg : -seg, radius);
+    }
+    return p;
+  }
+
+  /// Drives one segment of signed length l (radius units) from pose p.
+  static pose2d advance(const pose2d& p, rs_segment t, double l, double r) {
+    const double c = std::cos(p.theta), s = std::sin(p.theta);
+    switch (t) {
+      case rs_segment::left:
+        return {p.x + r * (std::sin(p.theta + l) - s), p.y + r * (c - std::cos(p.theta + l)),
+                p.theta + l};
+      case rs_segment::right:
+        return {p.x + r * (s - std::sin(p.theta - l)), p.y + r * (std::cos(p.theta - l) - c),
+                p.theta - l};
+      case rs_segment::straight: return {p.x + r * l * c, p.y + r * l * s, p.theta};
+      default: return p;
+    }
+  }
+};
+
+namespace detail::rs {
+
+constexpr double pi = std::numbers::pi;
+constexpr double eps = 1e-10;
+using seg = rs_segment;
+constexpr seg L = seg::left, R = seg::right, S = seg::straight, N = seg::none;
+
+inline void polar(double x, double y, double& r, double& theta) {
+  r = std::hypot(x, y);
+  theta = std::atan2(y, x);
+}
+
+/// Keeps the shortest candidate.
+struct best_path {
+  reeds_shepp_path path;
+  double total = std::numeric_limits<double>::infinity();
+  void offer(std::array<seg, 5> type, std::array<double, 5> l) {
+    double sum = 0;
+    for (std::size_t i = 0; i < 5; ++i) sum += std::abs(l[i]);
+    if (sum < total - 1e-12) {
+      total = sum;
+      path.type = type;
+      path.lengths = l;
+    }
+  }
+};
+
+// Each base formula solves for segment lengths (t, u, v) from the origin to (x, y, phi), unit radius.
+
+inline bool lsl(double x, double y, double phi, double& t, double& u, double& v) {  // 8.1
+  polar(x - std::sin(phi), y - 1 + std::cos(phi), u, t);
+  if (t < -eps) return false;
+  v = wrap_angle(phi - t);
+  return v >= -eps;
+}
+
+inline bool lsr(double x, double y, double phi, double& t, double& u, double& v) {  // 8.2
+  double u1, t1;
+  polar(x + std::sin(phi), y - 1 - std::cos(phi), u1, t1);
+  u1 *= u1;
+  if (u1 < 4) return false;
+  u = std::sqrt(u1 - 4);
+  t = wrap_angle(t1 + std::atan2(2, u));
+  v = wrap_angle(t - phi);
+  return t >= -eps && v >= -eps;
+}
+
+inline bool lrl(double x, double y, double phi, double& t, double& u, double& v) {  // 8.3 / 8.4
+  const double xi = x - std::sin(phi), eta = y - 1 + std::cos(phi);
+  double u1, theta;
+  polar(xi, eta, u1, theta);
+  if (u1 > 4) return false;
+  u = -2 * std::asin(u1 / 4);
+  t = wrap_angle(theta + u / 2 + pi);
+  v = wrap_angle(phi - t + u);
+  return t >= -eps && u <= eps;
+}
+
+inline void tau_omega(double u, double v, double xi, double eta, double phi, double& tau,
+                      double& omega) {
+  const double delta = wrap_angle(u - v);
+  const double a = std::sin(u) - std::sin(delta), b = std::cos(u) - std::cos(delta) - 1;
+  const double t1 = std::atan2(eta * a - xi * b, xi * a + eta * b);
+  const double t2 = 2 * (std::cos(delta) - std::cos(v) - std::cos(u)) + 3;
+  tau = t2 < 0 ? wrap_angle(t1 + pi) : wrap_angle(t1);
+  omega = wrap_angle(tau - u + v - phi);
+}
+
+inline bool lrlr_same(double x, double y, double phi, double& t, double& u, double& v) {  // 8.7
+  const double xi = x + std::sin(phi), eta = y - 1 - std::cos(phi);
+  const double rho = 0.25 * (2 + std::hypot(xi, eta));
+  if (rho > 1) return false;
+  u = std::acos(rho);
+  tau_omega(u, -u, xi, eta, phi, t, v);
+  return t >= -eps && v <= eps;
+}
+
+inline bool lrlr_opposite(double x, double y, double phi, double& t, double& u, double& v) {  // 8.8
+  const double xi = x + std::sin(phi), eta = y - 1 - std::cos(phi);
+  const double rho = (20 - xi * xi - eta * eta) / 16;
+  if (rho < 0 || rho > 1) return false;
+  u = -std::acos(rho);
+  if (u < -pi / 2) return false;
+  tau_omega(u, u, xi, eta, phi, t, v);
+  return t >= -eps && v >= -eps;
+}
+
+inline bool lrsl(double x, double y, double phi, double& t, double& u, double& v) {  // 8.9
+  const double xi = x - std::sin(phi), eta = y - 1 + std::cos(phi);
+  double rho, theta;
+  polar(xi, eta, rho, theta);
+  if (rho < 2) return false;
+  const double r = std::sqrt(rho * rho - 4);
+  u = 2 - r;
+  t = wrap_angle(theta + std::atan2(r, -2));
+  v = wrap_angle(phi - pi / 2 - t);
+  return t >= -eps && u <= eps && v <= eps;
+}
+
+inline bool lrsr(double x, double y, double phi, double& t, double& u, double& v) {  // 8.10
+  const double xi = x + std::sin(phi), eta = y - 1 - std::cos(phi);
+  double rho, theta;
+  polar(-eta, xi, rho, theta);
+  if (rho < 2) return false;
+  t = theta;
+  u = 2 - rho;
+  v = wrap_angle(t + pi / 2 - phi);
+  return t >= -eps && u <= eps && v <= eps;
+}
+
+inline bool lrslr(double x, double y, double phi, double& t, double& u, double& v) {  // 8.11
+  const double xi = x + std::sin(phi), eta = y - 1 - std::cos(phi);
+  double rho, theta;
+  polar(xi, eta, rho, theta);
+  if (rho < 2) return false;
+  u = 4 - std::sqrt(rho * rho - 4);
+  if (u > eps) return false;
+  t = wrap_angle(std::atan2((4 - u) * xi - 2 * eta, -2 * xi + (u - 4) * eta));
+  v = wrap_angle(t - phi);
+  return t >= -eps && v >= -eps;
+}
+
+constexpr seg flip(seg s) { return s == L ? R : s == R ? L : s; }
+
+/// Tries a base formula with its time-flip, reflection and both.
+template <class F>
+void with_symmetries(best_path& best, double x, double y, double phi, F formula,
+                     std::array<seg, 5> type, std::array<double, 5> (*lengths)(double, double, double)) {
+  const std::array<seg, 5> reflected{flip(type[0]), flip(type[1]), flip(type[2]), flip(type[3]),
+                                     flip(type[4])};
+  double t, u, v;
+  if (formula(x, y, phi, t, u, v)) best.offer(type, lengths(t, u, v));
+  if (formula(-x, y, -phi, t, u, v)) {  // time-flip
+    auto l = lengths(t, u, v);
+    for (double& d : l) d = -d;
+    best.offer(type, l);
+  }
+  if (formula(x, -y, -phi, t, u, v)) best.offer(reflected, lengths(t, u, v));  // reflect
+  if (formula(-x, -y, phi, t, u, v)) {                                         // both
+    auto l = lengths(t, u, v);
+    for (double& d : l) d = -d;
+    best.offer(reflected, l);
+  }
+}
+
+}  // namespace detail::rs
+
+/// The shortest Reeds-Shepp path from `from` to `to` with turning radius `radius` > 0.
+inline reeds_shepp_path reeds_shepp_shortest(const pose2d& from, const pose2d& to, double radius) {
+  using namespace detail::rs;
+  const double dx = to.x - from.x, dy = to.y - from.y;
+  const double c = std::cos(from.theta), s = std::sin(from.theta);
+  const double x = (c * dx + s * dy) / radius, y = (-s * dx + c * dy) / radius;
+  const double phi = wrap_angle(to.theta - from.theta);
+  // Backwards symmetry: the same words driven from the goal, segment order reversed.
+  const double xb = x * std::cos(phi) + y * std::sin(phi), yb = x * std::sin(phi) - y * std::cos(phi);
+
+  best_path best;
+  using lens = std::array<double, 5>;
+  with_symmetries(best, x, y, phi, lsl, {L, S, L, N, N}, [](double t, double u, double v) { return lens{t, u, v, 0, 0}; });
+  with_symmetries(best, x, y, phi, lsr, {L, S, R, N, N}, [](double t, double u, double v) { return lens{t, u, v, 0, 0}; });
+  with_symmetries(best, x, y, phi, lrl, {L, R, L, N, N}, [](double t, double u, double v) { return lens{t, u, v, 0, 0}; });
+  with_symmetries(best, xb, yb, phi, lrl, {L, R, L, N, N}, [](double t, double u, double v) { return lens{v, u, t, 0, 0}; });
+  with_symmetries(best, x, y, phi, lrlr_same, {L, R, L, R, N}, [](double t, double u, double v) { return lens{t, u, -u, v, 0}; });
+  with_symmetries(best, x, y, phi, lrlr_opposite, {L, R, L, R, N}, [](double t, double u, double v) { return lens{t, u, u, v, 0}; });
+  with_symmetries(best, x, y, phi, lrsl, {L, R, S, L, N}, [](double t, double u, double v) { return lens{t, -pi / 2, u, v, 0}; });
+  with_symmetries(best, x, y, phi, lrsr, {L, R, S, R, N}, [](double t, double u, double v) { return lens{t, -pi / 2, u, v, 0}; });
+  with_symmetries(best, xb, yb, phi, lrsl, {L, S, R, L, N}, [](double t, double u, double v) { return lens{v, u, -pi / 2, t, 0}; });
+  with_symmetries(best, xb, yb, phi, lrsr, {R, S, R, L, N}, [](double t, double u, double v) { return lens{v, u, -pi / 2, t, 0}; });
+  with_symmetries(best, x, y, phi, lrslr, {L, R, S, L, R}, [](double t, double u, double v) { return lens{t, -pi / 2, u, -pi / 2, v}; });
+  best.path.radius = radius;
+  return best.path;
+}
+
+/// Reeds-Shepp length from a state to a fixed goal: the non-holonomic, obstacle-blind heuristic.
+struct reeds_shepp_distance {
+  pose2d goal;
+  double radius;
+  double operator()(const pose2d& p) const { return reeds_shepp_shortest(p, goal, radius).length(); }
+};
+
+/// Poses along the path from `start`, at most `step` metres apart, both ends included.
+inline std::vector<pose2d> sample(const reeds_shepp_path& path, const pose2d& start, double step) {
+  const double total = path.length();
+  const auto n = static_cast<std::size_t>(std::ceil(total / step));
+  std::vector<pose2d> out;
+  out.reserve(n + 1);
+  for (std::size_t i = 0; i <= n; ++i)
+    out.push_back(path.at(start, n == 0 ? 0.0 : total * static_cast<double>(i) / static_cast<double>(n)));
+  return out;
+}
+
+}  // namespace mhs

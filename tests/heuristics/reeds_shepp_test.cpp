@@ -1,0 +1,86 @@
+// Reeds-Shepp lengths against OMPL 1.5.2 on 3000 pose pairs (tests/data/reeds_shepp), and the
+// sampled path ending on the target pose; grid_dijkstra against the MovingAI optimal lengths.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "mhs/grid/movingai.hpp"
+#include "mhs/heuristics/grid_dijkstra.hpp"
+#include "mhs/heuristics/reeds_shepp.hpp"
+
+namespace {
+
+struct rs_row {
+  mhs::pose2d from, to;
+  double radius, length;
+  std::string word;
+};
+
+std::vector<rs_row> ompl_rows() {
+  std::ifstream in(std::string(MHS_DATA_DIR) + "/reeds_shepp/ompl_reference.csv");
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<rs_row> rows;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::stringstream ss(line);
+    std::string f[9];
+    for (auto& x : f) std::getline(ss, x, ',');
+    rows.push_back({{std::stod(f[0]), std::stod(f[1]), std::stod(f[2])},
+                    {std::stod(f[3]), std::stod(f[4]), std::stod(f[5])},
+                    std::stod(f[6]), std::stod(f[7]), f[8]});
+  }
+  return rows;
+}
+
+TEST(ReedsShepp, MatchesOmplOnEveryReferenceRow) {
+  const auto rows = ompl_rows();
+  ASSERT_EQ(rows.size(), 3000u);
+  std::size_t same_word = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& r = rows[i];
+    const auto p = mhs::reeds_shepp_shortest(r.from, r.to, r.radius);
+    ASSERT_NEAR(p.length(), r.length, 1e-6 * std::max(1.0, r.length)) << "row " << i + 2 << " " << p.word();
+    const auto end = p.at(r.from, p.length());
+    ASSERT_NEAR(end.x, r.to.x, 1e-6) << "row " << i + 2;
+    ASSERT_NEAR(end.y, r.to.y, 1e-6) << "row " << i + 2;
+    ASSERT_NEAR(mhs::wrap_angle(end.theta - r.to.theta), 0.0, 1e-6) << "row " << i + 2;
+    same_word += p.word() == r.word;
+  }
+  // Words may differ only where several words tie; that is rare.
+  EXPECT_GT(same_word, rows.size() * 95 / 100);
+}
+
+TEST(ReedsShepp, SamplesAreDenseAndEndOnTarget) {
+  const mhs::pose2d a{0, 0, 0}, b{-3, 4, 2.5};
+  const auto p = mhs::reeds_shepp_shortest(a, b, 3.0);
+  const auto pts = mhs::sample(p, a, 0.1);
+  ASSERT_GE(pts.size(), 2u);
+  for (std::size_t i = 1; i < pts.size(); ++i)
+    EXPECT_LE(std::hypot(pts[i].x - pts[i - 1].x, pts[i].y - pts[i - 1].y), 0.1 + 1e-9);
+  EXPECT_NEAR(pts.back().x, b.x, 1e-9);
+  EXPECT_NEAR(pts.back().y, b.y, 1e-9);
+  EXPECT_NEAR(pts.front().x, 0.0, 1e-12);
+}
+
+TEST(ReedsShepp, SymmetricAndZeroAtGoal) {
+  const mhs::pose2d a{1, 2, 0.3}, b{7, -1, -2.0};
+  EXPECT_NEAR(mhs::reeds_shepp_shortest(a, b, 2).length(), mhs::reeds_shepp_shortest(b, a, 2).length(), 1e-9);
+  EXPECT_NEAR(mhs::reeds_shepp_shortest(a, a, 2).length(), 0.0, 1e-9);
+}
+
+TEST(GridDijkstra, MatchesMovingAiOptimalLengths) {
+  const std::string dir = std::string(MHS_DATA_DIR) + "/movingai/";
+  const auto map = mhs::grid::load_movingai_map(dir + "den312d.map");
+  const auto scen = mhs::grid::load_movingai_scen(dir + "den312d.map.scen", &map);
+  for (std::size_t i = 0; i < scen.size(); i += 5) {
+    const auto& s = scen[i];
+    const mhs::grid_dijkstra d(map.width, map.height, map.passable, s.goal_x, s.goal_y);
+    EXPECT_NEAR(d(s.start_x, s.start_y), s.optimal, 1e-6) << "line " << s.line;
+  }
+  const mhs::grid_dijkstra blocked(map.width, map.height, map.passable, 0, 0);
+  EXPECT_TRUE(std::isinf(blocked(0, 0)));  // (0, 0) is a wall in den312d
+}
+
+}  // namespace
