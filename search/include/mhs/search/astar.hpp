@@ -75,10 +75,8 @@ class astar_engine {
         result.status = status::no_solution;
         break;
       }
-      if (const stop_reason why = watch.check(result.stats.expansions, table.size());
-          why != stop_reason::none) {
+      if (should_stop(watch, result.stats, table.size())) {
         result.status = status::stopped;
-        result.stats.stopped_by = why;
         break;
       }
       ++result.stats.iterations;

@@ -161,11 +161,8 @@ search_result<typename P::state_type, typename P::cost_type> bidirectional_searc
                                                                      : status::no_solution;
       break;
     }
-    if (const stop_reason why =
-            watch.check(result.stats.expansions, fwd_table.size() + bwd_table.size());
-        why != stop_reason::none) {
+    if (should_stop(watch, result.stats, fwd_table.size() + bwd_table.size())) {
       result.status = status::stopped;
-      result.stats.stopped_by = why;
       break;
     }
     if (fwd_open.size() <= bwd_open.size())

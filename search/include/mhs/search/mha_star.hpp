@@ -41,6 +41,18 @@ auto make_eval(const Anchor& anchor, const Tuple& inad, std::index_sequence<I...
   };
 }
 
+/// The readable compile-time checks both MHA* entry points start with.
+template <class P, class Goal, class Anchor, class... Inadmissible>
+constexpr void check_mha_arguments() {
+  MHS_CHECK_PROBLEM(P);
+  MHS_CHECK_HEURISTIC(Anchor, P);
+  static_assert((heuristic_for<Inadmissible, P> && ...),
+                "mhs: every inadmissible heuristic must be callable as h(const state_type&) and "
+                "return a value convertible to cost_type");
+  MHS_CHECK_GOAL(Goal, P);
+  static_assert(sizeof...(Inadmissible) >= 1, "mhs: MHA* needs at least one inadmissible heuristic");
+}
+
 }  // namespace detail
 
 /// Shared Multi-Heuristic A*.
@@ -49,13 +61,7 @@ search_result<typename P::state_type, typename P::cost_type> smha_star(
     const P& problem, const typename P::state_type& start, const Goal& is_goal,
     const Anchor& anchor, const std::tuple<Inadmissible...>& inadmissible,
     const mha_options& options = {}, Visitor&& visitor = {}) {
-  MHS_CHECK_PROBLEM(P);
-  MHS_CHECK_HEURISTIC(Anchor, P);
-  static_assert((heuristic_for<Inadmissible, P> && ...),
-                "mhs: every inadmissible heuristic must be callable as h(const state_type&) and "
-                "return a value convertible to cost_type");
-  MHS_CHECK_GOAL(Goal, P);
-  static_assert(sizeof...(Inadmissible) >= 1, "mhs: MHA* needs at least one inadmissible heuristic");
+  detail::check_mha_arguments<P, Goal, Anchor, Inadmissible...>();
   using state = typename P::state_type;
   using cost = typename P::cost_type;
   constexpr std::size_t n_inad = sizeof...(Inadmissible);
@@ -131,10 +137,8 @@ search_result<typename P::state_type, typename P::cost_type> smha_star(
   while (!done && !open[0].empty()) {
     for (std::size_t q = 1; q < n_queues && !done; ++q) {
       if (open[0].empty()) break;
-      if (const stop_reason why = watch.check(result.stats.expansions, table.size());
-          why != stop_reason::none) {
+      if (should_stop(watch, result.stats, table.size())) {
         result.status = status::stopped;
-        result.stats.stopped_by = why;
         done = true;
         break;
       }
@@ -166,13 +170,7 @@ search_result<typename P::state_type, typename P::cost_type> imha_star(
     const P& problem, const typename P::state_type& start, const Goal& is_goal,
     const Anchor& anchor, const std::tuple<Inadmissible...>& inadmissible,
     const mha_options& options = {}, Visitor&& visitor = {}) {
-  MHS_CHECK_PROBLEM(P);
-  MHS_CHECK_HEURISTIC(Anchor, P);
-  static_assert((heuristic_for<Inadmissible, P> && ...),
-                "mhs: every inadmissible heuristic must be callable as h(const state_type&) and "
-                "return a value convertible to cost_type");
-  MHS_CHECK_GOAL(Goal, P);
-  static_assert(sizeof...(Inadmissible) >= 1, "mhs: MHA* needs at least one inadmissible heuristic");
+  detail::check_mha_arguments<P, Goal, Anchor, Inadmissible...>();
   using state = typename P::state_type;
   using cost = typename P::cost_type;
   constexpr std::size_t n_inad = sizeof...(Inadmissible);
@@ -225,9 +223,7 @@ search_result<typename P::state_type, typename P::cost_type> imha_star(
   while (winner == n_queues && !stopped && !open[0].empty()) {
     for (std::size_t q = 1; q < n_queues; ++q) {
       if (open[0].empty()) break;
-      if (const stop_reason why = watch.check(result.stats.expansions, total_nodes());
-          why != stop_reason::none) {
-        result.stats.stopped_by = why;
+      if (should_stop(watch, result.stats, total_nodes())) {
         stopped = true;
         break;
       }

@@ -77,6 +77,14 @@ class stop_watch {
   std::uint32_t tick_ = 0;
 };
 
+/// Checks the stop condition; on a stop, records the reason in `stats` and returns true.
+inline bool should_stop(stop_watch& watch, search_stats& stats, std::size_t nodes) {
+  const stop_reason why = watch.check(stats.expansions, nodes);
+  if (why == stop_reason::none) return false;
+  stats.stopped_by = why;
+  return true;
+}
+
 template <class State, class Cost>
 struct search_result {
   mhs::status status = mhs::status::no_solution;
