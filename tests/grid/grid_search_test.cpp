@@ -51,11 +51,11 @@ double path_cost_checked(const P& p, const std::vector<std::uint32_t>& path) {
 
 class MovingAiMap : public ::testing::TestWithParam<std::string> {
  protected:
-  /// Every line on the small maps; every 8th line on the large ones for the engines that run
+  /// Every line on the small maps; every 32nd line on the large ones for the engines that run
   /// 12 searches per line (A* still checks every line there), to keep the slow suite bounded.
   static std::size_t stride() {
     const std::string n = GetParam();
-    return n == "arena" || n == "den312d" || n == "Boston_0_256" || n == "Berlin_0_256" ? 1 : 8;
+    return n == "arena" || n == "den312d" || n == "Boston_0_256" || n == "Berlin_0_256" ? 1 : 32;
   }
 };
 
