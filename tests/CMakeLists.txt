@@ -32,6 +32,7 @@ add_test(NAME Install.FindPackageConsumer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
                  -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
+                 "-DCONSUMER_FLAGS=$<$<BOOL:${MHS_SANITIZE}>:-fsanitize=address,undefined>"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(Install.FindPackageConsumer PROPERTIES LABELS "unit")
 
