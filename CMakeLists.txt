@@ -67,16 +67,30 @@ target_compile_options(mhs_puzzle PRIVATE ${MHS_WARNINGS})
 set_target_properties(mhs_puzzle PROPERTIES EXPORT_NAME puzzle POSITION_INDEPENDENT_CODE ON)
 add_library(mhs::puzzle ALIAS mhs_puzzle)
 
+find_package(nlohmann_json 3 REQUIRED)
+add_library(mhs_parking domains/parking/src/vehicle.cpp domains/parking/src/scenario.cpp
+            domains/parking/src/occupancy.cpp domains/parking/src/collision.cpp
+            domains/parking/src/hybrid_domain.cpp domains/parking/src/planner.cpp
+            domains/parking/src/report.cpp)
+target_include_directories(mhs_parking PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/domains/parking/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(mhs_parking PUBLIC mhs_search mhs_heuristics mhs_common
+                      PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(mhs_parking PRIVATE ${MHS_WARNINGS})
+set_target_properties(mhs_parking PROPERTIES EXPORT_NAME parking POSITION_INDEPENDENT_CODE ON)
+add_library(mhs::parking ALIAS mhs_parking)
+
 if(MHS_BUILD_APPS)
   add_subdirectory(apps/mhs)
 endif()
 
 # Install and export
-install(TARGETS mhs_search mhs_heuristics mhs_common mhs_grid mhs_puzzle EXPORT mhsTargets
+install(TARGETS mhs_search mhs_heuristics mhs_common mhs_grid mhs_puzzle mhs_parking EXPORT mhsTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY search/include/ heuristics/include/ domains/common/include/
-                  domains/grid/include/ domains/puzzle/include/
+                  domains/grid/include/ domains/puzzle/include/ domains/parking/include/
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT mhsTargets NAMESPACE mhs:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mhs)
 include(CMakePackageConfigHelpers)

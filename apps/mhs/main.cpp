@@ -31,10 +31,11 @@ void add_planner_options(CLI::App& cmd, planner_options& o, bool with_bidirectio
 }  // namespace mhs::app
 
 int main(int argc, char** argv) {
-  CLI::App app{"mhs: multi-heuristic search (A*, weighted A*, SMHA*, IMHA*, bidirectional)"};
+  CLI::App app{"mhs: multi-heuristic search (A*, weighted A*, SMHA*, IMHA*, bidirectional) and parking"};
   app.require_subcommand(1);
   const auto grid = mhs::app::add_grid_command(app);
   const auto puzzle = mhs::app::add_puzzle_command(app);
+  const auto plan = mhs::app::add_plan_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("grid")) return grid();
     if (app.got_subcommand("puzzle")) return puzzle();
+    if (app.got_subcommand("plan")) return plan();
   } catch (const mhs::input_error& e) {
     std::cerr << "mhs: " << e.what() << "\n";
     return 2;

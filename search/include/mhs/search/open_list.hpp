@@ -18,9 +18,11 @@ class open_list {
   static_assert(Arity >= 2, "mhs::open_list: arity must be at least 2");
 
  public:
+  /// 16 bytes for double keys, so a node's four children share one cache line. The tie-break
+  /// is stored as float: it only orders entries of equal key, so rounding cannot break a bound.
   struct entry {
     Cost key;  ///< priority, smaller first
-    Cost g;    ///< tie-break, larger first
+    float g;   ///< tie-break, larger first
     node_index node;
   };
 
@@ -42,11 +44,12 @@ class open_list {
   bool contains(node_index n) const { return n < pos_.size() && pos_[n] != absent; }
 
   /// Inserts n, or moves it to its new key if already present.
-  void push_or_update(node_index n, Cost key, Cost g) {
+  void push_or_update(node_index n, Cost key, double g_value) {
+    const auto g = static_cast<float>(g_value);
     if (n >= pos_.size()) pos_.resize(std::max<std::size_t>(n + 1, pos_.size() * 2), absent);
     if (pos_[n] == absent) {
       pos_[n] = static_cast<std::uint32_t>(heap_.size());
-      heap_.push_back({key, g, n});
+      heap_.push_back(entry{key, g, n});
       sift_up(heap_.size() - 1);
       return;
     }

@@ -1,0 +1,90 @@
+// mhs plan CASE.csv: plans a TPCAP parking case and writes its JSON and SVG.
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include "commands.hpp"
+#include "mhs/common/input_error.hpp"
+#include "mhs/parking/planner.hpp"
+#include "mhs/parking/report.hpp"
+#include "mhs/parking/scenario.hpp"
+#include "mhs/parking/vehicle.hpp"
+
+namespace mhs::app {
+
+namespace {
+
+struct plan_args {
+  std::string case_path, vehicle = "tpcap", json_path, svg_path;
+  std::string planner = "smha";
+  bool show_expanded = false;
+  parking::plan_options options;
+};
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out || !(out << text)) throw make_input_error(path, 0, "cannot write output file");
+}
+
+int run_plan(plan_args& a) {
+  static const std::map<std::string, parking::planner_kind> kinds{
+      {"smha", parking::planner_kind::smha}, {"imha", parking::planner_kind::imha},
+      {"hybrid-astar", parking::planner_kind::hybrid_astar}};
+  a.options.planner = kinds.at(a.planner);
+  a.options.record_expansions = a.show_expanded;
+  // Check the outputs can be written before planning.
+  for (const auto& p : {a.json_path, a.svg_path})
+    if (!p.empty() && !std::ofstream(p, std::ios::app)) throw make_input_error(p, 0, "cannot open output file for writing");
+  const parking::vehicle v = parking::load_vehicle(a.vehicle);
+  const std::string planner_name = a.planner + (a.options.bidirectional ? "-bidirectional" : "");
+  parking::plan_result r;
+  parking::scenario s;
+  std::string error;
+  try {
+    s = parking::load_tpcap(a.case_path);
+    r = parking::plan(s, v, a.options);
+  } catch (const input_error& e) {
+    r.status = "invalid_input";
+    r.error = e.what();
+  }
+  if (r.status == "invalid_input" && r.error.find(a.case_path) != 0) r.error = a.case_path + ": " + r.error;
+  if (!a.json_path.empty()) write_file(a.json_path, parking::plan_json(r, planner_name, a.case_path, v));
+  if (!a.svg_path.empty() && r.status != "invalid_input") write_file(a.svg_path, parking::plan_svg(r, s, v, a.show_expanded));
+  if (r.status == "invalid_input") {
+    std::cerr << "mhs: " << r.error << "\n";
+    return 2;
+  }
+  std::cerr << std::fixed << std::setprecision(2) << "mhs plan: " << a.case_path << ": " << r.status << " with "
+            << planner_name << "; path " << r.kpis.path_length_m << " m (" << r.kpis.reverse_length_m
+            << " m reverse, " << r.kpis.direction_changes << " direction changes); " << r.kpis.expanded_states
+            << " expansions, " << r.kpis.iterations << " iterations; " << r.kpis.time_ms << " ms\n";
+  return r.status == "solved" ? 0 : 1;
+}
+
+}  // namespace
+
+command add_plan_command(CLI::App& app) {
+  auto a = std::make_shared<plan_args>();
+  CLI::App* cmd = app.add_subcommand("plan", "plan a TPCAP parking case (Hybrid A*, SMHA*, IMHA*)");
+  cmd->add_option("CASE", a->case_path, "TPCAP case CSV")->required();
+  cmd->add_option("--planner", a->planner, "smha | imha | hybrid-astar")
+      ->check(CLI::IsMember({"smha", "imha", "hybrid-astar"}));
+  cmd->add_flag("--bidirectional", a->options.bidirectional, "forward, backward, then a Reeds-Shepp join (Algorithm 1)");
+  cmd->add_option("--vehicle", a->vehicle, "tpcap | leon | FILE.json");
+  cmd->add_option("--w1", a->options.w1, "SMHA*/IMHA* inflation, >= 1")->check(CLI::Range(1.0, 1e6));
+  cmd->add_option("--w2", a->options.w2, "SMHA*/IMHA* anchor factor, >= 1")->check(CLI::Range(1.0, 1e6));
+  cmd->add_option("--hybrid-weight", a->options.hybrid_weight, "Hybrid A* weight, >= 1")->check(CLI::Range(1.0, 1e6));
+  cmd->add_option("--time-limit", a->options.time_limit_s, "seconds (default 10)")->check(CLI::Range(0.001, 1e6));
+  cmd->add_option("--max-expansions", a->options.max_expansions, "expansion limit")->check(CLI::Range(1.0, 1e12));
+  cmd->add_option("--margin", a->options.margin, "planning region margin around everything, metres")->check(CLI::Range(0.0, 1000.0));
+  cmd->add_option("--reverse-factor", a->options.domain.reverse_factor, "cost factor for reverse motion, >= 1")->check(CLI::Range(1.0, 100.0));
+  cmd->add_option("--switch-penalty", a->options.domain.switch_penalty, "cost of a direction change, metres")->check(CLI::Range(0.0, 1000.0));
+  cmd->add_option("--json", a->json_path, "write the plan JSON here");
+  cmd->add_option("--svg", a->svg_path, "write an SVG picture here");
+  cmd->add_flag("--show-expanded", a->show_expanded, "draw expanded states in the SVG");
+  return [a] { return run_plan(*a); };
+}
+
+}  // namespace mhs::app

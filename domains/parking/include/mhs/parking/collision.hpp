@@ -1,0 +1,59 @@
+// Collision checking of the car's footprint rectangle against the obstacle polygons.
+// Broad phase (the paper's multi-disk decomposition): k disks along the car's axis cover the
+// rectangle; the distance map proves a pose free when every disk clears the obstacles, or in
+// collision when a disk inscribed in the rectangle reaches one. Otherwise the narrow phase tests
+// the exact rectangle against the nearby polygons (edge crossings and containment). The result
+// never calls a pose free whose rectangle overlaps an obstacle (touching counts as overlap).
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "mhs/parking/occupancy.hpp"
+#include "mhs/parking/scenario.hpp"
+#include "mhs/parking/vehicle.hpp"
+
+namespace mhs::parking {
+
+/// The four corners of the footprint at pose p, counter-clockwise, grown by `inflate` metres.
+std::array<point, 4> footprint(const vehicle& v, const pose2d& p, double inflate = 0.0);
+
+/// Exact test: does the rectangle `r` (convex, counter-clockwise) overlap the simple polygon?
+bool rectangle_overlaps(const std::array<point, 4>& r, const polygon& poly);
+
+struct collision_stats {
+  std::uint64_t checks = 0, decided_free = 0, decided_hit = 0, exact = 0;
+};
+
+class collision_checker {
+ public:
+  /// disks: how many disks cover the car (>= 1); 0 picks ceil(length / width) + 1.
+  /// safety_margin grows the rectangle for the planner's checks (not for first_hit), so that poses
+  /// between two checked samples keep their distance too.
+  collision_checker(const vehicle& v, const scenario& s, const occupancy_grid& grid, int disks = 0,
+                    double safety_margin = 0.01);
+
+  /// True when the footprint at p overlaps no obstacle and lies inside the planning region.
+  bool free(const pose2d& p) const;
+  /// The smallest clearance lower bound over the disk centres (for adaptive step lengths).
+  double clearance(const pose2d& p) const;
+  /// The first obstacle (index) the footprint at p, grown by `inflate`, overlaps; or -1.
+  int first_hit(const pose2d& p, double inflate = 0.0) const;
+
+  int disks() const { return static_cast<int>(offsets_.size()); }
+  double disk_radius() const { return radius_; }
+  const collision_stats& stats() const { return stats_; }
+
+ private:
+  bool exact_free(const pose2d& p) const;
+
+  const vehicle* vehicle_;
+  const scenario* scenario_;
+  const occupancy_grid* grid_;
+  std::vector<double> offsets_;  // disk centres along the car axis, from the rear axle
+  double radius_ = 0, inner_ = 0, margin_ = 0;
+  std::vector<std::array<double, 4>> boxes_;  // obstacle bounding boxes
+  mutable collision_stats stats_;             // counters only; no effect on results
+};
+
+}  // namespace mhs::parking

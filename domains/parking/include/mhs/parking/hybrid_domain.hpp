@@ -1,0 +1,125 @@
+// The hybrid-state parking domain (Dolgov et al. 2008): continuous (x, y, theta) states, one kept
+// per cell of an (x, y, heading) lattice. Successors are the motion primitives — forward or
+// reverse at maximum left, straight, maximum right steering (more angles as an option) — whose
+// arc length adapts to the clearance (short near obstacles, long in free space), plus an analytic
+// Reeds-Shepp shot to the goal. Every motion is collision-checked along its whole length, sampled
+// no coarser than the collision grid. Costs: length, times `reverse_factor` when reversing, plus
+// `switch_penalty` at every change of direction; the same rules price the analytic shot.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "mhs/heuristics/reeds_shepp.hpp"
+#include "mhs/parking/collision.hpp"
+#include "mhs/parking/vehicle.hpp"
+
+namespace mhs::parking {
+
+/// A car state and the motion that reached it (replayable from the parent).
+struct car_state {
+  double x = 0, y = 0, theta = 0;
+  std::int8_t dir = 0;      ///< +1 forward, -1 reverse, 0 at the root
+  std::int8_t steer = 0;    ///< steering index into the domain's steering set
+  bool analytic = false;    ///< reached by the Reeds-Shepp shot (then it is the exact goal)
+  float length = 0;         ///< arc length of the motion in metres
+  pose2d pose() const { return {x, y, theta}; }
+};
+
+struct domain_options {
+  double xy_resolution = 0.5;  ///< lattice cell, metres
+  int heading_bins = 72;       ///< lattice heading bins
+  int steering_angles = 3;     ///< odd, >= 3: max left ... straight ... max right
+  double min_step = 0.75;      ///< shortest primitive, metres (leaves its cell)
+  double max_step = 3.0;       ///< longest primitive, in free space
+  double reverse_factor = 1.0;
+  double switch_penalty = 0.0;
+  bool analytic_expansion = true;
+  /// For the backward leg of a bidirectional search: motions are driven backwards in time, so a
+  /// "forward" motion here is a real reverse one and pays the reverse factor.
+  bool time_reversed = false;
+};
+
+class hybrid_domain {
+ public:
+  using state_type = car_state;
+  using key_type = std::uint64_t;
+  using cost_type = double;
+
+  hybrid_domain(const vehicle& v, const collision_checker& checker, const pose2d& goal,
+                double sample_step, const domain_options& o);
+
+  key_type key(const car_state& s) const;
+
+  template <class Sink>
+  void successors(const car_state& s, Sink&& sink) const {
+    const double step = adaptive_step(s);
+    for (std::int8_t dir : {std::int8_t{1}, std::int8_t{-1}})
+      for (std::size_t k = 0; k < curvatures_.size(); ++k) {
+        car_state next;
+        if (!drive(s, dir, static_cast<std::int8_t>(k), step, next)) continue;
+        sink(next, motion_cost(s.dir, dir, step));
+      }
+    if (options_.analytic_expansion) {
+      car_state g;
+      double c;
+      if (shoot(s, g, c)) sink(g, c);
+    }
+  }
+
+  /// Cost of driving `length` in direction dir after a motion in direction prev.
+  double motion_cost(int prev, int dir, double length) const {
+    const bool real_reverse = (dir < 0) != options_.time_reversed;
+    return length * (real_reverse ? options_.reverse_factor : 1.0) +
+           (prev != 0 && prev != dir ? options_.switch_penalty : 0.0);
+  }
+  /// Cost of a Reeds-Shepp path entered after a motion in direction prev.
+  double path_cost(int prev, const reeds_shepp_path& p) const;
+
+  /// Samples of the motion from `from` into `to` (excluding `from`), at most `step` apart, each
+  /// with the direction of travel into it; cusps are samples.
+  void sample_motion(const car_state& from, const car_state& to, double step,
+                     std::vector<std::pair<pose2d, int>>& out) const;
+
+  /// Calls f(pose, dir) along a Reeds-Shepp path from `from`: every segment split into
+  /// `sub` * ceil(length / step) equal parts, so a cusp is always a sample and the samples at
+  /// sub = 1 are a subset of those at sub = 2. Stops early when f returns false.
+  template <class F>
+  static bool for_each_rs_sample(const pose2d& from, const reeds_shepp_path& path, double step,
+                                 int sub, F&& f) {
+    pose2d p = from;
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      const double l = path.lengths[i], len = std::abs(l) * path.radius;
+      if (len < 1e-9) continue;
+      const int n = sub * std::max(1, static_cast<int>(std::ceil(len / step)));
+      pose2d q = p;
+      for (int j = 1; j <= n; ++j) {
+        q = reeds_shepp_path::advance(p, path.type[i], l * j / n, path.radius);
+        if (!f(q, l > 0 ? 1 : -1)) return false;
+      }
+      p = q;
+    }
+    return true;
+  }
+
+  const pose2d& goal() const { return goal_; }
+  const vehicle& car() const { return *vehicle_; }
+  double turning_radius() const { return radius_; }
+  const domain_options& options() const { return options_; }
+
+ private:
+  double adaptive_step(const car_state& s) const;
+  bool drive(const car_state& s, std::int8_t dir, std::int8_t steer, double length, car_state& out) const;
+  bool shoot(const car_state& s, car_state& out, double& cost) const;
+  pose2d arc_pose(const pose2d& p, int dir, double curvature, double d) const;
+
+  const vehicle* vehicle_;
+  const collision_checker* checker_;
+  pose2d goal_;
+  double sample_step_;
+  double radius_;
+  domain_options options_;
+  std::vector<double> curvatures_;
+};
+
+}  // namespace mhs::parking

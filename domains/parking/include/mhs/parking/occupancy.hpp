@@ -1,0 +1,53 @@
+// The planning region rasterised: an occupancy grid over the bounding box of the start, goal and
+// obstacles plus a margin, and its Euclidean distance transform (Felzenszwalb & Huttenlocher,
+// exact, O(cells)). A cell is occupied when an obstacle polygon may touch it (its centre is inside,
+// or an edge sample falls in it), so distances are conservative within `slack()`.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "mhs/parking/scenario.hpp"
+
+namespace mhs::parking {
+
+class occupancy_grid {
+ public:
+  /// Throws mhs::input_error when the region would exceed max_cells.
+  occupancy_grid(const scenario& s, double resolution, double margin, std::size_t max_cells);
+
+  double resolution() const { return res_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  point origin() const { return origin_; }
+  const std::vector<std::uint8_t>& occupied() const { return occ_; }
+  /// Free cells (1) and occupied (0), for grid searches.
+  std::vector<std::uint8_t> passable() const;
+
+  int cell_x(double x) const { return static_cast<int>(std::floor((x - origin_.x) / res_)); }
+  int cell_y(double y) const { return static_cast<int>(std::floor((y - origin_.y) / res_)); }
+  bool in_bounds(int cx, int cy) const { return cx >= 0 && cy >= 0 && cx < width_ && cy < height_; }
+  point center(int cx, int cy) const { return {origin_.x + (cx + 0.5) * res_, origin_.y + (cy + 0.5) * res_}; }
+
+  /// Distance from the centre of cell (cx, cy) to the nearest occupied cell centre; 0 outside.
+  double distance(int cx, int cy) const {
+    return in_bounds(cx, cy) ? dist_[static_cast<std::size_t>(cy) * width_ + cx] : 0.0;
+  }
+  /// Lower and upper bounds on the true clearance of point p to every obstacle.
+  double clearance_lower(point p) const { return distance(cell_x(p.x), cell_y(p.y)) - slack(); }
+  double clearance_upper(point p) const { return distance(cell_x(p.x), cell_y(p.y)) + 2 * slack(); }
+  /// The error of the raster: half a cell diagonal plus the edge-sampling step.
+  double slack() const { return res_ * (0.7072 + 0.25); }
+
+ private:
+  void rasterise(const polygon& p);
+  void distance_transform();
+
+  double res_;
+  int width_ = 0, height_ = 0;
+  point origin_;
+  std::vector<std::uint8_t> occ_;
+  std::vector<double> dist_;
+};
+
+}  // namespace mhs::parking

@@ -1,0 +1,54 @@
+// The parking planners: Hybrid A* (one queue, max(h_rs, h_2d)), SMHA* and IMHA* (anchor h_rs,
+// which is consistent; h_2d in its own queue), each optionally bidirectional as in the paper's
+// Algorithm 1. One call does all the work after the case is read: grids, distance transform,
+// heuristic tables, search and path sampling; `time_ms` covers all of it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "mhs/parking/hybrid_domain.hpp"
+#include "mhs/parking/scenario.hpp"
+#include "mhs/parking/vehicle.hpp"
+#include "mhs/search/result.hpp"
+
+namespace mhs::parking {
+
+enum class planner_kind { hybrid_astar, smha, imha };
+std::string to_string(planner_kind k);
+
+struct plan_options {
+  planner_kind planner = planner_kind::smha;
+  bool bidirectional = false;
+  double w1 = 2.0, w2 = 2.0;       ///< SMHA*/IMHA* weights
+  double hybrid_weight = 1.0;      ///< Hybrid A*'s weight (w1*w2 for the equal-bound comparison)
+  double time_limit_s = 10.0;
+  std::uint64_t max_expansions = 2'000'000;
+  domain_options domain{};
+  double collision_resolution = 0.1;  ///< distance-map cell, metres
+  double heuristic_resolution = 0.3;  ///< 2D Dijkstra cell, metres
+  double margin = 5.0;                ///< planning region: bounding box plus this, metres
+  std::size_t max_cells = 50'000'000;
+  double sample_step = 0.1;           ///< output and collision sampling, metres
+  double d_fw1 = 8.0, d_fw2 = 3.0;    ///< bidirectional: forward leg stop radius, backward leg radius
+  bool record_expansions = false;     ///< keep expanded poses (for pictures)
+};
+
+struct plan_kpis {
+  std::uint64_t expanded_states = 0, iterations = 0;
+  double time_ms = 0, path_length_m = 0, reverse_length_m = 0;
+  int direction_changes = 0;
+  std::vector<std::uint64_t> expansions_per_queue;
+};
+
+struct plan_result {
+  std::string status;  ///< solved | no_solution | stopped | invalid_input
+  std::string error;   ///< for invalid_input
+  std::vector<std::pair<pose2d, int>> path;  ///< file coordinates, with direction into each pose
+  plan_kpis kpis;
+  std::vector<pose2d> expanded;  ///< file coordinates, when record_expansions
+};
+
+plan_result plan(const scenario& s, const vehicle& v, const plan_options& o);
+
+}  // namespace mhs::parking

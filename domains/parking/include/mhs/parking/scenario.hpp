@@ -1,0 +1,31 @@
+// A parking case: start and goal poses (rear-axle centre) and obstacle polygons. The TPCAP
+// loader moves the origin to the start pose (in double: Cases 13-15 sit near 1e10) and keeps the
+// offset to move results back; headings are normalised; repeated vertices are dropped.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "mhs/heuristics/reeds_shepp.hpp"
+
+namespace mhs::parking {
+
+struct point {
+  double x = 0, y = 0;
+};
+using polygon = std::vector<point>;
+
+struct scenario {
+  std::string name;
+  pose2d start, goal;             ///< in the local frame (origin at the start position)
+  std::vector<polygon> obstacles;  ///< in the local frame
+  point origin;                    ///< the local frame's origin in the file's coordinates
+
+  pose2d to_file(const pose2d& p) const { return {p.x + origin.x, p.y + origin.y, p.theta}; }
+};
+
+/// Parses TPCAP CSV text (see tests/data/tpcap/SOURCE.md). Throws mhs::input_error.
+scenario parse_tpcap(const std::string& text, const std::string& name);
+scenario load_tpcap(const std::string& path);
+
+}  // namespace mhs::parking

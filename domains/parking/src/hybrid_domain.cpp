@@ -1,0 +1,101 @@
+#include "mhs/parking/hybrid_domain.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace mhs::parking {
+
+hybrid_domain::hybrid_domain(const vehicle& v, const collision_checker& checker, const pose2d& goal,
+                             double sample_step, const domain_options& o)
+    : vehicle_(&v), checker_(&checker), goal_(goal), sample_step_(sample_step),
+      radius_(v.min_turning_radius()), options_(o) {
+  const int n = std::max(3, o.steering_angles | 1);
+  for (int i = 0; i < n; ++i) {
+    const double steer = v.max_steer * (1.0 - 2.0 * i / (n - 1));  // left first
+    curvatures_.push_back(std::tan(steer) / v.wheelbase);
+  }
+}
+
+hybrid_domain::key_type hybrid_domain::key(const car_state& s) const {
+  const auto ix = static_cast<std::int64_t>(std::floor(s.x / options_.xy_resolution));
+  const auto iy = static_cast<std::int64_t>(std::floor(s.y / options_.xy_resolution));
+  const double t = wrap_angle(s.theta) + std::numbers::pi;  // (0, 2 pi]
+  auto it = static_cast<std::int64_t>(std::floor(t / (2 * std::numbers::pi) * options_.heading_bins));
+  it %= options_.heading_bins;
+  const auto u = [](std::int64_t v) { return static_cast<std::uint64_t>(v + (1 << 23)) & 0xFFFFFF; };
+  // The analytic goal is its own node, apart from the lattice.
+  return s.analytic ? ~0ull : (u(ix) << 40) | (u(iy) << 16) | static_cast<std::uint64_t>(it);
+}
+
+double hybrid_domain::adaptive_step(const car_state& s) const {
+  const double room = checker_->clearance(s.pose()) - checker_->disk_radius();
+  return std::clamp(room, options_.min_step, options_.max_step);
+}
+
+pose2d hybrid_domain::arc_pose(const pose2d& p, int dir, double k, double d) const {
+  const double sd = dir * d;
+  if (std::abs(k) < 1e-12)
+    return {p.x + sd * std::cos(p.theta), p.y + sd * std::sin(p.theta), p.theta};
+  const double th = p.theta + k * sd;
+  return {p.x + (std::sin(th) - std::sin(p.theta)) / k, p.y - (std::cos(th) - std::cos(p.theta)) / k, th};
+}
+
+bool hybrid_domain::drive(const car_state& s, std::int8_t dir, std::int8_t steer, double length,
+                          car_state& out) const {
+  const double k = curvatures_[static_cast<std::size_t>(steer)];
+  // Twice as dense as the output samples, so the midpoints between output samples are checked.
+  const int n = 2 * std::max(1, static_cast<int>(std::ceil(length / sample_step_)));
+  pose2d p = s.pose();
+  for (int i = 1; i <= n; ++i) {
+    p = arc_pose(s.pose(), dir, k, length * i / n);
+    if (!checker_->free(p)) return false;
+  }
+  out = {p.x, p.y, wrap_angle(p.theta), dir, steer, false, static_cast<float>(length)};
+  return true;
+}
+
+double hybrid_domain::path_cost(int prev, const reeds_shepp_path& p) const {
+  double c = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double l = p.lengths[i] * p.radius;
+    if (std::abs(l) < 1e-9) continue;
+    const int dir = l > 0 ? 1 : -1;
+    c += motion_cost(prev, dir, std::abs(l));
+    prev = dir;
+  }
+  return c;
+}
+
+bool hybrid_domain::shoot(const car_state& s, car_state& out, double& cost) const {
+  const auto path = reeds_shepp_shortest(s.pose(), goal_, radius_);
+  const double total = path.length();
+  if (!for_each_rs_sample(s.pose(), path, sample_step_, 2,
+                          [&](const pose2d& p, int) { return checker_->free(p); }))
+    return false;
+  int last_dir = s.dir;
+  for (std::size_t i = 0; i < path.size(); ++i)
+    if (std::abs(path.lengths[i]) > 1e-9) last_dir = path.lengths[i] > 0 ? 1 : -1;
+  out = {goal_.x, goal_.y, goal_.theta, static_cast<std::int8_t>(last_dir), 0, true, static_cast<float>(total)};
+  cost = path_cost(s.dir, path);
+  return true;
+}
+
+void hybrid_domain::sample_motion(const car_state& from, const car_state& to, double step,
+                                  std::vector<std::pair<pose2d, int>>& out) const {
+  if (!to.analytic) {
+    const double k = curvatures_[static_cast<std::size_t>(to.steer)];
+    const int n = std::max(1, static_cast<int>(std::ceil(to.length / step)));
+    for (int i = 1; i < n; ++i) out.emplace_back(arc_pose(from.pose(), to.dir, k, to.length * i / n), to.dir);
+    out.emplace_back(to.pose(), to.dir);  // the stored end, exactly
+    return;
+  }
+  const auto path = reeds_shepp_shortest(from.pose(), goal_, radius_);
+  for_each_rs_sample(from.pose(), path, step, 1, [&](const pose2d& p, int dir) {
+    out.emplace_back(p, dir);
+    return true;
+  });
+  if (!out.empty()) out.back().first = goal_;  // end exactly on the goal
+}
+
+}  // namespace mhs::parking

@@ -1,0 +1,250 @@
+#include "mhs/parking/planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "mhs/heuristics/combinators.hpp"
+#include "mhs/heuristics/grid_dijkstra.hpp"
+#include "mhs/parking/collision.hpp"
+#include "mhs/parking/occupancy.hpp"
+#include "mhs/search/astar.hpp"
+#include "mhs/search/mha_star.hpp"
+
+namespace mhs::parking {
+
+std::string to_string(planner_kind k) {
+  switch (k) {
+    case planner_kind::hybrid_astar: return "hybrid-astar";
+    case planner_kind::smha: return "smha";
+    case planner_kind::imha: return "imha";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using clock_type = std::chrono::steady_clock;
+
+/// 2D cost-to-go from one pose on a coarse grid whose free cells are those the rear-axle centre
+/// may occupy (clearance at least the footprint's smallest half-extent around it).
+class holonomic_heuristic {
+ public:
+  holonomic_heuristic(const occupancy_grid& fine, const vehicle& v, double res, const pose2d& target)
+      : res_(res), origin_(fine.origin()) {
+    width_ = std::max(1, static_cast<int>(std::ceil(fine.width() * fine.resolution() / res)));
+    height_ = std::max(1, static_cast<int>(std::ceil(fine.height() * fine.resolution() / res)));
+    const double need = std::min(v.half_width(), v.rear_overhang) - fine.slack() - res * 0.7072;
+    std::vector<std::uint8_t> passable(static_cast<std::size_t>(width_) * height_, 0);
+    for (int y = 0; y < height_; ++y)
+      for (int x = 0; x < width_; ++x) {
+        const point c{origin_.x + (x + 0.5) * res, origin_.y + (y + 0.5) * res};
+        passable[static_cast<std::size_t>(y) * width_ + x] =
+            fine.distance(fine.cell_x(c.x), fine.cell_y(c.y)) > need ? 1 : 0;
+      }
+    const int tx = cell(target.x, origin_.x), ty = cell(target.y, origin_.y);
+    passable[static_cast<std::size_t>(std::clamp(ty, 0, height_ - 1)) * width_ + std::clamp(tx, 0, width_ - 1)] = 1;
+    table_.emplace(width_, height_, passable, std::clamp(tx, 0, width_ - 1), std::clamp(ty, 0, height_ - 1), res);
+  }
+  double operator()(const car_state& s) const {
+    const double d = (*table_)(cell(s.x, origin_.x), cell(s.y, origin_.y));
+    return std::isfinite(d) ? d : unreachable;
+  }
+  bool reachable(const pose2d& p) const {
+    return std::isfinite((*table_)(cell(p.x, origin_.x), cell(p.y, origin_.y)));
+  }
+  static constexpr double unreachable = 1e9;
+
+ private:
+  int cell(double v, double o) const { return static_cast<int>(std::floor((v - o) / res_)); }
+  double res_;
+  point origin_;
+  int width_ = 0, height_ = 0;
+  std::optional<grid_dijkstra> table_;
+};
+
+struct rs_heuristic {
+  pose2d goal;
+  double radius;
+  double operator()(const car_state& s) const { return reeds_shepp_shortest(s.pose(), goal, radius).length(); }
+};
+
+struct recorder {
+  std::vector<pose2d>* out;
+  void on_expand(const car_state& s, double, std::size_t) {
+    if (out) out->push_back(s.pose());
+  }
+};
+
+/// One leg: the chosen engine from `start` until `goal_test`, toward `target`.
+template <class Goal>
+search_result<car_state, double> run_leg(const hybrid_domain& d, const car_state& start, const Goal& goal_test,
+                                         const holonomic_heuristic& h2d, const plan_options& o,
+                                         clock_type::time_point deadline, std::uint64_t max_exp,
+                                         std::vector<pose2d>* expanded) {
+  const rs_heuristic hrs{d.goal(), d.turning_radius()};
+  stop_condition stop;
+  stop.time_limit = std::chrono::duration<double>(std::max(0.0, std::chrono::duration<double>(deadline - clock_type::now()).count()));
+  stop.max_expansions = max_exp;
+  stop.check_every = 16;
+  recorder rec{expanded};
+  switch (o.planner) {
+    case planner_kind::hybrid_astar:
+      return astar(d, start, goal_test, max_of(hrs, std::cref(h2d)), {.weight = o.hybrid_weight, .stop = stop}, rec);
+    case planner_kind::smha:
+      return smha_star(d, start, goal_test, hrs, std::tuple{std::cref(h2d)}, {.w1 = o.w1, .w2 = o.w2, .stop = stop}, rec);
+    case planner_kind::imha:
+      return imha_star(d, start, goal_test, hrs, std::tuple{std::cref(h2d)}, {.w1 = o.w1, .w2 = o.w2, .stop = stop}, rec);
+  }
+  return {};
+}
+
+void add_stats(plan_kpis& k, const search_stats& s) {
+  k.expanded_states += s.expansions;
+  k.iterations += s.iterations;
+  if (k.expansions_per_queue.size() < s.expansions_per_queue.size()) k.expansions_per_queue.resize(s.expansions_per_queue.size(), 0);
+  for (std::size_t i = 0; i < s.expansions_per_queue.size(); ++i) k.expansions_per_queue[i] += s.expansions_per_queue[i];
+}
+
+/// Samples a state path of domain d into poses with their direction of travel.
+std::vector<std::pair<pose2d, int>> sample_states(const hybrid_domain& d, const std::vector<car_state>& states, double step) {
+  std::vector<std::pair<pose2d, int>> out;
+  if (states.empty()) return out;
+  out.emplace_back(states.front().pose(), 0);
+  for (std::size_t i = 1; i < states.size(); ++i) d.sample_motion(states[i - 1], states[i], step, out);
+  return out;
+}
+
+std::string status_name(status s) { return std::string(mhs::to_string(s)); }
+
+}  // namespace
+
+plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
+  const auto t0 = clock_type::now();
+  const auto deadline = t0 + std::chrono::duration_cast<clock_type::duration>(std::chrono::duration<double>(o.time_limit_s));
+  plan_result result;
+  const occupancy_grid grid(s, o.collision_resolution, o.margin, o.max_cells);
+  const collision_checker checker(v, s, grid);
+
+  for (const auto& [what, pose] : {std::pair{"start", s.start}, std::pair{"goal", s.goal}}) {
+    if (const int hit = checker.first_hit(pose); hit >= 0) {
+      result.status = "invalid_input";
+      result.error = std::string(what) + " pose collides with obstacle " + std::to_string(hit + 1);
+      result.kpis.time_ms = std::chrono::duration<double, std::milli>(clock_type::now() - t0).count();
+      return result;
+    }
+  }
+
+  const hybrid_domain forward(v, checker, s.goal, o.sample_step, o.domain);
+  const holonomic_heuristic h_goal(grid, v, o.heuristic_resolution, s.goal);
+  std::vector<pose2d>* rec = o.record_expansions ? &result.expanded : nullptr;
+  const car_state start{s.start.x, s.start.y, s.start.theta, 0, 0, false, 0};
+
+  const auto finish = [&](std::string st) {
+    result.status = std::move(st);
+    // KPIs from the samples themselves, as a checker would measure them.
+    int last = 0;
+    for (std::size_t i = 1; i < result.path.size(); ++i) {
+      const auto& [p, dir] = result.path[i];
+      const auto& q = result.path[i - 1].first;
+      const double ds = std::hypot(p.x - q.x, p.y - q.y);
+      result.kpis.path_length_m += ds;
+      if (dir < 0) result.kpis.reverse_length_m += ds;
+      if (ds > 1e-9) {
+        if (last != 0 && dir != last) ++result.kpis.direction_changes;
+        last = dir;
+      }
+    }
+    if (!result.path.empty()) {
+      result.path.front().second = result.path.size() > 1 ? result.path[1].second : 1;
+      for (auto& [p, dir] : result.path) p = s.to_file(p);
+    }
+    for (auto& p : result.expanded) p = s.to_file(p);
+    result.kpis.time_ms = std::chrono::duration<double, std::milli>(clock_type::now() - t0).count();
+    return result;
+  };
+
+  // The 2D table tells at once when the goal is cut off from the start.
+  if (!h_goal.reachable(s.start)) return finish("no_solution");
+
+  const auto is_goal = [](const car_state& c) { return c.analytic; };
+  if (!o.bidirectional) {
+    const auto r = run_leg(forward, start, is_goal, h_goal, o, deadline, o.max_expansions, rec);
+    add_stats(result.kpis, r.stats);
+    if (!r.solved()) return finish(status_name(r.status));
+    result.path = sample_states(forward, r.path, o.sample_step);
+    return finish("solved");
+  }
+
+  // Algorithm 1: forward to within d_fw1 of the goal (or straight onto it) ...
+  const auto near_goal = [&](const car_state& c) {
+    return c.analytic || std::hypot(c.x - s.goal.x, c.y - s.goal.y) <= o.d_fw1;
+  };
+  const auto fr = run_leg(forward, start, near_goal, h_goal, o, deadline, o.max_expansions, rec);
+  add_stats(result.kpis, fr.stats);
+  if (!fr.solved()) return finish(status_name(fr.status));
+  auto fwd_samples = sample_states(forward, fr.path, o.sample_step);
+  if (fr.path.back().analytic) {
+    result.path = std::move(fwd_samples);
+    return finish("solved");
+  }
+  // ... then backward from the goal to within d_fw2 of the forward end (or straight onto it) ...
+  const pose2d fwd_end = fr.path.back().pose();
+  domain_options back_opts = o.domain;
+  back_opts.time_reversed = true;
+  const hybrid_domain backward(v, checker, fwd_end, o.sample_step, back_opts);
+  const holonomic_heuristic h_fwd_end(grid, v, o.heuristic_resolution, fwd_end);
+  const car_state goal_state{s.goal.x, s.goal.y, s.goal.theta, 0, 0, false, 0};
+  const auto near_fwd_end = [&](const car_state& c) {
+    return c.analytic || std::hypot(c.x - fwd_end.x, c.y - fwd_end.y) <= o.d_fw2;
+  };
+  const std::uint64_t left = o.max_expansions > result.kpis.expanded_states ? o.max_expansions - result.kpis.expanded_states : 0;
+  const auto br = run_leg(backward, goal_state, near_fwd_end, h_fwd_end, o, deadline, left, rec);
+  add_stats(result.kpis, br.stats);
+  if (!br.solved()) return finish(status_name(br.status));
+  // The backward samples driven in forward time: reversed, directions flipped.
+  const auto back_samples = sample_states(backward, br.path, o.sample_step);
+  std::vector<std::pair<pose2d, int>> tail;
+  for (std::size_t i = back_samples.size(); i-- > 1;) tail.emplace_back(back_samples[i - 1].first, -back_samples[i].second);
+
+  // ... and join the two ends with a collision-free Reeds-Shepp curve; on failure retry from
+  // earlier states of either leg.
+  const auto join = [&](const pose2d& a, const pose2d& b, std::vector<std::pair<pose2d, int>>& out) {
+    const auto p = reeds_shepp_shortest(a, b, forward.turning_radius());
+    const auto check = [&](const pose2d& x, int) { return checker.free(x); };
+    if (!hybrid_domain::for_each_rs_sample(a, p, o.sample_step, 2, check)) return false;
+    hybrid_domain::for_each_rs_sample(a, p, o.sample_step, 1, [&](const pose2d& x, int dir) {
+      out.emplace_back(x, dir);
+      return true;
+    });
+    if (!out.empty()) out.back().first = b;
+    return true;
+  };
+  if (br.path.back().analytic) {  // the backward shot landed on the forward end exactly
+    result.path = std::move(fwd_samples);
+    result.path.insert(result.path.end(), tail.begin(), tail.end());
+    return finish("solved");
+  }
+  // Candidate join points: the leg ends first, then earlier states of each leg.
+  const std::size_t tries = 8;
+  for (std::size_t i = 0; i < std::min(tries, fr.path.size()); ++i)
+    for (std::size_t j = 0; j < std::min(tries, br.path.size()); ++j) {
+      const car_state& a = fr.path[fr.path.size() - 1 - i];
+      const car_state& b = br.path[br.path.size() - 1 - j];
+      std::vector<std::pair<pose2d, int>> bridge;
+      if (!join(a.pose(), b.pose(), bridge)) continue;
+      // Forward part up to state a, then the bridge, then the backward part from state b on.
+      std::vector<car_state> fpart(fr.path.begin(), fr.path.end() - static_cast<std::ptrdiff_t>(i));
+      std::vector<car_state> bpart(br.path.begin(), br.path.end() - static_cast<std::ptrdiff_t>(j));
+      result.path = sample_states(forward, fpart, o.sample_step);
+      result.path.insert(result.path.end(), bridge.begin(), bridge.end());
+      const auto bs = sample_states(backward, bpart, o.sample_step);
+      for (std::size_t k = bs.size(); k-- > 1;) result.path.emplace_back(bs[k - 1].first, -bs[k].second);
+      return finish("solved");
+    }
+  return finish("no_solution");
+}
+
+}  // namespace mhs::parking
