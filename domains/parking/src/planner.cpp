@@ -190,61 +190,46 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
     result.path = std::move(fwd_samples);
     return finish("solved");
   }
-  // ... then backward from the goal to within d_fw2 of the forward end (or straight onto it) ...
+  // ... then backward from the goal toward the forward end. Within d_fw2 of it, every expansion
+  // tries to join the two with a collision-free Reeds-Shepp curve (the backward domain's analytic
+  // shot, aimed at the forward end); a failed join is retried from the next state expanded.
   const pose2d fwd_end = fr.path.back().pose();
   domain_options back_opts = o.domain;
   back_opts.time_reversed = true;
-  const hybrid_domain backward(v, checker, fwd_end, o.sample_step, back_opts);
   const holonomic_heuristic h_fwd_end(grid, v, o.heuristic_resolution, fwd_end);
   const car_state goal_state{s.goal.x, s.goal.y, s.goal.theta, 0, 0, false, 0};
-  const auto near_fwd_end = [&](const car_state& c) {
-    return c.analytic || std::hypot(c.x - fwd_end.x, c.y - fwd_end.y) <= o.d_fw2;
-  };
-  const std::uint64_t left = o.max_expansions > result.kpis.expanded_states ? o.max_expansions - result.kpis.expanded_states : 0;
-  const auto br = run_leg(backward, goal_state, near_fwd_end, h_fwd_end, o, deadline, left, rec);
-  add_stats(result.kpis, br.stats);
-  if (!br.solved()) return finish(status_name(br.status));
-  // The backward samples driven in forward time: reversed, directions flipped.
-  const auto back_samples = sample_states(backward, br.path, o.sample_step);
-  std::vector<std::pair<pose2d, int>> tail;
-  for (std::size_t i = back_samples.size(); i-- > 1;) tail.emplace_back(back_samples[i - 1].first, -back_samples[i].second);
-
-  // ... and join the two ends with a collision-free Reeds-Shepp curve; on failure retry from
-  // earlier states of either leg.
-  const auto join = [&](const pose2d& a, const pose2d& b, std::vector<std::pair<pose2d, int>>& out) {
-    const auto p = reeds_shepp_shortest(a, b, forward.turning_radius());
-    const auto check = [&](const pose2d& x, int) { return checker.free(x); };
-    if (!hybrid_domain::for_each_rs_sample(a, p, o.sample_step, 2, check)) return false;
-    hybrid_domain::for_each_rs_sample(a, p, o.sample_step, 1, [&](const pose2d& x, int dir) {
-      out.emplace_back(x, dir);
-      return true;
-    });
-    if (!out.empty()) out.back().first = b;
-    return true;
-  };
-  if (br.path.back().analytic) {  // the backward shot landed on the forward end exactly
+  std::optional<hybrid_domain> backward;
+  search_result<car_state, double> br;
+  // If the states within d_fw2 cannot be reached (a tight goal pocket), retry with joins
+  // allowed from every backward state.
+  for (const double radius : {o.d_fw2, std::numeric_limits<double>::infinity()}) {
+    back_opts.analytic_radius = radius;
+    backward.emplace(v, checker, fwd_end, o.sample_step, back_opts);
+    const std::uint64_t left = o.max_expansions > result.kpis.expanded_states ? o.max_expansions - result.kpis.expanded_states : 0;
+    br = run_leg(*backward, goal_state, is_goal, h_fwd_end, o, deadline, left, rec);
+    add_stats(result.kpis, br.stats);
+    if (br.status != status::no_solution) break;
+  }
+  if (br.status == status::no_solution) {
+    // The goal's neighbourhood cannot be left backwards at all: finish forwards from the
+    // forward end instead, where analytic shots into the goal may still succeed.
+    const car_state from = fr.path.back();
+    const std::uint64_t left = o.max_expansions > result.kpis.expanded_states ? o.max_expansions - result.kpis.expanded_states : 0;
+    const auto rest = run_leg(forward, from, is_goal, h_goal, o, deadline, left, rec);
+    add_stats(result.kpis, rest.stats);
+    if (!rest.solved()) return finish(status_name(rest.status));
+    auto more = sample_states(forward, rest.path, o.sample_step);
     result.path = std::move(fwd_samples);
-    result.path.insert(result.path.end(), tail.begin(), tail.end());
+    result.path.insert(result.path.end(), more.begin() + 1, more.end());
     return finish("solved");
   }
-  // Candidate join points: the leg ends first, then earlier states of each leg.
-  const std::size_t tries = 8;
-  for (std::size_t i = 0; i < std::min(tries, fr.path.size()); ++i)
-    for (std::size_t j = 0; j < std::min(tries, br.path.size()); ++j) {
-      const car_state& a = fr.path[fr.path.size() - 1 - i];
-      const car_state& b = br.path[br.path.size() - 1 - j];
-      std::vector<std::pair<pose2d, int>> bridge;
-      if (!join(a.pose(), b.pose(), bridge)) continue;
-      // Forward part up to state a, then the bridge, then the backward part from state b on.
-      std::vector<car_state> fpart(fr.path.begin(), fr.path.end() - static_cast<std::ptrdiff_t>(i));
-      std::vector<car_state> bpart(br.path.begin(), br.path.end() - static_cast<std::ptrdiff_t>(j));
-      result.path = sample_states(forward, fpart, o.sample_step);
-      result.path.insert(result.path.end(), bridge.begin(), bridge.end());
-      const auto bs = sample_states(backward, bpart, o.sample_step);
-      for (std::size_t k = bs.size(); k-- > 1;) result.path.emplace_back(bs[k - 1].first, -bs[k].second);
-      return finish("solved");
-    }
-  return finish("no_solution");
+  if (!br.solved()) return finish(status_name(br.status));
+  // The backward samples driven in forward time: reversed, directions flipped.
+  const auto back_samples = sample_states(*backward, br.path, o.sample_step);
+  result.path = std::move(fwd_samples);
+  for (std::size_t i = back_samples.size(); i-- > 1;)
+    result.path.emplace_back(back_samples[i - 1].first, -back_samples[i].second);
+  return finish("solved");
 }
 
 }  // namespace mhs::parking

@@ -7,6 +7,7 @@
 // `switch_penalty` at every change of direction; the same rules price the analytic shot.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -27,14 +28,16 @@ struct car_state {
 };
 
 struct domain_options {
-  double xy_resolution = 0.5;  ///< lattice cell, metres
+  double xy_resolution = 0.3;  ///< lattice cell, metres
   int heading_bins = 72;       ///< lattice heading bins
   int steering_angles = 3;     ///< odd, >= 3: max left ... straight ... max right
-  double min_step = 0.75;      ///< shortest primitive, metres (leaves its cell)
+  double min_step = 0.3;       ///< shortest primitive, metres
   double max_step = 3.0;       ///< longest primitive, in free space
   double reverse_factor = 1.0;
   double switch_penalty = 0.0;
   bool analytic_expansion = true;
+  /// Analytic shots are tried only from states within this distance of the goal, metres.
+  double analytic_radius = 1e9;
   /// For the backward leg of a bidirectional search: motions are driven backwards in time, so a
   /// "forward" motion here is a real reverse one and pays the reverse factor.
   bool time_reversed = false;
@@ -60,7 +63,8 @@ class hybrid_domain {
         if (!drive(s, dir, static_cast<std::int8_t>(k), step, next)) continue;
         sink(next, motion_cost(s.dir, dir, step));
       }
-    if (options_.analytic_expansion) {
+    if (options_.analytic_expansion &&
+        std::hypot(s.x - goal_.x, s.y - goal_.y) <= options_.analytic_radius) {
       car_state g;
       double c;
       if (shoot(s, g, c)) sink(g, c);
