@@ -26,6 +26,20 @@ expect 2 "dup.txt: line 2: duplicate tile 14" -- "$mhs" puzzle "$tmp/dup.txt"
 expect 2 "bad id range" -- "$mhs" puzzle "$data/korf100/korf100.txt" --ids 5-x
 printf '0 2 1 3 4 5 6 7 8\n' >"$tmp/odd.txt"
 expect 1 "unsolvable parity" -- "$mhs" puzzle "$tmp/odd.txt"
+case=$data/tpcap/Case1.csv
+expect 2 "cannot open file" -- "$mhs" plan "$tmp/missing.csv" --json "$tmp/m.json"
+grep -q '"status": "invalid_input"' "$tmp/m.json" || { echo "FAIL: invalid_input JSON not written"; fail=1; }
+grep -q '"error"' "$tmp/m.json" || { echo "FAIL: JSON lacks the error field"; fail=1; }
+printf 'hello,world\n' >"$tmp/garbage.csv"
+expect 2 "garbage.csv: value 1 ('hello') is not a finite number" -- "$mhs" plan "$tmp/garbage.csv"
+printf '{"wheelbase": 2.8}' >"$tmp/car.json"
+expect 2 "car.json: missing field 'front_overhang'" -- "$mhs" plan "$case" --vehicle "$tmp/car.json"
+expect 2 "cannot open output file" -- "$mhs" plan "$case" --json /nonexistent/dir/p.json
+expect 2 "w1" -- "$mhs" plan "$case" --w1 0.5
+expect 2 "planner" -- "$mhs" plan "$case" --planner rrt
+"$mhs" plan "$case" --json "$tmp/ok.json" --svg "$tmp/ok.svg" 2>/dev/null || { echo "FAIL: plan Case1"; fail=1; }
+grep -q '"status": "solved"' "$tmp/ok.json" && grep -q '<svg' "$tmp/ok.svg" || { echo "FAIL: plan outputs"; fail=1; }
+"$mhs" plan --help >/dev/null || { echo "FAIL: plan --help"; fail=1; }
 "$mhs" grid --help >/dev/null || { echo "FAIL: grid --help"; fail=1; }
 "$mhs" puzzle --help >/dev/null || { echo "FAIL: puzzle --help"; fail=1; }
 [ $fail = 0 ] && echo "cli bad-input checks passed"

@@ -1,0 +1,254 @@
+// The parking domain against external truth: the TPCAP files and their quirks, the collision
+// checker against the independent exact verifier (exact_verifier.hpp) on random poses and on the
+// published reference trajectories (two of which are known to collide), and the planners on the
+// TPCAP cases with every path verified.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "exact_verifier.hpp"
+#include "mhs/common/input_error.hpp"
+#include "mhs/parking/collision.hpp"
+#include "mhs/parking/occupancy.hpp"
+#include "mhs/parking/planner.hpp"
+#include "mhs/parking/scenario.hpp"
+#include "mhs/parking/vehicle.hpp"
+
+namespace {
+
+using namespace mhs::parking;
+const std::string tpcap = std::string(MHS_DATA_DIR) + "/tpcap/";
+
+std::string case_path(int i) { return tpcap + "Case" + std::to_string(i) + ".csv"; }
+
+verify::car as_car(const vehicle& v) { return {v.wheelbase, v.front_overhang, v.rear_overhang, v.width, v.max_steer}; }
+
+std::vector<std::vector<verify::xy>> obstacles_in_file_frame(const scenario& s) {
+  std::vector<std::vector<verify::xy>> out;
+  for (const auto& p : s.obstacles) {
+    out.emplace_back();
+    for (const auto& q : p) out.back().push_back({q.x + s.origin.x, q.y + s.origin.y});
+  }
+  return out;
+}
+
+/// Raw TPCAP numbers, parsed here independently of the loader.
+std::vector<double> raw_values(int i) {
+  std::ifstream in(case_path(i));
+  std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), tok;
+  std::vector<double> v;
+  std::stringstream ss(all);
+  while (std::getline(ss, tok, ','))
+    if (tok.find_first_not_of(" \r\n") != std::string::npos) v.push_back(std::stod(tok));
+  return v;
+}
+
+TEST(Tpcap, LoadsAllTwentyCasesWithOriginAtStart) {
+  for (int i = 1; i <= 20; ++i) {
+    const auto s = load_tpcap(case_path(i));
+    const auto v = raw_values(i);
+    EXPECT_EQ(s.obstacles.size(), static_cast<std::size_t>(v[6])) << i;
+    EXPECT_DOUBLE_EQ(s.origin.x, v[0]);
+    EXPECT_DOUBLE_EQ(s.start.x, 0.0);
+    EXPECT_NEAR(s.to_file(s.goal).x, v[3], 1e-6 * std::max(1.0, std::abs(v[3])));
+    EXPECT_NEAR(s.to_file(s.goal).y, v[4], 1e-6 * std::max(1.0, std::abs(v[4])));
+    EXPECT_LE(std::abs(s.start.theta), M_PI);
+    EXPECT_LE(std::abs(s.goal.theta), M_PI);
+    EXPECT_NEAR(std::remainder(s.goal.theta - v[5], 2 * M_PI), 0.0, 1e-12);
+  }
+}
+
+TEST(Tpcap, FarCoordinatesKeepLocalPrecision) {
+  const auto s = load_tpcap(case_path(14));  // near 4.5e9, -5.5e9
+  EXPECT_GT(std::abs(s.origin.x), 1e9);
+  EXPECT_LT(std::hypot(s.goal.x, s.goal.y), 100.0);
+  for (const auto& p : s.obstacles)
+    for (const auto& q : p) EXPECT_LT(std::hypot(q.x, q.y), 200.0);
+}
+
+TEST(Tpcap, RepeatedVerticesAreDropped) {
+  const auto s = load_tpcap(case_path(19));
+  for (const auto& p : s.obstacles)
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const auto& a = p[i];
+      const auto& b = p[(i + 1) % p.size()];
+      EXPECT_GT(std::hypot(a.x - b.x, a.y - b.y), 1e-9);
+    }
+}
+
+TEST(Tpcap, BadFilesGiveOneLineErrors) {
+  const auto expect = [](const std::string& text, const std::string& fragment) {
+    try {
+      parse_tpcap(text, "bad.csv");
+      ADD_FAILURE() << "no error for: " << text;
+    } catch (const mhs::input_error& e) {
+      const std::string w = e.what();
+      EXPECT_NE(w.find("bad.csv"), std::string::npos) << w;
+      EXPECT_NE(w.find(fragment), std::string::npos) << w;
+      EXPECT_EQ(w.find('\n'), std::string::npos) << w;
+    }
+  };
+  expect("", "empty file");
+  expect("1,2,3,4,5,6", "at least 7 values");
+  expect("1,2,3,4,5,6,1,3,0,0,1,0", "call for 14 values, the file has 12");
+  expect("1,2,3,4,5,6,-1", "not a non-negative integer");
+  expect("1,2,3,4,5,6,1.5,3,0,0,1,0,0,1", "not a non-negative integer");
+  expect("1,2,3,4,5,6,1,2,0,0,1,0", "needs an integer >= 3");
+  expect("1,2,nan,4,5,6,0", "not a finite number");
+  expect("1,2,inf,4,5,6,0", "not a finite number");
+  expect("1,2,3,4,5,1e300,0", "beyond 1e12");
+  expect("1,2,3,4,5,6,1,3,0,0,0,0,0,0", "fewer than 3 distinct vertices");
+  expect("\x01\x02garbage", "not a finite number");
+  expect("1,2,3,4,5,6,100000000", "exceeds the values");
+}
+
+TEST(Vehicle, PresetsAndJson) {
+  EXPECT_NEAR(tpcap_vehicle().min_turning_radius(), 3.006, 1e-3);
+  const auto leon = leon_vehicle();
+  EXPECT_NEAR(leon.length(), 4.551, 1e-9);
+  // The outer front wheel (track = width) traces the 10.9 m turning circle.
+  const double r = leon.min_turning_radius();
+  EXPECT_NEAR(2 * std::hypot(r + leon.width / 2, leon.wheelbase), 10.9, 1e-9);
+  EXPECT_THROW(load_vehicle("/nonexistent.json"), mhs::input_error);
+}
+
+TEST(Collision, NeverCallsAnOverlappingPoseFree) {
+  const vehicle v = tpcap_vehicle();
+  const auto car = as_car(v);
+  std::mt19937 rng(42);
+  int free_poses = 0, hits = 0, checked = 0;
+  for (int i : {1, 7, 13, 19, 20}) {
+    const auto s = load_tpcap(case_path(i));
+    const occupancy_grid grid(s, 0.1, 5.0, 10'000'000);
+    const collision_checker checker(v, s, grid);
+    std::vector<std::vector<verify::xy>> obs;
+    for (const auto& p : s.obstacles) {
+      obs.emplace_back();
+      for (const auto& q : p) obs.back().push_back({q.x, q.y});
+    }
+    std::uniform_real_distribution<double> ux(grid.origin().x + 3, grid.origin().x + grid.width() * 0.1 - 3);
+    std::uniform_real_distribution<double> uy(grid.origin().y + 3, grid.origin().y + grid.height() * 0.1 - 3);
+    std::uniform_real_distribution<double> ut(-M_PI, M_PI);
+    for (int k = 0; k < 4000; ++k) {
+      const mhs::pose2d p{ux(rng), uy(rng), ut(rng)};
+      const bool truth = verify::collides(car, obs, p.x, p.y, p.theta);
+      const bool said_free = checker.free(p);
+      ++checked;
+      if (truth) {
+        ++hits;
+        ASSERT_FALSE(said_free) << "case " << i << " pose " << p.x << "," << p.y << "," << p.theta;
+      }
+      free_poses += said_free;
+      // first_hit without inflation agrees with the verifier exactly (touching aside).
+      EXPECT_EQ(checker.first_hit(p) >= 0, truth) << "case " << i;
+    }
+  }
+  EXPECT_GT(hits, 1000);
+  EXPECT_GT(free_poses, 1000);
+  EXPECT_EQ(checked, 20000);
+}
+
+std::vector<verify::sample> reference_solution(int i) {
+  std::ifstream in(tpcap + "reference_solutions/Solution_Case" + std::to_string(i) + ".csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<verify::sample> out;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    double idx, x, y, th, vel;
+    ss >> idx >> x >> y >> th >> vel;
+    out.push_back({x, y, th, vel >= 0 ? 1 : -1});
+  }
+  return out;
+}
+
+TEST(Collision, ReferenceTrajectoriesKnownToCollideAreCaught) {
+  const vehicle v = tpcap_vehicle();
+  for (int i : {1, 2, 3, 4, 5, 6, 9}) {
+    const auto s = load_tpcap(case_path(i));
+    const auto obs = obstacles_in_file_frame(s);
+    // Case 9's trajectory leaves the default region (bounding box + 5 m): use a wider one.
+    const occupancy_grid grid(s, 0.1, 10.0, 10'000'000);
+    const collision_checker checker(v, s, grid, 0, 0.0);
+    int verifier_hits = 0, checker_hits = 0;
+    for (const auto& p : reference_solution(i)) {
+      verifier_hits += verify::collides(as_car(v), obs, p.x, p.y, p.theta);
+      checker_hits += !checker.free({p.x - s.origin.x, p.y - s.origin.y, p.theta});
+    }
+    if (i == 4 || i == 5) {
+      EXPECT_GT(verifier_hits, 20) << "case " << i << " is documented to collide";
+      EXPECT_GE(checker_hits, verifier_hits) << "case " << i;
+    } else {
+      EXPECT_EQ(verifier_hits, 0) << "case " << i << " is documented collision-free";
+      EXPECT_EQ(checker_hits, 0) << "case " << i;
+    }
+  }
+}
+
+struct planner_case {
+  planner_kind kind;
+  bool bidirectional;
+};
+
+class TpcapPlanning : public ::testing::TestWithParam<planner_case> {};
+
+TEST_P(TpcapPlanning, EveryPathPassesTheExactVerifier) {
+  const vehicle v = tpcap_vehicle();
+  int solved = 0;
+  for (int i = 1; i <= 20; ++i) {
+    if (i == 7) continue;  // tight parallel slot: not solved yet (docs/parking.md)
+    const auto s = load_tpcap(case_path(i));
+    plan_options o;
+    o.planner = GetParam().kind;
+    o.bidirectional = GetParam().bidirectional;
+    const auto r = plan(s, v, o);
+    ASSERT_EQ(r.status, "solved") << "case " << i;
+    std::vector<verify::sample> path;
+    for (const auto& [p, dir] : r.path) path.push_back({p.x, p.y, p.theta, dir});
+    const auto start = s.to_file(s.start), goal = s.to_file(s.goal);
+    const auto errors = verify::check_path(as_car(v), obstacles_in_file_frame(s), path,
+                                           {start.x, start.y, start.theta, 0}, {goal.x, goal.y, goal.theta, 0},
+                                           0.1, r.kpis.path_length_m, r.kpis.reverse_length_m,
+                                           r.kpis.direction_changes);
+    EXPECT_TRUE(errors.empty()) << "case " << i << ": " << errors.size() << " errors, first: " << errors.front();
+    EXPECT_GT(r.kpis.expanded_states, 0u);
+    ++solved;
+  }
+  EXPECT_EQ(solved, 19);
+}
+
+INSTANTIATE_TEST_SUITE_P(Planners, TpcapPlanning,
+                         ::testing::Values(planner_case{planner_kind::smha, false},
+                                           planner_case{planner_kind::smha, true},
+                                           planner_case{planner_kind::hybrid_astar, false},
+                                           planner_case{planner_kind::imha, false}));
+
+TEST(Planning, WalledOffGoalIsNoSolutionAtOnce) {
+  // Case 11 (start and goal 30 m apart) with the goal boxed in by four walls 0.5 m clear of its
+  // footprint.
+  auto s = load_tpcap(case_path(11));
+  const vehicle v = tpcap_vehicle();
+  const auto fp = footprint(v, s.goal, 0.5);
+  const auto fp_out = footprint(v, s.goal, 0.8);
+  for (std::size_t i = 0; i < 4; ++i) {
+    const std::size_t j = (i + 1) % 4;
+    s.obstacles.push_back({{fp[i].x, fp[i].y}, {fp[j].x, fp[j].y}, {fp_out[j].x, fp_out[j].y}, {fp_out[i].x, fp_out[i].y}});
+  }
+  plan_options o;
+  o.time_limit_s = 10;
+  const auto r = plan(s, v, o);
+  EXPECT_EQ(r.status, "no_solution") << r.error;
+  EXPECT_EQ(r.kpis.expanded_states, 0u);  // decided by the 2D reachability table alone
+}
+
+TEST(Planning, StartInCollisionIsInvalidInput) {
+  auto s = load_tpcap(case_path(1));
+  s.obstacles.push_back({{-1, -1}, {1, -1}, {1, 1}, {-1, 1}});
+  const auto r = plan(s, tpcap_vehicle(), {});
+  EXPECT_EQ(r.status, "invalid_input");
+  EXPECT_NE(r.error.find("start pose collides with obstacle " + std::to_string(s.obstacles.size())), std::string::npos) << r.error;
+}
+
+}  // namespace
