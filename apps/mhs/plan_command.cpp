@@ -81,6 +81,11 @@ command add_plan_command(CLI::App& app) {
   cmd->add_option("--margin", a->options.margin, "planning region margin around everything, metres")->check(CLI::Range(0.0, 1000.0));
   cmd->add_option("--reverse-factor", a->options.domain.reverse_factor, "cost factor for reverse motion, >= 1")->check(CLI::Range(1.0, 100.0));
   cmd->add_option("--switch-penalty", a->options.domain.switch_penalty, "cost of a direction change, metres")->check(CLI::Range(0.0, 1000.0));
+  cmd->add_option("--xy-resolution", a->options.domain.xy_resolution, "lattice cell, metres")->check(CLI::Range(0.02, 10.0));
+  cmd->add_option("--heading-bins", a->options.domain.heading_bins, "lattice heading bins")->check(CLI::Range(8, 3600));
+  cmd->add_option("--steering-angles", a->options.domain.steering_angles, "odd number of steering angles per direction, >= 3")->check(CLI::Range(3, 15));
+  cmd->add_option("--min-step", a->options.domain.min_step, "shortest primitive, metres")->check(CLI::Range(0.02, 10.0));
+  cmd->add_option("--max-step", a->options.domain.max_step, "longest primitive, metres")->check(CLI::Range(0.02, 50.0));
   cmd->add_option("--json", a->json_path, "write the plan JSON here");
   cmd->add_option("--svg", a->svg_path, "write an SVG picture here");
   cmd->add_flag("--show-expanded", a->show_expanded, "draw expanded states in the SVG");

@@ -44,13 +44,25 @@ pose2d hybrid_domain::arc_pose(const pose2d& p, int dir, double k, double d) con
 bool hybrid_domain::drive(const car_state& s, std::int8_t dir, std::int8_t steer, double length,
                           car_state& out) const {
   const double k = curvatures_[static_cast<std::size_t>(steer)];
-  // Twice as dense as the output samples, so the midpoints between output samples are checked.
-  const int n = 2 * std::max(1, static_cast<int>(std::ceil(length / sample_step_)));
-  pose2d p = s.pose();
-  for (int i = 1; i <= n; ++i) {
-    p = arc_pose(s.pose(), dir, k, length * i / n);
-    if (!checker_->free(p)) return false;
+  // Checked twice as densely as the output samples, so the midpoints between them are checked.
+  const auto free_along = [&](double len, double& reached) {
+    const int n = 2 * std::max(1, static_cast<int>(std::ceil(len / sample_step_)));
+    reached = 0;
+    for (int i = 1; i <= n; ++i) {
+      if (!checker_->free(arc_pose(s.pose(), dir, k, len * i / n))) return false;
+      reached = len * i / n;
+    }
+    return true;
+  };
+  double reached = 0;
+  if (!free_along(length, reached)) {
+    // Blocked: drive as far as the obstacle allows (the shortest motions use all the room there
+    // is in a tight slot), provided that is still a real move.
+    const double shorter = std::floor(reached / (sample_step_ / 2)) * (sample_step_ / 2);
+    if (shorter < options_.min_step / 4 || !free_along(shorter, reached)) return false;
+    length = shorter;
   }
+  const pose2d p = arc_pose(s.pose(), dir, k, length);
   out = {p.x, p.y, wrap_angle(p.theta), dir, steer, false, static_cast<float>(length)};
   return true;
 }
