@@ -81,12 +81,7 @@ class astar_engine {
       }
       ++result.stats.iterations;
       const node_index cur = open.pop();
-      table[cur].flags |= detail::flag_expanded;
-      const state s = table[cur].state;
-      const cost g = table[cur].g;
-      ++result.stats.expansions;
-      ++result.stats.expansions_per_queue[0];
-      detail::notify_expand(visitor, s, g, std::size_t{0});
+      const auto [s, g] = detail::begin_expansion(table, cur, result.stats, 0, visitor);
 
       problem.successors(s, [&](const state& next, cost c) {
         ++result.stats.generated;
@@ -100,12 +95,7 @@ class astar_engine {
       });
     }
 
-    if (result.status == status::solved) {
-      result.path = table.path_to(best_goal);
-      result.cost = table[best_goal].g;
-    }
-    result.stats.nodes = table.size();
-    result.stats.time_ms = watch.elapsed_ms();
+    detail::finish(result, table, best_goal, table.size(), watch);
     return result;
   }
 

@@ -121,13 +121,8 @@ search_result<typename P::state_type, typename P::cost_type> bidirectional_searc
   const auto step = [&](auto& problem, auto& table, auto& open, const auto& h, bool is_forward) {
     const auto eval_h = [&](const state& s, auto& hv) { hv[0] = static_cast<cost>(h(s)); };
     const node_index cur = open.pop();
-    table[cur].flags |= detail::flag_expanded;
-    const state s = table[cur].state;
-    const cost g = table[cur].g;
     ++result.stats.iterations;
-    ++result.stats.expansions;
-    ++result.stats.expansions_per_queue[is_forward ? 0 : 1];
-    detail::notify_expand(visitor, s, g, std::size_t{is_forward ? 0u : 1u});
+    const auto [s, g] = detail::begin_expansion(table, cur, result.stats, is_forward ? 0 : 1, visitor);
     problem.successors(s, [&](const state& next, cost c) {
       ++result.stats.generated;
       const cost g2 = static_cast<cost>(g + c);

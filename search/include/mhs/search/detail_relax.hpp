@@ -1,4 +1,5 @@
-// Internal: the relaxation step shared by every engine.
+// Internal: the steps every engine shares: relaxation, the start of an expansion, and filling
+// in a finished result.
 // A node that has been expanded is never changed again, so every node's g is exactly its parent's
 // g plus the edge cost, and a path's cost is the g of its last node. When such a node is reached
 // more cheaply, a fresh node takes over its key (inheriting its flags); an unexpanded node is
@@ -10,6 +11,7 @@
 #include <cstdint>
 
 #include "mhs/search/node_table.hpp"
+#include "mhs/search/result.hpp"
 
 namespace mhs::detail {
 
@@ -52,6 +54,28 @@ relax_outcome relax(node_table<P, NH>& table, const typename P::key_type& k,
     eval_h(s, old.h);
   }
   return {existing, true, false};
+}
+
+/// Marks node `cur` expanded by `queue`, counts it and tells the visitor. The state and g are
+/// returned by value: expanding may grow the table and move its nodes.
+template <class Table, class Stats, class Visitor>
+auto begin_expansion(Table& table, node_index cur, Stats& stats, std::size_t queue, Visitor& visitor) {
+  table[cur].flags |= flag_expanded;
+  ++stats.expansions;
+  ++stats.expansions_per_queue[queue];
+  notify_expand(visitor, table[cur].state, table[cur].g, queue);
+  return std::pair{table[cur].state, table[cur].g};
+}
+
+/// Fills in the path and cost (when solved), node count and time of a finished search.
+template <class Result, class Table>
+void finish(Result& result, const Table& table, node_index goal, std::size_t nodes, const stop_watch& watch) {
+  if (result.status == status::solved) {
+    result.path = table.path_to(goal);
+    result.cost = table[goal].g;
+  }
+  result.stats.nodes = nodes;
+  result.stats.time_ms = watch.elapsed_ms();
 }
 
 }  // namespace mhs::detail

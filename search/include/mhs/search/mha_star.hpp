@@ -108,13 +108,8 @@ search_result<typename P::state_type, typename P::cost_type> smha_star(
 
   const auto expand = [&](node_index cur, std::size_t queue) {
     for (auto& o : open) o.erase(cur);
-    table[cur].flags |= detail::flag_expanded |
-                        (queue == 0 ? detail::flag_closed_anchor : detail::flag_closed_inad);
-    const state s = table[cur].state;
-    const cost g = table[cur].g;
-    ++result.stats.expansions;
-    ++result.stats.expansions_per_queue[queue];
-    detail::notify_expand(visitor, s, g, queue);
+    table[cur].flags |= queue == 0 ? detail::flag_closed_anchor : detail::flag_closed_inad;
+    const auto [s, g] = detail::begin_expansion(table, cur, result.stats, queue, visitor);
     problem.successors(s, [&](const state& next, cost c) {
       ++result.stats.generated;
       const cost g2 = static_cast<cost>(g + c);
@@ -154,12 +149,7 @@ search_result<typename P::state_type, typename P::cost_type> smha_star(
   }
   if (!done && best_goal != no_node) result.status = status::solved;
 
-  if (result.status == status::solved) {
-    result.path = table.path_to(best_goal);
-    result.cost = table[best_goal].g;
-  }
-  result.stats.nodes = table.size();
-  result.stats.time_ms = watch.elapsed_ms();
+  detail::finish(result, table, best_goal, table.size(), watch);
   return result;
 }
 
@@ -235,12 +225,7 @@ search_result<typename P::state_type, typename P::cost_type> imha_star(
       ++result.stats.iterations;
       auto& t = tables[use];
       const node_index cur = open[use].pop();
-      t[cur].flags |= detail::flag_expanded;
-      const state s = t[cur].state;
-      const cost g = t[cur].g;
-      ++result.stats.expansions;
-      ++result.stats.expansions_per_queue[use];
-      detail::notify_expand(visitor, s, g, use);
+      const auto [s, g] = detail::begin_expansion(t, cur, result.stats, use, visitor);
       problem.successors(s, [&](const state& next, cost c) {
         ++result.stats.generated;
         const cost g2 = static_cast<cost>(g + c);
@@ -255,15 +240,9 @@ search_result<typename P::state_type, typename P::cost_type> imha_star(
       if (best_goal[q] != no_node && (winner == n_queues || goal_g(q) < goal_g(winner))) winner = q;
   }
 
-  if (winner < n_queues) {
-    result.status = status::solved;
-    result.path = tables[winner].path_to(best_goal[winner]);
-    result.cost = tables[winner][best_goal[winner]].g;
-  } else {
-    result.status = stopped ? status::stopped : status::no_solution;
-  }
-  result.stats.nodes = total_nodes();
-  result.stats.time_ms = watch.elapsed_ms();
+  result.status = winner < n_queues ? status::solved : stopped ? status::stopped : status::no_solution;
+  const std::size_t w = winner < n_queues ? winner : 0;
+  detail::finish(result, tables[w], best_goal[w], total_nodes(), watch);
   return result;
 }
 
