@@ -124,10 +124,8 @@ search_result<typename P::state_type, typename P::cost_type> bidirectional_searc
     ++result.stats.iterations;
     const auto [s, g] = detail::begin_expansion(table, cur, result.stats, is_forward ? 0 : 1, visitor);
     problem.successors(s, [&](const state& next, cost c) {
-      ++result.stats.generated;
-      const cost g2 = static_cast<cost>(g + c);
-      detail::notify_generate(visitor, next, g2);
-      const auto r = detail::relax<false>(table, problem.key(next), next, g2, cur, eval_h);
+      const auto r = detail::offer_successor<false>(problem, table, cur, g, next, c,
+                                                    result.stats, visitor, eval_h);
       if (!r.improved) return;
       const auto& n = table[r.node];
       open.push_or_update(r.node, static_cast<double>(n.g) + w * static_cast<double>(n.h[0]),

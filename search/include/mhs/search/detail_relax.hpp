@@ -56,6 +56,19 @@ relax_outcome relax(node_table<P, NH>& table, const typename P::key_type& k,
   return {existing, true, false};
 }
 
+/// Counts and reports a successor `next` reached from `parent` (at g_parent) by an edge of cost c,
+/// then relaxes it.
+template <bool Reopen, class P, std::size_t NH, class Stats, class Visitor, class EvalH>
+relax_outcome offer_successor(const P& problem, node_table<P, NH>& table, node_index parent,
+                              typename P::cost_type g_parent, const typename P::state_type& next,
+                              typename P::cost_type c, Stats& stats, Visitor& visitor,
+                              const EvalH& eval_h) {
+  ++stats.generated;
+  const auto g = static_cast<typename P::cost_type>(g_parent + c);
+  notify_generate(visitor, next, g);
+  return relax<Reopen>(table, problem.key(next), next, g, parent, eval_h);
+}
+
 /// Marks node `cur` expanded by `queue`, counts it and tells the visitor. The state and g are
 /// returned by value: expanding may grow the table and move its nodes.
 template <class Table, class Stats, class Visitor>

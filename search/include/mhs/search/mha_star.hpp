@@ -111,10 +111,8 @@ search_result<typename P::state_type, typename P::cost_type> smha_star(
     table[cur].flags |= queue == 0 ? detail::flag_closed_anchor : detail::flag_closed_inad;
     const auto [s, g] = detail::begin_expansion(table, cur, result.stats, queue, visitor);
     problem.successors(s, [&](const state& next, cost c) {
-      ++result.stats.generated;
-      const cost g2 = static_cast<cost>(g + c);
-      detail::notify_generate(visitor, next, g2);
-      const auto r = detail::relax<true>(table, problem.key(next), next, g2, cur, eval_h);
+      const auto r = detail::offer_successor<true>(problem, table, cur, g, next, c,
+                                                    result.stats, visitor, eval_h);
       if (!r.improved) return;
       consider_goal(r.node);
       enqueue(r.node);
