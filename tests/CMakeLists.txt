@@ -40,3 +40,5 @@ set_tests_properties(Install.FindPackageConsumer PROPERTIES LABELS "unit")
 # The command-line tool: exit codes and one-line errors.
 add_test(NAME Cli.BadInput COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:mhs_cli> ${MHS_TEST_DATA})
 set_tests_properties(Cli.BadInput PROPERTIES LABELS "unit")
+add_test(NAME Cli.Determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh $<TARGET_FILE:mhs_cli> ${MHS_TEST_DATA})
+set_tests_properties(Cli.Determinism PROPERTIES LABELS "unit")

@@ -252,3 +252,51 @@ TEST(Planning, StartInCollisionIsInvalidInput) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Limits, HundredThousandObstaclesFinishWithinTheLimit) {
+  auto s = load_tpcap(case_path(1));
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-150, 150);
+  while (s.obstacles.size() < 100'000) {
+    const double x = u(rng), y = u(rng);
+    if (std::hypot(x - s.start.x, y - s.start.y) < 10 || std::hypot(x - s.goal.x, y - s.goal.y) < 10) continue;
+    s.obstacles.push_back({{x, y}, {x + 0.2, y}, {x + 0.2, y + 0.2}, {x, y + 0.2}});
+  }
+  plan_options o;
+  o.time_limit_s = 10;
+  const auto r = plan(s, tpcap_vehicle(), o);
+  EXPECT_TRUE(r.status == "solved" || r.status == "stopped") << r.status;
+  EXPECT_LT(r.kpis.time_ms, 11'000.0);
+}
+
+TEST(Limits, TenKilometreLotIsACleanError) {
+  auto s = load_tpcap(case_path(1));
+  s.obstacles.push_back({{5000, 5000}, {5001, 5000}, {5001, 5001}});
+  try {
+    (void)plan(s, tpcap_vehicle(), {});
+    ADD_FAILURE() << "no error";
+  } catch (const mhs::input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("over the limit"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Determinism, SamePlanTwice) {
+  const auto s = load_tpcap(case_path(3));
+  for (const bool bidirectional : {false, true}) {
+    plan_options o;
+    o.bidirectional = bidirectional;
+    const auto a = plan(s, tpcap_vehicle(), o), b = plan(s, tpcap_vehicle(), o);
+    ASSERT_EQ(a.path.size(), b.path.size());
+    for (std::size_t i = 0; i < a.path.size(); ++i) {
+      EXPECT_EQ(a.path[i].first.x, b.path[i].first.x);
+      EXPECT_EQ(a.path[i].first.y, b.path[i].first.y);
+      EXPECT_EQ(a.path[i].first.theta, b.path[i].first.theta);
+      EXPECT_EQ(a.path[i].second, b.path[i].second);
+    }
+    EXPECT_EQ(a.kpis.expanded_states, b.kpis.expanded_states);
+  }
+}
+
+}  // namespace

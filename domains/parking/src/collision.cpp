@@ -70,6 +70,20 @@ collision_checker::collision_checker(const vehicle& v, const scenario& s, const 
     for (const auto& q : p) b = {std::min(b[0], q.x), std::min(b[1], q.y), std::max(b[2], q.x), std::max(b[3], q.y)};
     boxes_.push_back(b);
   }
+  bucket_origin_ = grid.origin();
+  buckets_x_ = std::max(1, static_cast<int>(std::ceil(grid.width() * grid.resolution() / bucket_size_)));
+  buckets_y_ = std::max(1, static_cast<int>(std::ceil(grid.height() * grid.resolution() / bucket_size_)));
+  buckets_.resize(static_cast<std::size_t>(buckets_x_) * buckets_y_);
+  for (std::size_t i = 0; i < boxes_.size(); ++i) {
+    const auto& b = boxes_[i];
+    const int x0 = std::clamp(static_cast<int>(std::floor((b[0] - bucket_origin_.x) / bucket_size_)), 0, buckets_x_ - 1);
+    const int x1 = std::clamp(static_cast<int>(std::floor((b[2] - bucket_origin_.x) / bucket_size_)), 0, buckets_x_ - 1);
+    const int y0 = std::clamp(static_cast<int>(std::floor((b[1] - bucket_origin_.y) / bucket_size_)), 0, buckets_y_ - 1);
+    const int y1 = std::clamp(static_cast<int>(std::floor((b[3] - bucket_origin_.y) / bucket_size_)), 0, buckets_y_ - 1);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x)
+        buckets_[static_cast<std::size_t>(y) * buckets_x_ + x].push_back(static_cast<std::uint32_t>(i));
+  }
 }
 
 double collision_checker::clearance(const pose2d& p) const {
@@ -107,7 +121,18 @@ int collision_checker::first_hit(const pose2d& p, double inflate) const {
   const auto r = footprint(*vehicle_, p, inflate);
   double x0 = r[0].x, y0 = r[0].y, x1 = r[0].x, y1 = r[0].y;
   for (const auto& q : r) x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
-  for (std::size_t i = 0; i < boxes_.size(); ++i) {
+  const auto bucket = [&](double v, double o, int n) {
+    return std::clamp(static_cast<int>(std::floor((v - o) / bucket_size_)), 0, n - 1);
+  };
+  std::vector<std::uint32_t> near;
+  for (int by = bucket(y0, bucket_origin_.y, buckets_y_); by <= bucket(y1, bucket_origin_.y, buckets_y_); ++by)
+    for (int bx = bucket(x0, bucket_origin_.x, buckets_x_); bx <= bucket(x1, bucket_origin_.x, buckets_x_); ++bx) {
+      const auto& b = buckets_[static_cast<std::size_t>(by) * buckets_x_ + bx];
+      near.insert(near.end(), b.begin(), b.end());
+    }
+  std::sort(near.begin(), near.end());  // file order: the first hit is the lowest index
+  near.erase(std::unique(near.begin(), near.end()), near.end());
+  for (const std::uint32_t i : near) {
     const auto& b = boxes_[i];
     if (b[0] > x1 || b[2] < x0 || b[1] > y1 || b[3] < y0) continue;
     if (rectangle_overlaps(r, scenario_->obstacles[i])) return static_cast<int>(i);

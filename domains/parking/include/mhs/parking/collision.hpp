@@ -53,6 +53,12 @@ class collision_checker {
   std::vector<double> offsets_;  // disk centres along the car axis, from the rear axle
   double radius_ = 0, inner_ = 0, margin_ = 0;
   std::vector<std::array<double, 4>> boxes_;  // obstacle bounding boxes
+  // Obstacles by 2 m buckets of their bounding boxes, so the narrow phase looks only at the
+  // polygons near the footprint (100,000 obstacles stay fast).
+  double bucket_size_ = 2.0;
+  int buckets_x_ = 0, buckets_y_ = 0;
+  point bucket_origin_;
+  std::vector<std::vector<std::uint32_t>> buckets_;
   mutable collision_stats stats_;             // counters only; no effect on results
 };
 
