@@ -59,7 +59,8 @@ int run_plan(plan_args& a) {
   std::cerr << std::fixed << std::setprecision(2) << "mhs plan: " << a.case_path << ": " << r.status << " with "
             << planner_name << "; path " << r.kpis.path_length_m << " m (" << r.kpis.reverse_length_m
             << " m reverse, " << r.kpis.direction_changes << " direction changes); " << r.kpis.expanded_states
-            << " expansions, " << r.kpis.iterations << " iterations; " << r.kpis.time_ms << " ms\n";
+            << " expansions, " << r.kpis.iterations << " iterations; " << r.kpis.time_ms << " ms"
+            << (r.stopped_by.empty() ? "" : " (stopped by " + r.stopped_by + ")") << "\n";
   return r.status == "solved" ? 0 : 1;
 }
 
@@ -78,6 +79,10 @@ command add_plan_command(CLI::App& app) {
   cmd->add_option("--hybrid-weight", a->options.hybrid_weight, "Hybrid A* weight, >= 1")->check(CLI::Range(1.0, 1e6));
   cmd->add_option("--time-limit", a->options.time_limit_s, "seconds (default 10)")->check(CLI::Range(0.001, 1e6));
   cmd->add_option("--max-expansions", a->options.max_expansions, "expansion limit")->check(CLI::Range(1.0, 1e12));
+  cmd->add_option_function<double>(
+         "--max-memory", [a](double gib) { a->options.max_memory_bytes = gib * (1u << 30); },
+         "memory for search nodes, GiB (default 4)")
+      ->check(CLI::Range(0.0001, 1024.0));
   cmd->add_option("--margin", a->options.margin, "planning region margin around everything, metres")->check(CLI::Range(0.0, 1000.0));
   cmd->add_option("--reverse-factor", a->options.domain.reverse_factor, "cost factor for reverse motion, >= 1")->check(CLI::Range(1.0, 100.0));
   cmd->add_option("--switch-penalty", a->options.domain.switch_penalty, "cost of a direction change, metres")->check(CLI::Range(0.0, 1000.0));

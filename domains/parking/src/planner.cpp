@@ -12,6 +12,7 @@
 #include "mhs/parking/occupancy.hpp"
 #include "mhs/search/astar.hpp"
 #include "mhs/search/mha_star.hpp"
+#include "mhs/search/node_table.hpp"
 
 namespace mhs::parking {
 
@@ -88,6 +89,9 @@ search_result<car_state, double> run_leg(const hybrid_domain& d, const car_state
   stop_condition stop;
   stop.time_limit = std::chrono::duration<double>(std::max(0.0, std::chrono::duration<double>(deadline - clock_type::now()).count()));
   stop.max_expansions = max_exp;
+  // Each queue keeps its own table in IMHA*; SMHA* and Hybrid A* share one.
+  using table = node_table<hybrid_domain, 2>;
+  stop.max_nodes = static_cast<std::size_t>(o.max_memory_bytes / static_cast<double>(table::bytes_per_node));
   stop.check_every = 16;
   recorder rec{expanded};
   switch (o.planner) {
@@ -99,6 +103,16 @@ search_result<car_state, double> run_leg(const hybrid_domain& d, const car_state
       return imha_star(d, start, goal_test, hrs, std::tuple{std::cref(h2d)}, {.w1 = o.w1, .w2 = o.w2, .stop = stop}, rec);
   }
   return {};
+}
+
+std::string stop_name(stop_reason r) {
+  switch (r) {
+    case stop_reason::time_limit: return "time_limit";
+    case stop_reason::expansion_limit: return "expansion_limit";
+    case stop_reason::node_limit: return "memory_limit";
+    case stop_reason::cancelled: return "cancelled";
+    default: return "";
+  }
 }
 
 void add_stats(plan_kpis& k, const search_stats& s) {
@@ -118,6 +132,7 @@ std::vector<std::pair<pose2d, int>> sample_states(const hybrid_domain& d, const 
 }
 
 std::string status_name(status s) { return std::string(mhs::to_string(s)); }
+
 
 }  // namespace
 
@@ -173,7 +188,10 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
   if (!o.bidirectional) {
     const auto r = run_leg(forward, start, is_goal, h_goal, o, deadline, o.max_expansions, rec);
     add_stats(result.kpis, r.stats);
-    if (!r.solved()) return finish(status_name(r.status));
+    if (!r.solved()) {
+    result.stopped_by = stop_name(r.stats.stopped_by);
+    return finish(status_name(r.status));
+  }
     result.path = sample_states(forward, r.path, o.sample_step);
     return finish("solved");
   }
@@ -184,7 +202,10 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
   };
   const auto fr = run_leg(forward, start, near_goal, h_goal, o, deadline, o.max_expansions, rec);
   add_stats(result.kpis, fr.stats);
-  if (!fr.solved()) return finish(status_name(fr.status));
+  if (!fr.solved()) {
+    result.stopped_by = stop_name(fr.stats.stopped_by);
+    return finish(status_name(fr.status));
+  }
   auto fwd_samples = sample_states(forward, fr.path, o.sample_step);
   if (fr.path.back().analytic) {
     result.path = std::move(fwd_samples);
@@ -217,13 +238,19 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
     const std::uint64_t left = o.max_expansions > result.kpis.expanded_states ? o.max_expansions - result.kpis.expanded_states : 0;
     const auto rest = run_leg(forward, from, is_goal, h_goal, o, deadline, left, rec);
     add_stats(result.kpis, rest.stats);
-    if (!rest.solved()) return finish(status_name(rest.status));
+    if (!rest.solved()) {
+    result.stopped_by = stop_name(rest.stats.stopped_by);
+    return finish(status_name(rest.status));
+  }
     auto more = sample_states(forward, rest.path, o.sample_step);
     result.path = std::move(fwd_samples);
     result.path.insert(result.path.end(), more.begin() + 1, more.end());
     return finish("solved");
   }
-  if (!br.solved()) return finish(status_name(br.status));
+  if (!br.solved()) {
+    result.stopped_by = stop_name(br.stats.stopped_by);
+    return finish(status_name(br.status));
+  }
   // The backward samples driven in forward time: reversed, directions flipped.
   const auto back_samples = sample_states(*backward, br.path, o.sample_step);
   result.path = std::move(fwd_samples);

@@ -14,6 +14,7 @@ std::string plan_json(const plan_result& r, const std::string& planner, const st
   nlohmann::ordered_json j;
   j["status"] = r.status;
   if (!r.error.empty()) j["error"] = r.error;
+  if (!r.stopped_by.empty()) j["stopped_by"] = r.stopped_by;
   j["planner"] = planner;
   j["case"] = case_name;
   j["vehicle"] = {{"wheelbase", v.wheelbase}, {"front_overhang", v.front_overhang},

@@ -93,6 +93,11 @@ class node_table {
   using cost_type = typename P::cost_type;
   using node = search_node<state_type, cost_type, NumHeuristics>;
 
+  /// Memory one node costs across the engine (node, key, hash slots at <= 3/4 load, and an
+  /// open-list entry plus position per queue), for turning a memory budget into max_nodes.
+  static constexpr std::size_t bytes_per_node =
+      sizeof(node) + sizeof(key_type) + 2 * sizeof(node_index) + NumHeuristics * (24 + sizeof(std::uint32_t));
+
   explicit node_table(const P& problem) {
     if constexpr (dense_key_problem<P>) dense_.assign(problem.key_bound(), no_node);
   }

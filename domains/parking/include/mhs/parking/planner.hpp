@@ -24,6 +24,7 @@ struct plan_options {
   double hybrid_weight = 1.0;      ///< Hybrid A*'s weight (w1*w2 for the equal-bound comparison)
   double time_limit_s = 10.0;
   std::uint64_t max_expansions = 2'000'000;
+  double max_memory_bytes = 4.0 * (1u << 30);  ///< search nodes are counted against this
   domain_options domain{};
   double collision_resolution = 0.1;  ///< distance-map cell, metres
   double heuristic_resolution = 0.3;  ///< 2D Dijkstra cell, metres
@@ -44,6 +45,7 @@ struct plan_kpis {
 struct plan_result {
   std::string status;  ///< solved | no_solution | stopped | invalid_input
   std::string error;   ///< for invalid_input
+  std::string stopped_by;  ///< for stopped: time_limit | expansion_limit | memory_limit
   std::vector<std::pair<pose2d, int>> path;  ///< file coordinates, with direction into each pose
   plan_kpis kpis;
   std::vector<pose2d> expanded;  ///< file coordinates, when record_expansions
