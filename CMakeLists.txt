@@ -14,7 +14,12 @@ option(MHS_BUILD_TESTS "Build the tests" ON)
 option(MHS_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
 option(MHS_BUILD_APPS "Build the mhs command-line tool" ON)
 option(MHS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MHS_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
+if(MHS_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(MHS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
@@ -101,6 +106,9 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mhsConfigVersion.cm
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mhsConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/mhsConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mhs)
 
+if(MHS_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 if(MHS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

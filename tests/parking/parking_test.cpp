@@ -112,6 +112,12 @@ TEST(Vehicle, PresetsAndJson) {
   const double r = leon.min_turning_radius();
   EXPECT_NEAR(2 * std::hypot(r + leon.width / 2, leon.wheelbase), 10.9, 1e-9);
   EXPECT_THROW(load_vehicle("/nonexistent.json"), mhs::input_error);
+  EXPECT_THROW(parse_vehicle_json("2234337E3268", "overflow.json"), mhs::input_error);  // found by fuzzing
+  EXPECT_THROW(parse_vehicle_json("{\"wheelbase\": 1e999}", "big.json"), mhs::input_error);
+  EXPECT_THROW(parse_vehicle_json("[1, 2]", "array.json"), mhs::input_error);
+  const auto v = parse_vehicle_json(R"({"wheelbase": 2.63, "front_overhang": 0.861, "rear_overhang": 1.06,
+                                        "width": 1.816, "max_steer": 0.5977})", "leon.json");
+  EXPECT_NEAR(v.max_steer, leon_vehicle().max_steer, 1e-4);
 }
 
 TEST(Collision, NeverCallsAnOverlappingPoseFree) {

@@ -24,10 +24,14 @@ vehicle leon_vehicle() {
 vehicle load_vehicle(const std::string& name) {
   if (name == "tpcap") return tpcap_vehicle();
   if (name == "leon") return leon_vehicle();
+  return parse_vehicle_json(read_text_file(name), name);
+}
+
+vehicle parse_vehicle_json(const std::string& text, const std::string& name) {
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(read_text_file(name));
-  } catch (const nlohmann::json::parse_error& e) {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {  // parse errors, and number overflow (out_of_range)
     throw make_input_error(name, 0, std::string("not valid JSON (") + e.what() + ")");
   }
   if (!j.is_object()) throw make_input_error(name, 0, "expected a JSON object");

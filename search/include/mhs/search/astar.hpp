@@ -81,7 +81,10 @@ class astar_engine {
       }
       ++result.stats.iterations;
       const node_index cur = open.pop();
-      const auto [s, g] = detail::begin_expansion(table, cur, result.stats, 0, visitor);
+      // Plain variables, not a structured binding: the successor lambda captures them.
+      const auto expanded = detail::begin_expansion(table, cur, result.stats, 0, visitor);
+      const auto& s = expanded.first;
+      const auto g = expanded.second;
 
       problem.successors(s, [&](const state& next, cost c) {
         const auto r = detail::offer_successor<false>(problem, table, cur, g, next, c,

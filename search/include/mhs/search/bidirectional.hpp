@@ -122,7 +122,10 @@ search_result<typename P::state_type, typename P::cost_type> bidirectional_searc
     const auto eval_h = [&](const state& s, auto& hv) { hv[0] = static_cast<cost>(h(s)); };
     const node_index cur = open.pop();
     ++result.stats.iterations;
-    const auto [s, g] = detail::begin_expansion(table, cur, result.stats, is_forward ? 0 : 1, visitor);
+    // Plain variables, not a structured binding: the successor lambda captures them.
+    const auto expanded = detail::begin_expansion(table, cur, result.stats, is_forward ? 0 : 1, visitor);
+    const auto& s = expanded.first;
+    const auto g = expanded.second;
     problem.successors(s, [&](const state& next, cost c) {
       const auto r = detail::offer_successor<false>(problem, table, cur, g, next, c,
                                                     result.stats, visitor, eval_h);

@@ -109,7 +109,10 @@ search_result<typename P::state_type, typename P::cost_type> smha_star(
   const auto expand = [&](node_index cur, std::size_t queue) {
     for (auto& o : open) o.erase(cur);
     table[cur].flags |= queue == 0 ? detail::flag_closed_anchor : detail::flag_closed_inad;
-    const auto [s, g] = detail::begin_expansion(table, cur, result.stats, queue, visitor);
+    // Plain variables, not a structured binding: the successor lambda captures them.
+    const auto expanded = detail::begin_expansion(table, cur, result.stats, queue, visitor);
+    const auto& s = expanded.first;
+    const auto g = expanded.second;
     problem.successors(s, [&](const state& next, cost c) {
       const auto r = detail::offer_successor<true>(problem, table, cur, g, next, c,
                                                     result.stats, visitor, eval_h);
@@ -223,7 +226,10 @@ search_result<typename P::state_type, typename P::cost_type> imha_star(
       ++result.stats.iterations;
       auto& t = tables[use];
       const node_index cur = open[use].pop();
-      const auto [s, g] = detail::begin_expansion(t, cur, result.stats, use, visitor);
+      // Plain variables, not a structured binding: the successor lambda captures them.
+      const auto expanded = detail::begin_expansion(t, cur, result.stats, use, visitor);
+      const auto& s = expanded.first;
+      const auto g = expanded.second;
       problem.successors(s, [&](const state& next, cost c) {
         ++result.stats.generated;
         const cost g2 = static_cast<cost>(g + c);

@@ -35,5 +35,7 @@ vehicle leon_vehicle();
 /// "tpcap", "leon", or the path of a JSON file {"wheelbase":…, "front_overhang":…,
 /// "rear_overhang":…, "width":…, "max_steer":…}. Throws mhs::input_error on bad input.
 vehicle load_vehicle(const std::string& name_or_path);
+/// Parses the JSON text of a vehicle file; `name` is used in error messages.
+vehicle parse_vehicle_json(const std::string& text, const std::string& name);
 
 }  // namespace mhs::parking
