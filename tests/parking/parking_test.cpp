@@ -116,7 +116,7 @@ TEST(Vehicle, PresetsAndJson) {
   EXPECT_THROW(parse_vehicle_json("{\"wheelbase\": 1e999}", "big.json"), mhs::input_error);
   EXPECT_THROW(parse_vehicle_json("[1, 2]", "array.json"), mhs::input_error);
   const auto v = parse_vehicle_json(R"({"wheelbase": 2.63, "front_overhang": 0.861, "rear_overhang": 1.06,
-                                        "width": 1.816, "max_steer": 0.5977})", "leon.json");
+                                        "width": 1.816, "max_steer": 0.5974})", "leon.json");
   EXPECT_NEAR(v.max_steer, leon_vehicle().max_steer, 1e-4);
 }
 

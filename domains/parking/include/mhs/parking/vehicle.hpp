@@ -29,7 +29,7 @@ vehicle tpcap_vehicle();
 /// SEAT Leon ST: wheelbase 2.630, length 4.551, width 1.816, overhangs 0.861 / 1.060, and a
 /// 10.9 m turning circle. The circle is the kerb-to-kerb diameter traced by the outer front
 /// wheel; taking the track as the body width, the rear-axle centre then turns on
-/// R = sqrt(5.45^2 - L^2) - width/2 = 3.865 m, so max_steer = atan(L / R) = 0.5977 rad.
+/// R = sqrt(5.45^2 - L^2) - width/2 = 3.865 m, so max_steer = atan(L / R) = 0.5974 rad.
 vehicle leon_vehicle();
 
 /// "tpcap", "leon", or the path of a JSON file {"wheelbase":…, "front_overhang":…,
