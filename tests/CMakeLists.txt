@@ -42,3 +42,5 @@ add_test(NAME Cli.BadInput COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh 
 set_tests_properties(Cli.BadInput PROPERTIES LABELS "unit")
 add_test(NAME Cli.Determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh $<TARGET_FILE:mhs_cli> ${MHS_TEST_DATA})
 set_tests_properties(Cli.Determinism PROPERTIES LABELS "unit")
+add_test(NAME Cli.Limits COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/limits.sh $<TARGET_FILE:mhs_cli> ${MHS_TEST_DATA})
+set_tests_properties(Cli.Limits PROPERTIES LABELS "unit")

@@ -54,7 +54,7 @@ int run_grid(const grid_args& a) {
       const grid::octile_distance to_start{{problem.layout(), s.start_x, s.start_y}};
       r = bidirectional_search(problem, problem, start, goal, to_goal, to_start,
                                same_key_connector<grid::grid_problem<grid::connectivity::eight>>{&problem},
-                               {.weight = a.planner.w1, .stop = stop_for(a.planner)});
+                               {.weight = a.planner.w1, .stop = stop_for(a.planner, 64)});
     } else if (multi) {
       r = run_planner(a.planner, problem, start, is_goal, to_goal,
                       std::tuple{pivots->to(problem.layout(), s.goal_x, s.goal_y),

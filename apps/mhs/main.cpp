@@ -22,10 +22,29 @@ void add_planner_options(CLI::App& cmd, planner_options& o, bool with_bidirectio
          "astar | wastar (weight w1*w2) | smha | imha" +
              std::string(with_bidirectional ? " | bidirectional (A* from both ends, weight w1)" : ""))
       ->check(CLI::IsMember(allowed));
-  cmd.add_option("--w1", o.w1, "heuristic inflation, >= 1")->check(CLI::Range(1.0, 1e6));
-  cmd.add_option("--w2", o.w2, "anchor factor for SMHA*/IMHA*, >= 1")->check(CLI::Range(1.0, 1e6));
-  cmd.add_option("--time-limit", o.time_limit_s, "seconds per problem (0 = no limit)")
-      ->check(CLI::Range(0.0, 1e7));
+  add_number(cmd, "--w1", o.w1, 1.0, 1e6, "heuristic inflation, >= 1");
+  add_number(cmd, "--w2", o.w2, 1.0, 1e6, "anchor factor for SMHA*/IMHA*, >= 1");
+  add_number(cmd, "--time-limit", o.time_limit_s, 0.0, 1e7, "seconds per problem (default 10; 0 = no limit)");
+  cmd.add_option("--max-expansions", o.max_expansions, "expansion limit per problem")
+      ->check(CLI::PositiveNumber);
+  add_number(cmd, "--max-memory", o.max_memory_gib, 1e-4, 1024, "memory for search nodes, GiB (default 4)");
+}
+
+CLI::Option* add_number(CLI::App& cmd, const std::string& name, double& value, double lo, double hi,
+                        const std::string& help) {
+  return cmd
+      .add_option_function<std::string>(
+          name,
+          [&value, name, lo, hi](const std::string& text) {
+            const auto v = parse_double(text);
+            if (!v) throw CLI::ValidationError(name, "'" + text + "' is not a number");
+            if (*v < lo || *v > hi)
+              throw CLI::ValidationError(name, text + " is out of range [" + CLI::detail::to_string(lo) + ", " +
+                                                   CLI::detail::to_string(hi) + "]");
+            value = *v;
+          },
+          help)
+      ->type_name("NUMBER");
 }
 
 }  // namespace mhs::app

@@ -74,10 +74,10 @@ command add_plan_command(CLI::App& app) {
       ->check(CLI::IsMember({"smha", "imha", "hybrid-astar"}));
   cmd->add_flag("--bidirectional", a->options.bidirectional, "forward, backward, then a Reeds-Shepp join (Algorithm 1)");
   cmd->add_option("--vehicle", a->vehicle, "tpcap | leon | FILE.json");
-  cmd->add_option("--w1", a->options.w1, "SMHA*/IMHA* inflation, >= 1")->check(CLI::Range(1.0, 1e6));
-  cmd->add_option("--w2", a->options.w2, "SMHA*/IMHA* anchor factor, >= 1")->check(CLI::Range(1.0, 1e6));
-  cmd->add_option("--hybrid-weight", a->options.hybrid_weight, "Hybrid A* weight, >= 1")->check(CLI::Range(1.0, 1e6));
-  cmd->add_option("--time-limit", a->options.time_limit_s, "seconds (default 10)")->check(CLI::Range(0.001, 1e6));
+  add_number(*cmd, "--w1", a->options.w1, 1.0, 1e6, "SMHA*/IMHA* inflation, >= 1");
+  add_number(*cmd, "--w2", a->options.w2, 1.0, 1e6, "SMHA*/IMHA* anchor factor, >= 1");
+  add_number(*cmd, "--hybrid-weight", a->options.hybrid_weight, 1.0, 1e6, "Hybrid A* weight, >= 1");
+  add_number(*cmd, "--time-limit", a->options.time_limit_s, 0.001, 1e6, "seconds (default 10)");
   cmd->add_option("--max-expansions", a->options.max_expansions, "expansion limit")->check(CLI::Range(1.0, 1e12));
   cmd->add_option_function<double>(
          "--max-memory", [a](double gib) { a->options.max_memory_bytes = gib * (1u << 30); },

@@ -72,7 +72,7 @@ int solve_all(const puzzle_args& a, const std::vector<puzzle::puzzle_instance>& 
       };
       r = bidirectional_search(problem, problem, start, goal, puzzle::manhattan{}, to_board{start},
                                same_key_connector<puzzle::sliding_puzzle<N>>{&problem},
-                               {.weight = a.planner.w1, .stop = stop_for(a.planner)});
+                               {.weight = a.planner.w1, .stop = stop_for(a.planner, 64)});
     } else {
       r = run_planner(a.planner, problem, start, is_goal, puzzle::manhattan{},
                       std::tuple{puzzle::linear_conflict{}, puzzle::manhattan_plus_misplaced{}});
@@ -89,7 +89,9 @@ int solve_all(const puzzle_args& a, const std::vector<puzzle::puzzle_instance>& 
       if (r.cost == inst.optimal) ++optimal_matches;
     } else {
       std::cerr << "mhs puzzle: instance " << inst.id << ": " << to_string(r.status)
-                << (puzzle::solvable(start) ? "" : " (unsolvable parity)") << "\n";
+                << (puzzle::solvable(start) ? "" : " (unsolvable parity)")
+                << (r.stats.stopped_by == stop_reason::none ? "" : " by " + std::string(to_string(r.stats.stopped_by)))
+                << "\n";
     }
   }
   std::cerr << "mhs puzzle: " << solved << "/" << attempted << " solved, " << optimal_matches

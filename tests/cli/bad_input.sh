@@ -15,9 +15,10 @@ expect 2 "cannot open file" -- "$mhs" grid "$tmp/missing.map" "$scen"
 printf 'type octile\nheight 3\nwidth 2\nmap\n..\n..\n' >"$tmp/lie.map"
 expect 2 "lie.map: map has 2 rows, header says height 3" -- "$mhs" grid "$tmp/lie.map" "$scen"
 expect 2 "differs from the map" -- "$mhs" grid "$data/movingai/den312d.map" "$scen"
-expect 2 "w1" -- "$mhs" grid "$map" "$scen" --w1 -3
-expect 2 "w1" -- "$mhs" grid "$map" "$scen" --w1 0.5
-expect 2 "time-limit" -- "$mhs" grid "$map" "$scen" --time-limit abc
+expect 2 "w1: -3 is out of range" -- "$mhs" grid "$map" "$scen" --w1 -3
+expect 2 "w1: 0.5 is out of range" -- "$mhs" grid "$map" "$scen" --w1 0.5
+expect 2 "time-limit: 'abc' is not a number" -- "$mhs" grid "$map" "$scen" --time-limit abc
+expect 2 "time-limit: 'abc' is not a number" -- "$mhs" plan "$data/tpcap/Case1.csv" --time-limit abc
 expect 2 "planner" -- "$mhs" grid "$map" "$scen" --planner dfs
 expect 2 "bogus" -- "$mhs" grid "$map" "$scen" --bogus
 expect 2 "cannot open output file" -- "$mhs" grid "$map" "$scen" --csv /nonexistent/dir/out.csv

@@ -105,16 +105,6 @@ search_result<car_state, double> run_leg(const hybrid_domain& d, const car_state
   return {};
 }
 
-std::string stop_name(stop_reason r) {
-  switch (r) {
-    case stop_reason::time_limit: return "time_limit";
-    case stop_reason::expansion_limit: return "expansion_limit";
-    case stop_reason::node_limit: return "memory_limit";
-    case stop_reason::cancelled: return "cancelled";
-    default: return "";
-  }
-}
-
 void add_stats(plan_kpis& k, const search_stats& s) {
   k.expanded_states += s.expansions;
   k.iterations += s.iterations;
@@ -189,7 +179,7 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
     const auto r = run_leg(forward, start, is_goal, h_goal, o, deadline, o.max_expansions, rec);
     add_stats(result.kpis, r.stats);
     if (!r.solved()) {
-    result.stopped_by = stop_name(r.stats.stopped_by);
+    result.stopped_by = std::string(mhs::to_string(r.stats.stopped_by));
     return finish(status_name(r.status));
   }
     result.path = sample_states(forward, r.path, o.sample_step);
@@ -203,7 +193,7 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
   const auto fr = run_leg(forward, start, near_goal, h_goal, o, deadline, o.max_expansions, rec);
   add_stats(result.kpis, fr.stats);
   if (!fr.solved()) {
-    result.stopped_by = stop_name(fr.stats.stopped_by);
+    result.stopped_by = std::string(mhs::to_string(fr.stats.stopped_by));
     return finish(status_name(fr.status));
   }
   auto fwd_samples = sample_states(forward, fr.path, o.sample_step);
@@ -239,7 +229,7 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
     const auto rest = run_leg(forward, from, is_goal, h_goal, o, deadline, left, rec);
     add_stats(result.kpis, rest.stats);
     if (!rest.solved()) {
-    result.stopped_by = stop_name(rest.stats.stopped_by);
+    result.stopped_by = std::string(mhs::to_string(rest.stats.stopped_by));
     return finish(status_name(rest.status));
   }
     auto more = sample_states(forward, rest.path, o.sample_step);
@@ -248,7 +238,7 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
     return finish("solved");
   }
   if (!br.solved()) {
-    result.stopped_by = stop_name(br.stats.stopped_by);
+    result.stopped_by = std::string(mhs::to_string(br.stats.stopped_by));
     return finish(status_name(br.status));
   }
   // The backward samples driven in forward time: reversed, directions flipped.

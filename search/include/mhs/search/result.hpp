@@ -28,6 +28,17 @@ constexpr std::string_view to_string(status s) {
 /// Why a stopped search stopped.
 enum class stop_reason { none, time_limit, expansion_limit, node_limit, cancelled };
 
+constexpr std::string_view to_string(stop_reason r) {
+  switch (r) {
+    case stop_reason::time_limit: return "time_limit";
+    case stop_reason::expansion_limit: return "expansion_limit";
+    case stop_reason::node_limit: return "memory_limit";
+    case stop_reason::cancelled: return "cancelled";
+    case stop_reason::none: return "";
+  }
+  return "";
+}
+
 struct search_stats {
   std::uint64_t expansions = 0;  ///< states expanded (a state expanded twice counts twice)
   std::uint64_t generated = 0;   ///< successors produced by the problem
