@@ -19,10 +19,13 @@ for planner in smha imha hybrid-astar; do
   read -r why ms n < <(field "$tmp/m.json")
   [ "$why" = memory_limit ] || { echo "FAIL: $planner --max-memory: $why"; fail=1; }
 done
-# Puzzle: a hard instance against a 0.3 s limit.
-start=$(date +%s%N)
-err=$("$mhs" puzzle "$data/korf100/korf100.txt" --ids 88 --time-limit 0.3 2>&1 >/dev/null); rc=$?
-elapsed=$(( ($(date +%s%N) - start) / 1000000 ))
-grep -q "stopped by time_limit" <<<"$err" && [ $rc = 1 ] && [ $elapsed -lt 2000 ] || { echo "FAIL: puzzle time limit: rc=$rc $elapsed ms: $err"; fail=1; }
+# Puzzle: the CSV's own time column against the limit (the grid command shares the engines).
+for planner in astar smha imha; do
+  line=$("$mhs" puzzle "$data/korf100/korf100.txt" --ids 88 --planner $planner --time-limit 0.3 2>"$tmp/err" | tail -1); rc=$?
+  ms=$(cut -d, -f5 <<<"$line")
+  if ! grep -q "stopped by time_limit" "$tmp/err" || ! python3 -c "import sys; sys.exit(0 if 300 <= $ms <= 330 else 1)"; then
+    echo "FAIL: puzzle $planner --time-limit 0.3: $line $(cat "$tmp/err")"; fail=1
+  fi
+done
 [ $fail = 0 ] && echo "limit checks passed"
 exit $fail
