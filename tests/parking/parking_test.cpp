@@ -229,7 +229,12 @@ INSTANTIATE_TEST_SUITE_P(Planners, TpcapPlanning,
                          ::testing::Values(planner_case{planner_kind::smha, false},
                                            planner_case{planner_kind::smha, true},
                                            planner_case{planner_kind::hybrid_astar, false},
-                                           planner_case{planner_kind::imha, false}));
+                                           planner_case{planner_kind::imha, false}),
+                         [](const ::testing::TestParamInfo<planner_case>& info) {
+                           std::string n = to_string(info.param.kind) + (info.param.bidirectional ? "_bidirectional" : "");
+                           for (char& c : n) c = c == '-' ? '_' : c;
+                           return n;
+                         });
 
 TEST(Planning, WalledOffGoalIsNoSolutionAtOnce) {
   // Case 11 (start and goal 30 m apart) with the goal boxed in by four walls 0.5 m clear of its
