@@ -117,7 +117,7 @@ search_result<typename P::state_type, typename P::cost_type> bidirectional_searc
     });
   };
 
-  // One expansion on one side; returns false when that side's open list is empty.
+  // One expansion on one side (its open list is not empty).
   const auto step = [&](auto& problem, auto& table, auto& open, const auto& h, bool is_forward) {
     const auto eval_h = [&](const state& s, auto& hv) { hv[0] = static_cast<cost>(h(s)); };
     const node_index cur = open.pop();
