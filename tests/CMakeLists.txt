@@ -43,4 +43,4 @@ set_tests_properties(Cli.BadInput PROPERTIES LABELS "unit")
 add_test(NAME Cli.Determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh $<TARGET_FILE:mhs_cli> ${MHS_TEST_DATA})
 set_tests_properties(Cli.Determinism PROPERTIES LABELS "unit")
 add_test(NAME Cli.Limits COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/limits.sh $<TARGET_FILE:mhs_cli> ${MHS_TEST_DATA})
-set_tests_properties(Cli.Limits PROPERTIES LABELS "unit")
+set_tests_properties(Cli.Limits PROPERTIES LABELS "unit" RUN_SERIAL TRUE)  # timing: alone on the machine

@@ -204,7 +204,9 @@ TEST_P(TpcapPlanning, EveryPathPassesTheExactVerifier) {
   const vehicle v = tpcap_vehicle();
   int solved = 0;
   for (int i = 1; i <= 20; ++i) {
-    if (i == 7) continue;  // tight parallel slot: not solved yet (docs/parking.md)
+    // Case 7's slot leaves centimetres: only the bidirectional planner, whose backward leg
+    // retries the goal pocket on the fine lattice, gets out of it (docs/parking.md).
+    if (i == 7 && !GetParam().bidirectional) continue;
     const auto s = load_tpcap(case_path(i));
     plan_options o;
     o.planner = GetParam().kind;
@@ -222,14 +224,16 @@ TEST_P(TpcapPlanning, EveryPathPassesTheExactVerifier) {
     EXPECT_GT(r.kpis.expanded_states, 0u);
     ++solved;
   }
-  EXPECT_EQ(solved, 19);
+  EXPECT_EQ(solved, GetParam().bidirectional ? 20 : 19);
 }
 
 INSTANTIATE_TEST_SUITE_P(Planners, TpcapPlanning,
                          ::testing::Values(planner_case{planner_kind::smha, false},
                                            planner_case{planner_kind::smha, true},
                                            planner_case{planner_kind::hybrid_astar, false},
-                                           planner_case{planner_kind::imha, false}),
+                                           planner_case{planner_kind::imha, false},
+                                           planner_case{planner_kind::imha, true},
+                                           planner_case{planner_kind::hybrid_astar, true}),
                          [](const ::testing::TestParamInfo<planner_case>& info) {
                            std::string n = to_string(info.param.kind) + (info.param.bidirectional ? "_bidirectional" : "");
                            for (char& c : n) c = c == '-' ? '_' : c;

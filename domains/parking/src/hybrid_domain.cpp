@@ -6,9 +6,9 @@
 
 namespace mhs::parking {
 
-hybrid_domain::hybrid_domain(const vehicle& v, const collision_checker& checker, const pose2d& goal,
-                             double sample_step, const domain_options& o)
-    : vehicle_(&v), checker_(&checker), goal_(goal), sample_step_(sample_step),
+hybrid_domain::hybrid_domain(const vehicle& v, const collision_checker& checker, const pose2d& root,
+                             const pose2d& goal, double sample_step, const domain_options& o)
+    : vehicle_(&v), checker_(&checker), root_(root), goal_(goal), sample_step_(sample_step),
       radius_(v.min_turning_radius()), options_(o) {
   const int n = std::max(3, o.steering_angles | 1);
   for (int i = 0; i < n; ++i) {
@@ -18,19 +18,25 @@ hybrid_domain::hybrid_domain(const vehicle& v, const collision_checker& checker,
 }
 
 hybrid_domain::key_type hybrid_domain::key(const car_state& s) const {
-  const auto ix = static_cast<std::int64_t>(std::floor(s.x / options_.xy_resolution));
-  const auto iy = static_cast<std::int64_t>(std::floor(s.y / options_.xy_resolution));
-  const double t = wrap_angle(s.theta) + std::numbers::pi;  // (0, 2 pi]
-  auto it = static_cast<std::int64_t>(std::floor(t / (2 * std::numbers::pi) * options_.heading_bins));
-  it %= options_.heading_bins;
-  const auto u = [](std::int64_t v) { return static_cast<std::uint64_t>(v + (1 << 23)) & 0xFFFFFF; };
   // The analytic goal is its own node, apart from the lattice.
-  return s.analytic ? ~0ull : (u(ix) << 40) | (u(iy) << 16) | static_cast<std::uint64_t>(it);
+  if (s.analytic) return ~0ull;
+  const bool tight = room(s) < options_.tight_room;
+  const double res = tight ? options_.tight_xy_resolution : options_.xy_resolution;
+  const int bins = tight ? options_.tight_heading_bins : options_.heading_bins;
+  const double shift = 0.5 + options_.lattice_shift;
+  const auto ix = static_cast<std::int64_t>(std::floor((s.x - root_.x) / res + shift));
+  const auto iy = static_cast<std::int64_t>(std::floor((s.y - root_.y) / res + shift));
+  const double t = wrap_angle(s.theta - root_.theta) + std::numbers::pi;  // (0, 2 pi]
+  auto it = static_cast<std::int64_t>(std::floor(t / (2 * std::numbers::pi) * bins));
+  it %= bins;
+  const auto u = [](std::int64_t v) { return static_cast<std::uint64_t>(v + (1 << 22)) & 0x7FFFFF; };
+  return (static_cast<std::uint64_t>(tight) << 63) | (u(ix) << 40) | (u(iy) << 16) |
+         static_cast<std::uint64_t>(it);
 }
 
 double hybrid_domain::adaptive_step(const car_state& s) const {
-  const double room = checker_->clearance(s.pose()) - checker_->disk_radius();
-  return std::clamp(room, options_.min_step, options_.max_step);
+  const double r = room(s);
+  return std::clamp(r, r < options_.tight_room ? options_.tight_min_step : options_.min_step, options_.max_step);
 }
 
 pose2d hybrid_domain::arc_pose(const pose2d& p, int dir, double k, double d) const {

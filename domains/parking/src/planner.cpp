@@ -142,8 +142,8 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
     }
   }
 
-  const hybrid_domain forward(v, checker, s.goal, o.sample_step, o.domain);
   const holonomic_heuristic h_goal(grid, v, o.heuristic_resolution, s.goal);
+  const hybrid_domain forward(v, checker, s.start, s.goal, o.sample_step, o.domain);
   std::vector<pose2d>* rec = o.record_expansions ? &result.expanded : nullptr;
   const car_state start{s.start.x, s.start.y, s.start.theta, 0, 0, false, 0};
 
@@ -176,13 +176,25 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
 
   const auto is_goal = [](const car_state& c) { return c.analytic; };
   if (!o.bidirectional) {
-    const auto r = run_leg(forward, start, is_goal, h_goal, o, deadline, o.max_expansions, rec);
+    auto r = run_leg(forward, start, is_goal, h_goal, o, deadline, o.max_expansions, rec);
     add_stats(result.kpis, r.stats);
+    std::optional<hybrid_domain> retry;
+    // The coarse lattice ran dry (a start or goal pocket with little room): retry on a lattice
+    // shifted by half a cell, then with the fine lattice in tight spots.
+    for (int attempt = 0; attempt < 2 && r.status == status::no_solution; ++attempt) {
+      domain_options retry_opts = o.domain;
+      retry_opts.lattice_shift = 0.5;
+      if (attempt == 1) retry_opts.tight_room = o.tight_room;
+      retry.emplace(v, checker, s.start, s.goal, o.sample_step, retry_opts);
+      const std::uint64_t left = o.max_expansions > result.kpis.expanded_states ? o.max_expansions - result.kpis.expanded_states : 0;
+      r = run_leg(*retry, start, is_goal, h_goal, o, deadline, left, rec);
+      add_stats(result.kpis, r.stats);
+    }
     if (!r.solved()) {
-    result.stopped_by = std::string(mhs::to_string(r.stats.stopped_by));
-    return finish(status_name(r.status));
-  }
-    result.path = sample_states(forward, r.path, o.sample_step);
+      result.stopped_by = std::string(mhs::to_string(r.stats.stopped_by));
+      return finish(status_name(r.status));
+    }
+    result.path = sample_states(retry ? *retry : forward, r.path, o.sample_step);
     return finish("solved");
   }
 
@@ -207,18 +219,26 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
   const pose2d fwd_end = fr.path.back().pose();
   domain_options back_opts = o.domain;
   back_opts.time_reversed = true;
+  back_opts.analytic_radius = o.d_fw2;
   const holonomic_heuristic h_fwd_end(grid, v, o.heuristic_resolution, fwd_end);
   const car_state goal_state{s.goal.x, s.goal.y, s.goal.theta, 0, 0, false, 0};
   std::optional<hybrid_domain> backward;
   search_result<car_state, double> br;
-  // If the states within d_fw2 cannot be reached (a tight goal pocket), retry with joins
-  // allowed from every backward state.
-  for (const double radius : {o.d_fw2, std::numeric_limits<double>::infinity()}) {
-    back_opts.analytic_radius = radius;
-    backward.emplace(v, checker, fwd_end, o.sample_step, back_opts);
+  // If the coarse lattice cannot leave the goal's pocket (a slot with centimetres to spare),
+  // retry with the fine lattice in tight spots and joins allowed from every state.
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    if (attempt == 1) {
+      back_opts.tight_room = o.tight_room;
+      back_opts.analytic_radius = std::numeric_limits<double>::infinity();
+    }
+    backward.emplace(v, checker, s.goal, fwd_end, o.sample_step, back_opts);
     const std::uint64_t left = o.max_expansions > result.kpis.expanded_states ? o.max_expansions - result.kpis.expanded_states : 0;
-    br = run_leg(*backward, goal_state, is_goal, h_fwd_end, o, deadline, left, rec);
+    // The fine retry gets a bounded share, so the forward fallback below keeps its chance.
+    const std::uint64_t budget = attempt == 1 ? std::min(left, o.tight_expansions) : left;
+    br = run_leg(*backward, goal_state, is_goal, h_fwd_end, o, deadline, budget, rec);
     add_stats(result.kpis, br.stats);
+    if (attempt == 1 && br.status == status::stopped && br.stats.stopped_by == stop_reason::expansion_limit && budget < left)
+      br.status = status::no_solution;
     if (br.status != status::no_solution) break;
   }
   if (br.status == status::no_solution) {

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "mhs/heuristics/reeds_shepp.hpp"
@@ -33,6 +34,17 @@ struct domain_options {
   int steering_angles = 3;     ///< odd, >= 3: max left ... straight ... max right
   double min_step = 0.3;       ///< shortest primitive, metres
   double max_step = 3.0;       ///< longest primitive, in free space
+  /// In tight spots — where the room beyond the covering disks is below `tight_room` — the
+  /// lattice and the shortest step become fine, so that a car in a slot with centimetres to
+  /// spare can still wiggle out. Off by default; the planner turns it on (at room 0, where the
+  /// disks reach obstacles) only for a goal whose pocket the coarse lattice cannot leave.
+  double tight_room = -std::numeric_limits<double>::infinity();
+  double tight_xy_resolution = 0.02;
+  int tight_heading_bins = 3600;
+  double tight_min_step = 0.02;
+  /// Shifts the lattice by this fraction of a cell in x and y (a retry on a shifted lattice
+  /// keeps other states apart than the first try did).
+  double lattice_shift = 0.0;
   double reverse_factor = 1.0;
   double switch_penalty = 0.0;
   bool analytic_expansion = true;
@@ -49,8 +61,10 @@ class hybrid_domain {
   using key_type = std::uint64_t;
   using cost_type = double;
 
-  hybrid_domain(const vehicle& v, const collision_checker& checker, const pose2d& goal,
-                double sample_step, const domain_options& o);
+  /// `root` is where the search starts: the lattice is aligned to it, so the root's own cell
+  /// is centred the same way for the forward and the backward leg.
+  hybrid_domain(const vehicle& v, const collision_checker& checker, const pose2d& root,
+                const pose2d& goal, double sample_step, const domain_options& o);
 
   key_type key(const car_state& s) const;
 
@@ -113,12 +127,14 @@ class hybrid_domain {
 
  private:
   double adaptive_step(const car_state& s) const;
+  double room(const car_state& s) const { return checker_->clearance(s.pose()) - checker_->disk_radius(); }
   bool drive(const car_state& s, std::int8_t dir, std::int8_t steer, double length, car_state& out) const;
   bool shoot(const car_state& s, car_state& out, double& cost) const;
   pose2d arc_pose(const pose2d& p, int dir, double curvature, double d) const;
 
   const vehicle* vehicle_;
   const collision_checker* checker_;
+  pose2d root_;
   pose2d goal_;
   double sample_step_;
   double radius_;

@@ -4,6 +4,7 @@
 // heuristic tables, search and path sampling; `time_ms` covers all of it.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -31,8 +32,15 @@ struct plan_options {
   double margin = 5.0;                ///< planning region: bounding box plus this, metres
   std::size_t max_cells = 50'000'000;
   double sample_step = 0.1;           ///< output and collision sampling, metres
-  double d_fw1 = 8.0, d_fw2 = 3.0;    ///< bidirectional: forward leg stop radius, backward leg radius
+  double d_fw1 = 8.0;  ///< bidirectional: the forward leg stops within this of the goal
+  /// bidirectional: the backward leg tries joins from states within this of the forward end
+  /// (infinite by default: every backward state tries, and the first good join ends the leg)
+  double d_fw2 = std::numeric_limits<double>::infinity();
   bool record_expansions = false;     ///< keep expanded poses (for pictures)
+  /// Bidirectional: when the backward leg cannot leave the goal's pocket on the coarse lattice,
+  /// it is retried with the fine lattice wherever the room beyond the disks is below this.
+  double tight_room = 0.0;
+  std::uint64_t tight_expansions = 50'000;  ///< expansion budget of that fine retry
 };
 
 struct plan_kpis {
