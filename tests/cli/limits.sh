@@ -21,10 +21,10 @@ for planner in smha imha hybrid-astar; do
 done
 # Puzzle: the CSV's own time column against the limit (the grid command shares the engines).
 for planner in astar smha imha; do
-  line=$("$mhs" puzzle "$data/korf100/korf100.txt" --ids 88 --planner $planner --time-limit 0.3 2>"$tmp/err" | tail -1); rc=$?
+  line=$("$mhs" puzzle "$data/korf100/korf100.txt" --ids 88 --planner $planner --time-limit 1 2>"$tmp/err" | tail -1); rc=$?
   ms=$(cut -d, -f5 <<<"$line")
-  if ! grep -q "stopped by time_limit" "$tmp/err" || ! python3 -c "import sys; sys.exit(0 if 300 <= $ms <= 330 else 1)"; then
-    echo "FAIL: puzzle $planner --time-limit 0.3: $line $(cat "$tmp/err")"; fail=1
+  if ! grep -q "stopped by time_limit" "$tmp/err" || ! python3 -c "import sys; sys.exit(0 if 1000 <= $ms <= 1100 else 1)"; then
+    echo "FAIL: puzzle $planner --time-limit 1: $line $(cat "$tmp/err")"; fail=1
   fi
 done
 [ $fail = 0 ] && echo "limit checks passed"

@@ -175,6 +175,10 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
   if (!h_goal.reachable(s.start)) return finish("no_solution");
 
   const auto is_goal = [](const car_state& c) { return c.analytic; };
+  // The expansion limit covers all legs and retries of one plan together.
+  const auto expansions_left = [&]() -> std::uint64_t {
+    return o.max_expansions > result.kpis.expanded_states ? o.max_expansions - result.kpis.expanded_states : 0;
+  };
   if (!o.bidirectional) {
     auto r = run_leg(forward, start, is_goal, h_goal, o, deadline, o.max_expansions, rec);
     add_stats(result.kpis, r.stats);
@@ -186,7 +190,7 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
       retry_opts.lattice_shift = 0.5;
       if (attempt == 1) retry_opts.tight_room = o.tight_room;
       retry.emplace(v, checker, s.start, s.goal, o.sample_step, retry_opts);
-      const std::uint64_t left = o.max_expansions > result.kpis.expanded_states ? o.max_expansions - result.kpis.expanded_states : 0;
+      const std::uint64_t left = expansions_left();
       r = run_leg(*retry, start, is_goal, h_goal, o, deadline, left, rec);
       add_stats(result.kpis, r.stats);
     }
@@ -232,7 +236,7 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
       back_opts.analytic_radius = std::numeric_limits<double>::infinity();
     }
     backward.emplace(v, checker, s.goal, fwd_end, o.sample_step, back_opts);
-    const std::uint64_t left = o.max_expansions > result.kpis.expanded_states ? o.max_expansions - result.kpis.expanded_states : 0;
+    const std::uint64_t left = expansions_left();
     // The fine retry gets a bounded share, so the forward fallback below keeps its chance.
     const std::uint64_t budget = attempt == 1 ? std::min(left, o.tight_expansions) : left;
     br = run_leg(*backward, goal_state, is_goal, h_fwd_end, o, deadline, budget, rec);
@@ -245,7 +249,7 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
     // The goal's neighbourhood cannot be left backwards at all: finish forwards from the
     // forward end instead, where analytic shots into the goal may still succeed.
     const car_state from = fr.path.back();
-    const std::uint64_t left = o.max_expansions > result.kpis.expanded_states ? o.max_expansions - result.kpis.expanded_states : 0;
+    const std::uint64_t left = expansions_left();
     const auto rest = run_leg(forward, from, is_goal, h_goal, o, deadline, left, rec);
     add_stats(result.kpis, rest.stats);
     if (!rest.solved()) {
