@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace mhs::parking {
@@ -20,7 +21,10 @@ hybrid_domain::hybrid_domain(const vehicle& v, const collision_checker& checker,
 hybrid_domain::key_type hybrid_domain::key(const car_state& s) const {
   // The analytic goal is its own node, apart from the lattice.
   if (s.analytic) return ~0ull;
-  const bool tight = room(s) < options_.tight_room;
+  // The clearance lookup is skipped when the fine lattice is off (the usual case): key() runs
+  // for every successor.
+  const bool tight = options_.tight_room > -std::numeric_limits<double>::infinity() &&
+                     room(s) < options_.tight_room;
   const double res = tight ? options_.tight_xy_resolution : options_.xy_resolution;
   const int bins = tight ? options_.tight_heading_bins : options_.heading_bins;
   const double shift = 0.5 + options_.lattice_shift;

@@ -171,6 +171,12 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
     return result;
   };
 
+  // A search that did not solve ends the plan with its status and the reason it stopped.
+  const auto fail = [&](const search_result<car_state, double>& r) {
+    result.stopped_by = std::string(mhs::to_string(r.stats.stopped_by));
+    return finish(status_name(r.status));
+  };
+
   // The 2D table tells at once when the goal is cut off from the start.
   if (!h_goal.reachable(s.start)) return finish("no_solution");
 
@@ -194,10 +200,7 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
       r = run_leg(*retry, start, is_goal, h_goal, o, deadline, left, rec);
       add_stats(result.kpis, r.stats);
     }
-    if (!r.solved()) {
-      result.stopped_by = std::string(mhs::to_string(r.stats.stopped_by));
-      return finish(status_name(r.status));
-    }
+    if (!r.solved()) return fail(r);
     result.path = sample_states(retry ? *retry : forward, r.path, o.sample_step);
     return finish("solved");
   }
@@ -208,10 +211,7 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
   };
   const auto fr = run_leg(forward, start, near_goal, h_goal, o, deadline, o.max_expansions, rec);
   add_stats(result.kpis, fr.stats);
-  if (!fr.solved()) {
-    result.stopped_by = std::string(mhs::to_string(fr.stats.stopped_by));
-    return finish(status_name(fr.status));
-  }
+  if (!fr.solved()) return fail(fr);
   auto fwd_samples = sample_states(forward, fr.path, o.sample_step);
   if (fr.path.back().analytic) {
     result.path = std::move(fwd_samples);
@@ -252,19 +252,13 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
     const std::uint64_t left = expansions_left();
     const auto rest = run_leg(forward, from, is_goal, h_goal, o, deadline, left, rec);
     add_stats(result.kpis, rest.stats);
-    if (!rest.solved()) {
-    result.stopped_by = std::string(mhs::to_string(rest.stats.stopped_by));
-    return finish(status_name(rest.status));
-  }
+    if (!rest.solved()) return fail(rest);
     auto more = sample_states(forward, rest.path, o.sample_step);
     result.path = std::move(fwd_samples);
     result.path.insert(result.path.end(), more.begin() + 1, more.end());
     return finish("solved");
   }
-  if (!br.solved()) {
-    result.stopped_by = std::string(mhs::to_string(br.stats.stopped_by));
-    return finish(status_name(br.status));
-  }
+  if (!br.solved()) return fail(br);
   // The backward samples driven in forward time: reversed, directions flipped.
   const auto back_samples = sample_states(*backward, br.path, o.sample_step);
   result.path = std::move(fwd_samples);
