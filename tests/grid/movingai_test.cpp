@@ -2,6 +2,7 @@
 // "version 1.0"), and one-line errors for malformed input.
 #include <gtest/gtest.h>
 
+#include "../expect_input_error.hpp"
 #include "mhs/common/input_error.hpp"
 #include "mhs/grid/movingai.hpp"
 
@@ -41,38 +42,20 @@ TEST(MovingAi, CrlfBlankLinesAndVersionOnePointZero) {
   EXPECT_DOUBLE_EQ(s[0].optimal, 2.41421);
 }
 
-void expect_error(const std::function<void()>& f, const std::string& fragment) {
-  try {
-    f();
-    ADD_FAILURE() << "no error; expected " << fragment;
-  } catch (const mhs::input_error& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find(fragment), std::string::npos) << what;
-    EXPECT_EQ(what.find('\n'), std::string::npos) << "error must be one line: " << what;
-  }
-}
-
 TEST(MovingAi, BadInputGivesOneLineErrors) {
   using mhs::grid::parse_movingai_map;
   using mhs::grid::parse_movingai_scen;
-  expect_error([] { parse_movingai_map("type octile\nheight 3\nwidth 2\nmap\n..\n..\n", "lie.map"); },
-               "lie.map: map has 2 rows, header says height 3");
-  expect_error([] { parse_movingai_map("type octile\nheight 1\nwidth 3\nmap\n..\n", "w.map"); },
-               "w.map: line 5: row has 2 cells");
-  expect_error([] { parse_movingai_map("type octile\nheight 1\nwidth 2\nmap\n.x\n", "t.map"); },
-               "unknown terrain character 'x'");
-  expect_error([] { parse_movingai_map("", "e.map"); }, "e.map: missing height or width");
-  expect_error([] { mhs::grid::load_movingai_map("/nonexistent/file.map"); }, "cannot open file");
+  expect_input_error([] { parse_movingai_map("type octile\nheight 3\nwidth 2\nmap\n..\n..\n", "lie.map"); }, {"lie.map: map has 2 rows, header says height 3"});
+  expect_input_error([] { parse_movingai_map("type octile\nheight 1\nwidth 3\nmap\n..\n", "w.map"); }, {"w.map: line 5: row has 2 cells"});
+  expect_input_error([] { parse_movingai_map("type octile\nheight 1\nwidth 2\nmap\n.x\n", "t.map"); }, {"unknown terrain character 'x'"});
+  expect_input_error([] { parse_movingai_map("", "e.map"); }, {"e.map: missing height or width"});
+  expect_input_error([] { mhs::grid::load_movingai_map("/nonexistent/file.map"); }, {"cannot open file"});
   const auto m = parse_movingai_map("type octile\nheight 2\nwidth 2\nmap\n.@\n..\n", "m");
-  expect_error([&] { parse_movingai_scen("version 1\n0 m 2 2 0 0 5 5 1\n", "off.scen", &m); },
-               "off.scen: line 2: start or goal off the map");
-  expect_error([&] { parse_movingai_scen("version 1\n0 m 2 2 0 0 1 0 1\n", "wall.scen", &m); },
-               "start or goal on a blocked cell");
-  expect_error([&] { parse_movingai_scen("version 1\n0 m 3 2 0 0 1 1 1\n", "size.scen", &m); },
-               "differs from the map's 2x2");
-  expect_error([&] { parse_movingai_scen("version 2\n", "v.scen", &m); }, "expected 'version 1'");
-  expect_error([&] { parse_movingai_scen("version 1\n0 m 2 2 0 0 1\n", "f.scen", &m); },
-               "expected 9 fields");
+  expect_input_error([&] { parse_movingai_scen("version 1\n0 m 2 2 0 0 5 5 1\n", "off.scen", &m); }, {"off.scen: line 2: start or goal off the map"});
+  expect_input_error([&] { parse_movingai_scen("version 1\n0 m 2 2 0 0 1 0 1\n", "wall.scen", &m); }, {"start or goal on a blocked cell"});
+  expect_input_error([&] { parse_movingai_scen("version 1\n0 m 3 2 0 0 1 1 1\n", "size.scen", &m); }, {"differs from the map's 2x2"});
+  expect_input_error([&] { parse_movingai_scen("version 2\n", "v.scen", &m); }, {"expected 'version 1'"});
+  expect_input_error([&] { parse_movingai_scen("version 1\n0 m 2 2 0 0 1\n", "f.scen", &m); }, {"expected 9 fields"});
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <random>
 #include <sstream>
 
+#include "../expect_input_error.hpp"
 #include "exact_verifier.hpp"
 #include "mhs/common/input_error.hpp"
 #include "mhs/parking/collision.hpp"
@@ -80,15 +81,7 @@ TEST(Tpcap, RepeatedVerticesAreDropped) {
 
 TEST(Tpcap, BadFilesGiveOneLineErrors) {
   const auto expect = [](const std::string& text, const std::string& fragment) {
-    try {
-      parse_tpcap(text, "bad.csv");
-      ADD_FAILURE() << "no error for: " << text;
-    } catch (const mhs::input_error& e) {
-      const std::string w = e.what();
-      EXPECT_NE(w.find("bad.csv"), std::string::npos) << w;
-      EXPECT_NE(w.find(fragment), std::string::npos) << w;
-      EXPECT_EQ(w.find('\n'), std::string::npos) << w;
-    }
+    expect_input_error([&] { parse_tpcap(text, "bad.csv"); }, {"bad.csv", fragment});
   };
   expect("", "empty file");
   expect("1,2,3,4,5,6", "at least 7 values");

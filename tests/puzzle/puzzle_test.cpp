@@ -6,6 +6,7 @@
 #include <queue>
 #include <unordered_map>
 
+#include "../expect_input_error.hpp"
 #include "mhs/common/input_error.hpp"
 #include "mhs/puzzle/instances.hpp"
 #include "mhs/puzzle/puzzle_heuristics.hpp"
@@ -134,12 +135,7 @@ TEST(EightPuzzle, UnsolvableParityIsDetected) {
 
 TEST(Instances, BadLinesGiveOneLineErrors) {
   const auto expect = [](const std::string& text, const std::string& fragment) {
-    try {
-      parse_instances(text, "bad.txt");
-      ADD_FAILURE() << "no error for " << text;
-    } catch (const mhs::input_error& e) {
-      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-    }
+    expect_input_error([&] { parse_instances(text, "bad.txt"); }, {fragment});
   };
   expect("1 2 3\n0 1 2 3 4 5 6 7\n", "expected 9, 16 or 25 tiles, found 8");
   expect("0 1 2 3 4 5 6 7 7\n", "duplicate tile 7");
