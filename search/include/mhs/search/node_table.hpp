@@ -30,54 +30,95 @@ struct search_node {
 
 namespace detail {
 
-/// Key -> index map for arbitrary hashable keys. Keys are read back from the owner's key vector,
-/// so the table itself stores only 32-bit indices.
+/// A growable array kept in fixed blocks of 2^BlockBits elements: growing never moves or copies
+/// what is stored, so its cost is spread evenly instead of a pause proportional to the size
+/// (which a time limit would feel) and references stay valid.
+template <class T, unsigned BlockBits = 16>
+class block_vector {
+ public:
+  T& operator[](std::size_t i) { return blocks_[i >> BlockBits][i & mask]; }
+  const T& operator[](std::size_t i) const { return blocks_[i >> BlockBits][i & mask]; }
+  std::size_t size() const { return size_; }
+  void push_back(T v) {
+    const std::size_t b = size_ >> BlockBits;
+    if (b == blocks_.size()) blocks_.emplace_back().reserve(mask + 1);
+    blocks_[b].push_back(std::move(v));
+    ++size_;
+  }
+  /// Empties the array but keeps the blocks' memory.
+  void clear() {
+    for (auto& b : blocks_) b.clear();
+    size_ = 0;
+  }
+
+ private:
+  static constexpr std::size_t mask = (std::size_t{1} << BlockBits) - 1;
+  std::vector<std::vector<T>> blocks_;
+  std::size_t size_ = 0;
+};
+
+/// Key -> index map for arbitrary hashable keys. Keys are read back from the owner's key vector;
+/// each slot keeps the node index and 32 bits of the key's mixed hash, so a probe compares keys
+/// only when the hashes agree, and growing re-places slots without reading a single key (the
+/// rehash is a sequential pass, which keeps a time limit from being overshot by a big table).
 template <class Key, class Hash>
 class hashed_key_index {
  public:
-  node_index find(const Key& k, const std::vector<Key>& keys) const {
+  template <class Keys>
+  node_index find(const Key& k, const Keys& keys) const {
     if (slots_.empty()) return no_node;
-    for (std::size_t i = slot_of(k);; i = (i + 1) & mask_) {
-      const node_index n = slots_[i];
-      if (n == no_node) return no_node;
-      if (keys[n] == k) return n;
+    const std::uint32_t tag = tag_of(k);
+    for (std::size_t i = tag & mask_;; i = (i + 1) & mask_) {
+      const slot& s = slots_[i];
+      if (s.node == no_node) return no_node;
+      if (s.tag == tag && keys[s.node] == k) return s.node;
     }
   }
 
   /// Points k at node n (k may or may not be present already).
-  void assign(const Key& k, node_index n, const std::vector<Key>& keys) {
-    if ((count_ + 1) * 4 > slots_.size() * 3) grow(keys);
-    for (std::size_t i = slot_of(k);; i = (i + 1) & mask_) {
-      node_index& slot = slots_[i];
-      if (slot == no_node) {
-        slot = n;
+  template <class Keys>
+  void assign(const Key& k, node_index n, const Keys& keys) {
+    if ((count_ + 1) * 4 > slots_.size() * 3) grow();
+    const std::uint32_t tag = tag_of(k);
+    for (std::size_t i = tag & mask_;; i = (i + 1) & mask_) {
+      slot& s = slots_[i];
+      if (s.node == no_node) {
+        s = {n, tag};
         ++count_;
         return;
       }
-      if (keys[slot] == k) {
-        slot = n;
+      if (s.tag == tag && keys[s.node] == k) {
+        s.node = n;
         return;
       }
     }
   }
 
  private:
-  std::size_t slot_of(const Key& k) const {
+  struct slot {
+    node_index node = no_node;
+    std::uint32_t tag = 0;
+  };
+
+  static std::uint32_t tag_of(const Key& k) {
     // Fibonacci mixing guards against weak std::hash implementations (identity on integers).
     const std::uint64_t h = static_cast<std::uint64_t>(Hash{}(k)) * 0x9E3779B97F4A7C15ull;
-    return static_cast<std::size_t>(h >> 32 ^ h) & mask_;
+    return static_cast<std::uint32_t>(h >> 32 ^ h);
   }
 
-  void grow(const std::vector<Key>& keys) {
-    std::vector<node_index> old = std::move(slots_);
-    slots_.assign(old.empty() ? 1024 : old.size() * 2, no_node);
+  void grow() {
+    std::vector<slot> old = std::move(slots_);
+    slots_.assign(old.empty() ? 1024 : old.size() * 2, slot{});
     mask_ = slots_.size() - 1;
-    count_ = 0;
-    for (node_index n : old)
-      if (n != no_node) assign(keys[n], n, keys);
+    for (const slot& s : old) {
+      if (s.node == no_node) continue;
+      std::size_t i = s.tag & mask_;
+      while (slots_[i].node != no_node) i = (i + 1) & mask_;
+      slots_[i] = s;
+    }
   }
 
-  std::vector<node_index> slots_;
+  std::vector<slot> slots_;
   std::size_t mask_ = 0;
   std::size_t count_ = 0;
 };
@@ -96,7 +137,7 @@ class node_table {
   /// Memory one node costs across the engine (node, key, hash slots at <= 3/4 load, and an
   /// open-list entry plus position per queue), for turning a memory budget into max_nodes.
   static constexpr std::size_t bytes_per_node =
-      sizeof(node) + sizeof(key_type) + 2 * sizeof(node_index) + NumHeuristics * (24 + sizeof(std::uint32_t));
+      sizeof(node) + sizeof(key_type) + 4 * sizeof(node_index) + NumHeuristics * (24 + sizeof(std::uint32_t));
 
   explicit node_table(const P& problem) {
     if constexpr (dense_key_problem<P>) dense_.assign(problem.key_bound(), no_node);
@@ -106,7 +147,7 @@ class node_table {
   /// (and faults in pages) only once. O(nodes) for dense keys.
   void clear() {
     if constexpr (dense_key_problem<P>) {
-      for (const key_type& k : keys_) dense_[static_cast<std::size_t>(k)] = no_node;
+      for (std::size_t i = 0; i < keys_.size(); ++i) dense_[static_cast<std::size_t>(keys_[i])] = no_node;
     } else {
       hashed_ = {};
     }
@@ -149,8 +190,8 @@ class node_table {
   }
 
  private:
-  std::vector<node> nodes_;
-  std::vector<key_type> keys_;  // key of every node, for hashing and for clear()
+  detail::block_vector<node> nodes_;
+  detail::block_vector<key_type> keys_;  // key of every node, for hashing and for clear()
   std::vector<node_index> dense_;
   detail::hashed_key_index<key_type, typename key_hash_of<P>::type> hashed_;
 };
