@@ -16,6 +16,8 @@ using command = std::function<int()>;
 command add_grid_command(CLI::App& app);
 command add_puzzle_command(CLI::App& app);
 command add_plan_command(CLI::App& app);
+command add_lot_command(CLI::App& app);
+command add_bench_command(CLI::App& app);
 
 /// Planner names shared by the grid and puzzle commands.
 enum class planner { astar, wastar, smha, imha, bidirectional };

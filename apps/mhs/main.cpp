@@ -55,6 +55,8 @@ int main(int argc, char** argv) {
   const auto grid = mhs::app::add_grid_command(app);
   const auto puzzle = mhs::app::add_puzzle_command(app);
   const auto plan = mhs::app::add_plan_command(app);
+  const auto lot = mhs::app::add_lot_command(app);
+  const auto bench = mhs::app::add_bench_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -66,6 +68,8 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("grid")) return grid();
     if (app.got_subcommand("puzzle")) return puzzle();
     if (app.got_subcommand("plan")) return plan();
+    if (app.got_subcommand("lot")) return lot();
+    if (app.got_subcommand("bench")) return bench();
   } catch (const mhs::input_error& e) {
     std::cerr << "mhs: " << e.what() << "\n";
     return 2;

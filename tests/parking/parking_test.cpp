@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "../expect_input_error.hpp"
-#include "exact_verifier.hpp"
+#include "plan_verifier.hpp"
 #include "mhs/common/input_error.hpp"
 #include "mhs/parking/collision.hpp"
 #include "mhs/parking/occupancy.hpp"
@@ -24,16 +24,8 @@ const std::string tpcap = std::string(MHS_DATA_DIR) + "/tpcap/";
 
 std::string case_path(int i) { return tpcap + "Case" + std::to_string(i) + ".csv"; }
 
-verify::car as_car(const vehicle& v) { return {v.wheelbase, v.front_overhang, v.rear_overhang, v.width, v.max_steer}; }
-
-std::vector<std::vector<verify::xy>> obstacles_in_file_frame(const scenario& s) {
-  std::vector<std::vector<verify::xy>> out;
-  for (const auto& p : s.obstacles) {
-    out.emplace_back();
-    for (const auto& q : p) out.back().push_back({q.x + s.origin.x, q.y + s.origin.y});
-  }
-  return out;
-}
+using verify::as_car;
+using verify::obstacles_in_file_frame;
 
 /// Raw TPCAP numbers, parsed here independently of the loader.
 std::vector<double> raw_values(int i) {
@@ -206,13 +198,7 @@ TEST_P(TpcapPlanning, EveryPathPassesTheExactVerifier) {
     o.bidirectional = GetParam().bidirectional;
     const auto r = plan(s, v, o);
     ASSERT_EQ(r.status, "solved") << "case " << i;
-    std::vector<verify::sample> path;
-    for (const auto& [p, dir] : r.path) path.push_back({p.x, p.y, p.theta, dir});
-    const auto start = s.to_file(s.start), goal = s.to_file(s.goal);
-    const auto errors = verify::check_path(as_car(v), obstacles_in_file_frame(s), path,
-                                           {start.x, start.y, start.theta, 0}, {goal.x, goal.y, goal.theta, 0},
-                                           0.1, r.kpis.path_length_m, r.kpis.reverse_length_m,
-                                           r.kpis.direction_changes);
+    const auto errors = verify::check_plan(s, v, r);
     EXPECT_TRUE(errors.empty()) << "case " << i << ": " << errors.size() << " errors, first: " << errors.front();
     EXPECT_GT(r.kpis.expanded_states, 0u);
     ++solved;

@@ -1,0 +1,188 @@
+// mhs bench sweep DIR|CASE...: plans every case with every planner (in parallel threads) and
+// writes per-run KPIs, the paper's tables, mean improvements, a bar chart and chosen pictures.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "commands.hpp"
+#include "mhs/common/input_error.hpp"
+#include "mhs/parking/report.hpp"
+#include "mhs/parking/sweep.hpp"
+
+namespace mhs::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct sweep_args {
+  std::vector<std::string> inputs, planners{"hybrid-astar", "smha", "imha"}, pictures;
+  std::string vehicle = "tpcap", out_dir = "sweep";
+  int jobs = 1;
+  parking::plan_options options;
+};
+
+/// Natural order: "enter_9" before "enter_10".
+bool natural_less(const std::string& a, const std::string& b) {
+  std::size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    if (std::isdigit(static_cast<unsigned char>(a[i])) && std::isdigit(static_cast<unsigned char>(b[j]))) {
+      std::size_t ie = i, je = j;
+      while (ie < a.size() && std::isdigit(static_cast<unsigned char>(a[ie]))) ++ie;
+      while (je < b.size() && std::isdigit(static_cast<unsigned char>(b[je]))) ++je;
+      const auto na = std::stoull(a.substr(i, std::min<std::size_t>(ie - i, 18)));
+      const auto nb = std::stoull(b.substr(j, std::min<std::size_t>(je - j, 18)));
+      if (na != nb) return na < nb;
+      i = ie, j = je;
+    } else {
+      if (a[i] != b[j]) return a[i] < b[j];
+      ++i, ++j;
+    }
+  }
+  return a.size() - i < b.size() - j;
+}
+
+/// The case files: each CASE as given; for a DIR, the files its manifest.csv lists (as `mhs
+/// lot` writes it), or else every *.csv in it in natural order.
+std::vector<std::string> case_files(const std::vector<std::string>& inputs) {
+  std::vector<std::string> files;
+  for (const auto& in : inputs) {
+    if (!fs::is_directory(in)) {
+      files.push_back(in);
+      continue;
+    }
+    const fs::path manifest = fs::path(in) / "manifest.csv";
+    std::vector<std::string> found;
+    if (fs::exists(manifest)) {
+      const std::string text = read_text_file(manifest.string());
+      const auto lines = split_lines(text);
+      for (std::size_t i = 1; i < lines.size(); ++i) {
+        const auto comma = lines[i].find(',');
+        if (lines[i].empty()) continue;
+        if (comma == 0 || comma == std::string_view::npos)
+          throw make_input_error(manifest.string(), i + 1, "expected 'file,...'");
+        found.push_back((fs::path(in) / std::string(lines[i].substr(0, comma))).string());
+      }
+    } else {
+      for (const auto& e : fs::directory_iterator(in))
+        if (e.is_regular_file() && e.path().extension() == ".csv") found.push_back(e.path().string());
+      std::sort(found.begin(), found.end(), natural_less);
+    }
+    if (found.empty()) throw make_input_error(in, 0, "no case files (*.csv) in this directory");
+    files.insert(files.end(), found.begin(), found.end());
+  }
+  return files;
+}
+
+void write_file(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out || !(out << text)) throw make_input_error(path.string(), 0, "cannot write output file");
+}
+
+int run_sweep_command(const sweep_args& a) {
+  const auto v = parking::load_vehicle(a.vehicle);
+  std::vector<parking::sweep_planner> planners;
+  for (const auto& name : a.planners) {
+    try {
+      planners.push_back(parking::make_sweep_planner(name, a.options));
+    } catch (const std::invalid_argument& e) {
+      throw input_error(std::string("--planners: ") + e.what());
+    }
+    if (a.options.bidirectional) planners.back().name += "-bidirectional";
+  }
+  parking::sweep_table table;
+  std::vector<parking::scenario> cases;
+  for (const auto& f : case_files(a.inputs)) {
+    cases.push_back(parking::load_tpcap(f));
+    table.cases.push_back(fs::path(f).stem().string());
+  }
+  for (const auto& p : planners) table.planners.push_back(p.name);
+  std::error_code ec;
+  for (const char* sub : {"", "plans", "pictures"}) {
+    fs::create_directories(fs::path(a.out_dir) / sub, ec);
+    if (ec) throw make_input_error(a.out_dir, 0, "cannot create the output directory (" + ec.message() + ")");
+  }
+
+  const bool tty = isatty(fileno(stderr)) != 0;
+  const auto progress = [&](std::size_t done, std::size_t total, std::size_t c, std::size_t p,
+                            const parking::plan_result& r) {
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(1) << "sweep " << done << '/' << total << ": " << table.cases[c] << ' '
+         << table.planners[p] << ' ' << r.status << ' ' << r.kpis.time_ms << " ms";
+    if (tty) {
+      const int width = 30, filled = static_cast<int>(width * done / total);
+      std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, '.') << "] " << line.str()
+                << "\033[K" << (done == total ? "\n" : "") << std::flush;
+    } else {
+      std::cerr << line.str() << '\n';
+    }
+  };
+  table.results = parking::run_sweep(cases, v, planners, a.jobs, progress);
+
+  const fs::path out(a.out_dir);
+  for (std::size_t c = 0; c < cases.size(); ++c)
+    for (std::size_t p = 0; p < planners.size(); ++p)
+      write_file(out / "plans" / (table.cases[c] + "." + table.planners[p] + ".json"),
+                 parking::plan_json(table.at(c, p), table.planners[p], table.cases[c], v));
+  write_file(out / "kpis.csv", parking::sweep_csv(table));
+  const auto improvements = parking::sweep_improvements(table);
+  const std::string title = std::to_string(cases.size()) + " cases: mean improvement per KPI";
+  write_file(out / "improvements.svg", parking::improvements_svg(improvements, title));
+  write_file(out / "table.md", "## Mean improvements\n\n" + parking::improvements_markdown(improvements) +
+                                   "\n## Per-case KPIs\n\n" + parking::sweep_markdown(table));
+
+  // Pictures, with the expanded states: the chosen cases, or slot 27, or the first case. They
+  // are planned again with expansion recording on, so the sweep's timings stay clean.
+  std::vector<std::size_t> chosen;
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    const auto& n = table.cases[c];
+    const bool named = std::find(a.pictures.begin(), a.pictures.end(), n) != a.pictures.end();
+    if (a.pictures.empty() ? n.ends_with("_27") : named) chosen.push_back(c);
+  }
+  if (chosen.empty() && a.pictures.empty()) chosen.push_back(0);
+  for (const std::size_t c : chosen)
+    for (const auto& p : planners) {
+      auto o = p.options;
+      o.record_expansions = true;
+      write_file(out / "pictures" / (table.cases[c] + "." + p.name + ".svg"),
+                 parking::plan_svg(parking::plan(cases[c], v, o), cases[c], v, true));
+    }
+  std::size_t solved = 0;
+  for (const auto& r : table.results) solved += r.status == "solved";
+  std::cerr << "mhs bench sweep: " << solved << '/' << table.results.size() << " runs solved; wrote "
+            << (out / "table.md").string() << ", kpis.csv, improvements.svg, plans/ and pictures/\n";
+  return solved == table.results.size() ? 0 : 1;
+}
+
+}  // namespace
+
+command add_bench_command(CLI::App& app) {
+  auto a = std::make_shared<sweep_args>();
+  CLI::App* bench = app.add_subcommand("bench", "benchmark runs over many cases");
+  bench->require_subcommand(1);
+  CLI::App* cmd = bench->add_subcommand("sweep", "plan every case with every planner; KPI tables and charts");
+  cmd->add_option("INPUTS", a->inputs, "case files, or directories of them (as `mhs lot` writes)")->required();
+  cmd->add_option("--planners", a->planners, "comma-separated: hybrid-astar, weighted-hybrid-astar (weight w1*w2), smha, imha")
+      ->delimiter(',');
+  cmd->add_flag("--bidirectional", a->options.bidirectional, "every planner runs Algorithm 1");
+  cmd->add_option("--jobs", a->jobs, "parallel runs (default 1)")->check(CLI::Range(1, 256));
+  cmd->add_option("--out", a->out_dir, "output directory (default sweep)");
+  cmd->add_option("--vehicle", a->vehicle, "tpcap | leon | FILE.json");
+  add_number(*cmd, "--w1", a->options.w1, 1.0, 1e6, "SMHA*/IMHA* inflation, >= 1 (default 2)");
+  add_number(*cmd, "--w2", a->options.w2, 1.0, 1e6, "SMHA*/IMHA* anchor factor, >= 1 (default 2)");
+  add_number(*cmd, "--time-limit", a->options.time_limit_s, 0.001, 1e6, "seconds per run (default 10)");
+  cmd->add_option("--max-expansions", a->options.max_expansions, "expansion limit per run")->check(CLI::Range(1.0, 1e12));
+  cmd->add_option("--pictures", a->pictures, "comma-separated case names to draw (default: slot 27, else the first case)")
+      ->delimiter(',');
+  return [a] { return run_sweep_command(*a); };
+}
+
+}  // namespace mhs::app

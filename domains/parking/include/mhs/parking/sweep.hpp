@@ -1,0 +1,60 @@
+// A sweep: every case planned with every planner, on a pool of threads. Each run reads only its
+// own inputs and writes only its own result slot, so the results do not depend on the number of
+// threads (only the time fields vary). Reports: per-run CSV, the paper's per-KPI tables with the
+// planners side by side, mean improvements against each baseline, and an SVG bar chart of them.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "mhs/parking/planner.hpp"
+#include "mhs/parking/scenario.hpp"
+#include "mhs/parking/vehicle.hpp"
+
+namespace mhs::parking {
+
+struct sweep_planner {
+  std::string name;  ///< as reported, e.g. "smha" or "weighted-hybrid-astar"
+  plan_options options;
+};
+
+/// The planner names a sweep accepts: hybrid-astar, weighted-hybrid-astar (weight w1*w2, the
+/// equal-bound baseline), smha, imha. Throws std::invalid_argument for any other name.
+sweep_planner make_sweep_planner(const std::string& name, const plan_options& base);
+
+/// Called once per finished run, serialised: runs done so far, total, case index, planner index.
+using sweep_progress = std::function<void(std::size_t, std::size_t, std::size_t, std::size_t, const plan_result&)>;
+
+/// results[c * planners.size() + p] is case c planned by planner p.
+std::vector<plan_result> run_sweep(const std::vector<scenario>& cases, const vehicle& v,
+                                   const std::vector<sweep_planner>& planners, int jobs,
+                                   const sweep_progress& progress = {});
+
+struct sweep_table {
+  std::vector<std::string> cases, planners;
+  std::vector<plan_result> results;  ///< as run_sweep returns them
+  const plan_result& at(std::size_t c, std::size_t p) const { return results[c * planners.size() + p]; }
+};
+
+/// One row per run: case,planner,status,stopped_by,expanded_states,iterations,time_ms,
+/// path_length_m,reverse_length_m,direction_changes.
+std::string sweep_csv(const sweep_table& t);
+
+/// Per KPI, a Markdown table with the planners side by side, and its mean over the cases every
+/// planner solved.
+std::string sweep_markdown(const sweep_table& t);
+
+/// Mean improvement of `planner` over `baseline` per KPI, over the cases both solved:
+/// 1 - mean(planner) / mean(baseline) (positive: the planner's value is lower).
+struct improvement {
+  std::string planner, baseline;
+  std::size_t cases = 0;  ///< solved by both
+  std::vector<std::pair<std::string, double>> by_kpi;
+};
+/// Every non-Hybrid-A* planner against every Hybrid A* variant in the table.
+std::vector<improvement> sweep_improvements(const sweep_table& t);
+std::string improvements_markdown(const std::vector<improvement>& imp);
+std::string improvements_svg(const std::vector<improvement>& imp, const std::string& title);
+
+}  // namespace mhs::parking
