@@ -103,28 +103,35 @@ void dt1d(const std::vector<double>& f, std::vector<double>& d, std::vector<int>
 }  // namespace
 
 void occupancy_grid::distance_transform() {
+  // Columns first, by two linear scans (the input is binary, so the 1D distance is a count), both
+  // row by row so memory is read in order; then the exact 1D transform along each row.
   const std::size_t w = static_cast<std::size_t>(width_), h = static_cast<std::size_t>(height_);
-  std::vector<double> sq(w * h);
-  for (std::size_t i = 0; i < sq.size(); ++i) sq[i] = occ_[i] ? 0.0 : unreached;
-  const std::size_t n = std::max(w, h);
-  std::vector<double> f(n), d(n), z(n + 1);
-  std::vector<int> v(n);
-  f.resize(h), d.resize(h);
-  for (std::size_t x = 0; x < w; ++x) {
-    for (std::size_t y = 0; y < h; ++y) f[y] = sq[y * w + x];
-    dt1d(f, d, v, z);
-    for (std::size_t y = 0; y < h; ++y) sq[y * w + x] = d[y];
-  }
-  f.resize(w), d.resize(w);
-  for (std::size_t y = 0; y < h; ++y) {
-    for (std::size_t x = 0; x < w; ++x) f[x] = sq[y * w + x];
-    dt1d(f, d, v, z);
-    for (std::size_t x = 0; x < w; ++x) sq[y * w + x] = d[x];
-  }
-  dist_.resize(sq.size());
+  constexpr std::uint32_t none = 1u << 30;  // no occupied cell in the column
+  std::vector<std::uint32_t> g(w * h);
+  for (std::size_t x = 0; x < w; ++x) g[x] = occ_[x] ? 0 : none;
+  for (std::size_t y = 1; y < h; ++y)
+    for (std::size_t x = 0, i = y * w; x < w; ++x, ++i) g[i] = occ_[i] ? 0 : std::min(none, g[i - w] + 1);
+  for (std::size_t y = h - 1; y-- > 0;)
+    for (std::size_t x = 0, i = y * w; x < w; ++x, ++i) g[i] = std::min(g[i], g[i + w] + 1);
+  std::vector<double> f(w), d(w), z(w + 1);
+  std::vector<int> v(w);
+  dist_.resize(w * h);
   // No obstacle at all: every cell is as far as the region is wide.
   const double far = res_ * static_cast<double>(w + h);
-  for (std::size_t i = 0; i < sq.size(); ++i) dist_[i] = sq[i] >= unreached / 2 ? far : std::sqrt(sq[i]) * res_;
+  for (std::size_t y = 0; y < h; ++y) {
+    for (std::size_t x = 0; x < w; ++x) {
+      const double c = g[y * w + x];
+      f[x] = g[y * w + x] >= none ? unreached : c * c;
+    }
+    dt1d(f, d, v, z);
+    for (std::size_t x = 0; x < w; ++x) {
+      const double dist = d[x] >= unreached / 2 ? far : std::sqrt(d[x]) * res_;
+      // Stored as float, rounded down so the clearance bounds stay conservative.
+      float stored = static_cast<float>(dist);
+      if (stored > dist) stored = std::nextafter(stored, 0.0f);
+      dist_[y * w + x] = stored;
+    }
+  }
 }
 
 }  // namespace mhs::parking

@@ -19,9 +19,14 @@ struct pose2d {
   double x = 0, y = 0, theta = 0;
 };
 
-/// Normalises an angle to (-pi, pi].
+/// Normalises an angle to (-pi, pi]. Angles within 3 pi of the range, the common case, take one
+/// subtraction (exact there, so the result equals the fmod path's).
 inline double wrap_angle(double a) {
-  a = std::fmod(a, 2 * std::numbers::pi);
+  constexpr double pi = std::numbers::pi;
+  if (a > -pi && a <= pi) return a;
+  if (a > pi && a < 3 * pi) return a - 2 * pi;
+  if (a <= -pi && a > -3 * pi) return a + 2 * pi;
+  a = std::fmod(a, 2 * pi);
   if (a <= -std::numbers::pi) a += 2 * std::numbers::pi;
   if (a > std::numbers::pi) a -= 2 * std::numbers::pi;
   return a;
@@ -95,9 +100,15 @@ using seg = rs_segment;
 constexpr seg L = seg::left, R = seg::right, S = seg::straight, N = seg::none;
 
 inline void polar(double x, double y, double& r, double& theta) {
-  r = std::hypot(x, y);
+  r = std::sqrt(x * x + y * y);
   theta = std::atan2(y, x);
 }
+
+/// The target (x, y, phi) in the start's frame, unit radius, with phi's sine and cosine computed
+/// once for every formula and symmetry that uses it.
+struct target {
+  double x, y, phi, sin_phi, cos_phi;
+};
 
 /// Keeps the shortest candidate.
 struct best_path {
@@ -116,16 +127,18 @@ struct best_path {
 
 // Each base formula solves for segment lengths (t, u, v) from the origin to (x, y, phi), unit radius.
 
-inline bool lsl(double x, double y, double phi, double& t, double& u, double& v) {  // 8.1
-  polar(x - std::sin(phi), y - 1 + std::cos(phi), u, t);
+inline bool lsl(const target& q, double& t, double& u, double& v) {
+  const auto [x, y, phi, sin_phi, cos_phi] = q;  // 8.1
+  polar(x - sin_phi, y - 1 + cos_phi, u, t);
   if (t < -eps) return false;
   v = wrap_angle(phi - t);
   return v >= -eps;
 }
 
-inline bool lsr(double x, double y, double phi, double& t, double& u, double& v) {  // 8.2
+inline bool lsr(const target& q, double& t, double& u, double& v) {
+  const auto [x, y, phi, sin_phi, cos_phi] = q;  // 8.2
   double u1, t1;
-  polar(x + std::sin(phi), y - 1 - std::cos(phi), u1, t1);
+  polar(x + sin_phi, y - 1 - cos_phi, u1, t1);
   u1 *= u1;
   if (u1 < 4) return false;
   u = std::sqrt(u1 - 4);
@@ -134,8 +147,9 @@ inline bool lsr(double x, double y, double phi, double& t, double& u, double& v)
   return t >= -eps && v >= -eps;
 }
 
-inline bool lrl(double x, double y, double phi, double& t, double& u, double& v) {  // 8.3 / 8.4
-  const double xi = x - std::sin(phi), eta = y - 1 + std::cos(phi);
+inline bool lrl(const target& q, double& t, double& u, double& v) {
+  const auto [x, y, phi, sin_phi, cos_phi] = q;  // 8.3 / 8.4
+  const double xi = x - sin_phi, eta = y - 1 + cos_phi;
   double u1, theta;
   polar(xi, eta, u1, theta);
   if (u1 > 4) return false;
@@ -155,8 +169,9 @@ inline void tau_omega(double u, double v, double xi, double eta, double phi, dou
   omega = wrap_angle(tau - u + v - phi);
 }
 
-inline bool lrlr_same(double x, double y, double phi, double& t, double& u, double& v) {  // 8.7
-  const double xi = x + std::sin(phi), eta = y - 1 - std::cos(phi);
+inline bool lrlr_same(const target& q, double& t, double& u, double& v) {
+  const auto [x, y, phi, sin_phi, cos_phi] = q;  // 8.7
+  const double xi = x + sin_phi, eta = y - 1 - cos_phi;
   const double rho = 0.25 * (2 + std::hypot(xi, eta));
   if (rho > 1) return false;
   u = std::acos(rho);
@@ -164,8 +179,9 @@ inline bool lrlr_same(double x, double y, double phi, double& t, double& u, doub
   return t >= -eps && v <= eps;
 }
 
-inline bool lrlr_opposite(double x, double y, double phi, double& t, double& u, double& v) {  // 8.8
-  const double xi = x + std::sin(phi), eta = y - 1 - std::cos(phi);
+inline bool lrlr_opposite(const target& q, double& t, double& u, double& v) {
+  const auto [x, y, phi, sin_phi, cos_phi] = q;  // 8.8
+  const double xi = x + sin_phi, eta = y - 1 - cos_phi;
   const double rho = (20 - xi * xi - eta * eta) / 16;
   if (rho < 0 || rho > 1) return false;
   u = -std::acos(rho);
@@ -174,8 +190,9 @@ inline bool lrlr_opposite(double x, double y, double phi, double& t, double& u, 
   return t >= -eps && v >= -eps;
 }
 
-inline bool lrsl(double x, double y, double phi, double& t, double& u, double& v) {  // 8.9
-  const double xi = x - std::sin(phi), eta = y - 1 + std::cos(phi);
+inline bool lrsl(const target& q, double& t, double& u, double& v) {
+  const auto [x, y, phi, sin_phi, cos_phi] = q;  // 8.9
+  const double xi = x - sin_phi, eta = y - 1 + cos_phi;
   double rho, theta;
   polar(xi, eta, rho, theta);
   if (rho < 2) return false;
@@ -186,8 +203,9 @@ inline bool lrsl(double x, double y, double phi, double& t, double& u, double& v
   return t >= -eps && u <= eps && v <= eps;
 }
 
-inline bool lrsr(double x, double y, double phi, double& t, double& u, double& v) {  // 8.10
-  const double xi = x + std::sin(phi), eta = y - 1 - std::cos(phi);
+inline bool lrsr(const target& q, double& t, double& u, double& v) {
+  const auto [x, y, phi, sin_phi, cos_phi] = q;  // 8.10
+  const double xi = x + sin_phi, eta = y - 1 - cos_phi;
   double rho, theta;
   polar(-eta, xi, rho, theta);
   if (rho < 2) return false;
@@ -197,8 +215,9 @@ inline bool lrsr(double x, double y, double phi, double& t, double& u, double& v
   return t >= -eps && u <= eps && v <= eps;
 }
 
-inline bool lrslr(double x, double y, double phi, double& t, double& u, double& v) {  // 8.11
-  const double xi = x + std::sin(phi), eta = y - 1 - std::cos(phi);
+inline bool lrslr(const target& q, double& t, double& u, double& v) {
+  const auto [x, y, phi, sin_phi, cos_phi] = q;  // 8.11
+  const double xi = x + sin_phi, eta = y - 1 - cos_phi;
   double rho, theta;
   polar(xi, eta, rho, theta);
   if (rho < 2) return false;
@@ -213,23 +232,19 @@ constexpr seg flip(seg s) { return s == L ? R : s == R ? L : s; }
 
 /// Tries a base formula with its time-flip, reflection and both.
 template <class F>
-void with_symmetries(best_path& best, double x, double y, double phi, F formula,
-                     std::array<seg, 5> type, std::array<double, 5> (*lengths)(double, double, double)) {
+void with_symmetries(best_path& best, const target& q, F formula, std::array<seg, 5> type,
+                     std::array<double, 5> (*lengths)(double, double, double)) {
   const std::array<seg, 5> reflected{flip(type[0]), flip(type[1]), flip(type[2]), flip(type[3]),
                                      flip(type[4])};
+  const auto negated = [](std::array<double, 5> l) {
+    for (double& d : l) d = -d;
+    return l;
+  };
   double t, u, v;
-  if (formula(x, y, phi, t, u, v)) best.offer(type, lengths(t, u, v));
-  if (formula(-x, y, -phi, t, u, v)) {  // time-flip
-    auto l = lengths(t, u, v);
-    for (double& d : l) d = -d;
-    best.offer(type, l);
-  }
-  if (formula(x, -y, -phi, t, u, v)) best.offer(reflected, lengths(t, u, v));  // reflect
-  if (formula(-x, -y, phi, t, u, v)) {                                         // both
-    auto l = lengths(t, u, v);
-    for (double& d : l) d = -d;
-    best.offer(reflected, l);
-  }
+  if (formula(q, t, u, v)) best.offer(type, lengths(t, u, v));
+  if (formula({-q.x, q.y, -q.phi, -q.sin_phi, q.cos_phi}, t, u, v)) best.offer(type, negated(lengths(t, u, v)));  // time-flip
+  if (formula({q.x, -q.y, -q.phi, -q.sin_phi, q.cos_phi}, t, u, v)) best.offer(reflected, lengths(t, u, v));  // reflect
+  if (formula({-q.x, -q.y, q.phi, q.sin_phi, q.cos_phi}, t, u, v)) best.offer(reflected, negated(lengths(t, u, v)));  // both
 }
 
 }  // namespace detail::rs
@@ -241,22 +256,24 @@ inline reeds_shepp_path reeds_shepp_shortest(const pose2d& from, const pose2d& t
   const double c = std::cos(from.theta), s = std::sin(from.theta);
   const double x = (c * dx + s * dy) / radius, y = (-s * dx + c * dy) / radius;
   const double phi = wrap_angle(to.theta - from.theta);
+  const double sin_phi = std::sin(phi), cos_phi = std::cos(phi);
+  const target q{x, y, phi, sin_phi, cos_phi};
   // Backwards symmetry: the same words driven from the goal, segment order reversed.
-  const double xb = x * std::cos(phi) + y * std::sin(phi), yb = x * std::sin(phi) - y * std::cos(phi);
+  const target b{x * cos_phi + y * sin_phi, x * sin_phi - y * cos_phi, phi, sin_phi, cos_phi};
 
   best_path best;
   using lens = std::array<double, 5>;
-  with_symmetries(best, x, y, phi, lsl, {L, S, L, N, N}, [](double t, double u, double v) { return lens{t, u, v, 0, 0}; });
-  with_symmetries(best, x, y, phi, lsr, {L, S, R, N, N}, [](double t, double u, double v) { return lens{t, u, v, 0, 0}; });
-  with_symmetries(best, x, y, phi, lrl, {L, R, L, N, N}, [](double t, double u, double v) { return lens{t, u, v, 0, 0}; });
-  with_symmetries(best, xb, yb, phi, lrl, {L, R, L, N, N}, [](double t, double u, double v) { return lens{v, u, t, 0, 0}; });
-  with_symmetries(best, x, y, phi, lrlr_same, {L, R, L, R, N}, [](double t, double u, double v) { return lens{t, u, -u, v, 0}; });
-  with_symmetries(best, x, y, phi, lrlr_opposite, {L, R, L, R, N}, [](double t, double u, double v) { return lens{t, u, u, v, 0}; });
-  with_symmetries(best, x, y, phi, lrsl, {L, R, S, L, N}, [](double t, double u, double v) { return lens{t, -pi / 2, u, v, 0}; });
-  with_symmetries(best, x, y, phi, lrsr, {L, R, S, R, N}, [](double t, double u, double v) { return lens{t, -pi / 2, u, v, 0}; });
-  with_symmetries(best, xb, yb, phi, lrsl, {L, S, R, L, N}, [](double t, double u, double v) { return lens{v, u, -pi / 2, t, 0}; });
-  with_symmetries(best, xb, yb, phi, lrsr, {R, S, R, L, N}, [](double t, double u, double v) { return lens{v, u, -pi / 2, t, 0}; });
-  with_symmetries(best, x, y, phi, lrslr, {L, R, S, L, R}, [](double t, double u, double v) { return lens{t, -pi / 2, u, -pi / 2, v}; });
+  with_symmetries(best, q, lsl, {L, S, L, N, N}, [](double t, double u, double v) { return lens{t, u, v, 0, 0}; });
+  with_symmetries(best, q, lsr, {L, S, R, N, N}, [](double t, double u, double v) { return lens{t, u, v, 0, 0}; });
+  with_symmetries(best, q, lrl, {L, R, L, N, N}, [](double t, double u, double v) { return lens{t, u, v, 0, 0}; });
+  with_symmetries(best, b, lrl, {L, R, L, N, N}, [](double t, double u, double v) { return lens{v, u, t, 0, 0}; });
+  with_symmetries(best, q, lrlr_same, {L, R, L, R, N}, [](double t, double u, double v) { return lens{t, u, -u, v, 0}; });
+  with_symmetries(best, q, lrlr_opposite, {L, R, L, R, N}, [](double t, double u, double v) { return lens{t, u, u, v, 0}; });
+  with_symmetries(best, q, lrsl, {L, R, S, L, N}, [](double t, double u, double v) { return lens{t, -pi / 2, u, v, 0}; });
+  with_symmetries(best, q, lrsr, {L, R, S, R, N}, [](double t, double u, double v) { return lens{t, -pi / 2, u, v, 0}; });
+  with_symmetries(best, b, lrsl, {L, S, R, L, N}, [](double t, double u, double v) { return lens{v, u, -pi / 2, t, 0}; });
+  with_symmetries(best, b, lrsr, {R, S, R, L, N}, [](double t, double u, double v) { return lens{v, u, -pi / 2, t, 0}; });
+  with_symmetries(best, q, lrslr, {L, R, S, L, R}, [](double t, double u, double v) { return lens{t, -pi / 2, u, -pi / 2, v}; });
   best.path.radius = radius;
   return best.path;
 }

@@ -47,7 +47,7 @@ class occupancy_grid {
   int width_ = 0, height_ = 0;
   point origin_;
   std::vector<std::uint8_t> occ_;
-  std::vector<double> dist_;
+  std::vector<float> dist_;  // metres; float halves the memory (and page faults) of each plan
 };
 
 }  // namespace mhs::parking
