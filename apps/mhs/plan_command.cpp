@@ -74,8 +74,8 @@ command add_plan_command(CLI::App& app) {
       ->check(CLI::IsMember({"smha", "imha", "hybrid-astar"}));
   cmd->add_flag("--bidirectional", a->options.bidirectional, "forward, backward, then a Reeds-Shepp join (Algorithm 1)");
   cmd->add_option("--vehicle", a->vehicle, "tpcap | leon | FILE.json");
-  add_number(*cmd, "--w1", a->options.w1, 1.0, 1e6, "SMHA*/IMHA* inflation, >= 1");
-  add_number(*cmd, "--w2", a->options.w2, 1.0, 1e6, "SMHA*/IMHA* anchor factor, >= 1");
+  add_number(*cmd, "--w1", a->options.w1, 1.0, 1e6, "SMHA*/IMHA* inflation, >= 1 (default 2)");
+  add_number(*cmd, "--w2", a->options.w2, 1.0, 1e6, "SMHA*/IMHA* anchor factor, >= 1 (default 5)");
   add_number(*cmd, "--hybrid-weight", a->options.hybrid_weight, 1.0, 1e6, "Hybrid A* weight, >= 1");
   add_number(*cmd, "--time-limit", a->options.time_limit_s, 0.001, 1e6, "seconds (default 10)");
   cmd->add_option("--max-expansions", a->options.max_expansions, "expansion limit")->check(CLI::Range(1.0, 1e12));

@@ -90,17 +90,21 @@ search_result<car_state, double> run_leg(const hybrid_domain& d, const car_state
   stop.time_limit = std::chrono::duration<double>(std::max(0.0, std::chrono::duration<double>(deadline - clock_type::now()).count()));
   stop.max_expansions = max_exp;
   // Each queue keeps its own table in IMHA*; SMHA* and Hybrid A* share one.
-  using table = node_table<hybrid_domain, 2>;
+  using table = node_table<hybrid_domain, 3>;
   stop.max_nodes = static_cast<std::size_t>(o.max_memory_bytes / static_cast<double>(table::bytes_per_node));
   stop.check_every = 16;
   recorder rec{expanded};
   switch (o.planner) {
     case planner_kind::hybrid_astar:
       return astar(d, start, goal_test, max_of(hrs, std::cref(h2d)), {.weight = o.hybrid_weight, .stop = stop}, rec);
+    // SMHA*/IMHA*: the consistent anchor h_rs; inadmissible queues h_2d (sees obstacles, blind to
+    // heading) and max(h_rs, h_2d) (Hybrid A*'s own guidance, which h_2d lacks near the goal).
     case planner_kind::smha:
-      return smha_star(d, start, goal_test, hrs, std::tuple{std::cref(h2d)}, {.w1 = o.w1, .w2 = o.w2, .stop = stop}, rec);
+      return smha_star(d, start, goal_test, hrs, std::tuple{std::cref(h2d), max_of(hrs, std::cref(h2d))},
+                       {.w1 = o.w1, .w2 = o.w2, .stop = stop}, rec);
     case planner_kind::imha:
-      return imha_star(d, start, goal_test, hrs, std::tuple{std::cref(h2d)}, {.w1 = o.w1, .w2 = o.w2, .stop = stop}, rec);
+      return imha_star(d, start, goal_test, hrs, std::tuple{std::cref(h2d), max_of(hrs, std::cref(h2d))},
+                       {.w1 = o.w1, .w2 = o.w2, .stop = stop}, rec);
   }
   return {};
 }

@@ -1,5 +1,5 @@
 // The parking planners: Hybrid A* (one queue, max(h_rs, h_2d)), SMHA* and IMHA* (anchor h_rs,
-// which is consistent; h_2d in its own queue), each optionally bidirectional as in the paper's
+// which is consistent; inadmissible queues h_2d and max(h_rs, h_2d)), each optionally bidirectional as in the paper's
 // Algorithm 1. One call does all the work after the case is read: grids, distance transform,
 // heuristic tables, search and path sampling; `time_ms` covers all of it.
 #pragma once
@@ -21,7 +21,7 @@ std::string to_string(planner_kind k);
 struct plan_options {
   planner_kind planner = planner_kind::smha;
   bool bidirectional = false;
-  double w1 = 2.0, w2 = 2.0;       ///< SMHA*/IMHA* weights
+  double w1 = 2.0, w2 = 5.0;       ///< SMHA*/IMHA* weights (cost bound w1 * w2)
   double hybrid_weight = 1.0;      ///< Hybrid A*'s weight (w1*w2 for the equal-bound comparison)
   double time_limit_s = 10.0;
   std::uint64_t max_expansions = 2'000'000;
