@@ -6,7 +6,9 @@
 #include <set>
 #include <stdexcept>
 
+#include "mhs/parking/collision.hpp"
 #include "mhs/parking/lot.hpp"
+#include "mhs/parking/occupancy.hpp"
 #include "mhs/parking/sweep.hpp"
 #include "plan_verifier.hpp"
 
@@ -83,6 +85,41 @@ TEST(Lot, FarSlotIsReachedOnlyAroundTheIsland) {
     EXPECT_GE(r.kpis.path_length_m, lo) << name;
     EXPECT_LE(r.kpis.path_length_m, hi) << name;
   }
+}
+
+// A pose a plan once went through: its front corner overlaps a parked car's corner by 0.2 mm.
+TEST(Lot, CornerGrazingPoseIsNotFree) {
+  const vehicle v = tpcap_vehicle();
+  const scenario s = as_scenario(find_case(generate_lot({.layout = lot_layout::perpendicular}, v), "perpendicular_enter_5"));
+  const occupancy_grid grid(s, 0.1, 5.0, 10'000'000);
+  const collision_checker checker(v, s, grid);
+  const mhs::pose2d file_pose{7.734431779808129, 7.838487476986383, -0.16875515301408625};
+  const mhs::pose2d p{file_pose.x - s.origin.x, file_pose.y - s.origin.y, file_pose.theta};
+  ASSERT_TRUE(verify::collides(verify::as_car(v), verify::obstacles_in_file_frame(s), file_pose.x, file_pose.y, file_pose.theta));
+  EXPECT_FALSE(checker.free(p));
+  EXPECT_GE(checker.first_hit(p), 0);
+}
+
+// Every case of both lots, entered and left, by the baseline and by SMHA* (both bidirectional):
+// each path passes the independent verifier.
+TEST(Lot, EveryCaseIsPlannedAndVerified) {
+  const vehicle v = tpcap_vehicle();
+  std::size_t verified = 0;
+  for (const lot_layout layout : {lot_layout::parallel, lot_layout::perpendicular})
+    for (const auto& c : generate_lot({.layout = layout}, v)) {
+      const scenario s = as_scenario(c);
+      for (const planner_kind kind : {planner_kind::hybrid_astar, planner_kind::smha}) {
+        plan_options o;
+        o.planner = kind;
+        o.bidirectional = true;
+        const auto r = plan(s, v, o);
+        ASSERT_EQ(r.status, "solved") << c.name << " " << to_string(kind);
+        const auto errors = verify::check_plan(s, v, r);
+        EXPECT_TRUE(errors.empty()) << c.name << " " << to_string(kind) << ": " << errors.front();
+        ++verified;
+      }
+    }
+  EXPECT_EQ(verified, 224u);
 }
 
 TEST(Lot, BadOptionsAreRejected) {

@@ -141,6 +141,43 @@ TEST(Collision, NeverCallsAnOverlappingPoseFree) {
   EXPECT_EQ(checked, 20000);
 }
 
+// Poses that barely touch an obstacle are where a distance-map bound that is off by a fraction of
+// a cell shows: bisect between a colliding and a free pose down to the contact, and check the
+// colliding side of it.
+TEST(Collision, PosesAtTheContactAreNeverFree) {
+  const vehicle v = tpcap_vehicle();
+  const auto car = as_car(v);
+  std::mt19937 rng(7);
+  int contacts = 0;
+  for (int i : {1, 7, 13, 20}) {
+    const auto s = load_tpcap(case_path(i));
+    const occupancy_grid grid(s, 0.1, 5.0, 10'000'000);
+    const collision_checker checker(v, s, grid);
+    std::vector<std::vector<verify::xy>> obs;
+    for (const auto& p : s.obstacles) {
+      obs.emplace_back();
+      for (const auto& q : p) obs.back().push_back({q.x, q.y});
+    }
+    std::uniform_real_distribution<double> ux(grid.origin().x + 3, grid.origin().x + grid.width() * 0.1 - 3);
+    std::uniform_real_distribution<double> uy(grid.origin().y + 3, grid.origin().y + grid.height() * 0.1 - 3);
+    std::uniform_real_distribution<double> ut(-M_PI, M_PI), near(-1.0, 1.0);
+    const auto hits = [&](const mhs::pose2d& p) { return verify::collides(car, obs, p.x, p.y, p.theta); };
+    for (int k = 0; k < 6000; ++k) {
+      const mhs::pose2d in{ux(rng), uy(rng), ut(rng)};
+      const mhs::pose2d out{in.x + near(rng), in.y + near(rng), in.theta + 0.3 * near(rng)};
+      if (!hits(in) || hits(out)) continue;
+      double a = 0, b = 1;  // a collides, b is free
+      const auto at = [&](double t) {
+        return mhs::pose2d{in.x + t * (out.x - in.x), in.y + t * (out.y - in.y), in.theta + t * (out.theta - in.theta)};
+      };
+      while (b - a > 1e-5) (hits(at((a + b) / 2)) ? a : b) = (a + b) / 2;
+      ASSERT_FALSE(checker.free(at(a))) << "case " << i << " pose " << at(a).x << "," << at(a).y << "," << at(a).theta;
+      ++contacts;
+    }
+  }
+  EXPECT_GT(contacts, 500);
+}
+
 std::vector<verify::sample> reference_solution(int i) {
   std::ifstream in(tpcap + "reference_solutions/Solution_Case" + std::to_string(i) + ".csv");
   std::string line;
@@ -183,15 +220,18 @@ struct planner_case {
   bool bidirectional;
 };
 
-class TpcapPlanning : public ::testing::TestWithParam<planner_case> {};
+class TpcapPlanning : public ::testing::TestWithParam<planner_case> {
+ protected:
+  static bool solves_case_7() { return GetParam().bidirectional && GetParam().kind == planner_kind::hybrid_astar; }
+};
 
 TEST_P(TpcapPlanning, EveryPathPassesTheExactVerifier) {
   const vehicle v = tpcap_vehicle();
   int solved = 0;
   for (int i = 1; i <= 20; ++i) {
-    // Case 7's slot leaves centimetres: only the bidirectional planner, whose backward leg
-    // retries the goal pocket on the fine lattice, gets out of it (docs/parking.md).
-    if (i == 7 && !GetParam().bidirectional) continue;
+    // Case 7's slot leaves centimetres: only bidirectional Hybrid A*, whose backward leg retries
+    // the goal pocket on the fine lattice, gets out of it within the limit (docs/parking.md).
+    if (i == 7 && !solves_case_7()) continue;
     const auto s = load_tpcap(case_path(i));
     plan_options o;
     o.planner = GetParam().kind;
@@ -203,7 +243,7 @@ TEST_P(TpcapPlanning, EveryPathPassesTheExactVerifier) {
     EXPECT_GT(r.kpis.expanded_states, 0u);
     ++solved;
   }
-  EXPECT_EQ(solved, GetParam().bidirectional ? 20 : 19);
+  EXPECT_EQ(solved, solves_case_7() ? 20 : 19);
 }
 
 INSTANTIATE_TEST_SUITE_P(Planners, TpcapPlanning,

@@ -54,9 +54,10 @@ pose2d hybrid_domain::arc_pose(const pose2d& p, int dir, double k, double d) con
 bool hybrid_domain::drive(const car_state& s, std::int8_t dir, std::int8_t steer, double length,
                           car_state& out) const {
   const double k = curvatures_[static_cast<std::size_t>(steer)];
-  // Checked twice as densely as the output samples, so the midpoints between them are checked.
+  // Checked twice as densely as the output samples (sample_motion), at the same points: every
+  // output sample and every midpoint between two of them is a checked pose.
   const auto free_along = [&](double len, double& reached) {
-    const int n = 2 * std::max(1, static_cast<int>(std::ceil(len / sample_step_)));
+    const int n = 2 * samples_along(static_cast<float>(len));
     reached = 0;
     for (int i = 1; i <= n; ++i) {
       if (!checker_->free(arc_pose(s.pose(), dir, k, len * i / n))) return false;
@@ -107,7 +108,7 @@ void hybrid_domain::sample_motion(const car_state& from, const car_state& to, do
                                   std::vector<std::pair<pose2d, int>>& out) const {
   if (!to.analytic) {
     const double k = curvatures_[static_cast<std::size_t>(to.steer)];
-    const int n = std::max(1, static_cast<int>(std::ceil(to.length / step)));
+    const int n = samples_along(to.length, step);
     for (int i = 1; i < n; ++i) out.emplace_back(arc_pose(from.pose(), to.dir, k, to.length * i / n), to.dir);
     out.emplace_back(to.pose(), to.dir);  // the stored end, exactly
     return;

@@ -66,10 +66,23 @@ class holonomic_heuristic {
   std::optional<grid_dijkstra> table_;
 };
 
+/// Reeds-Shepp length to the goal. SMHA*'s anchor and its max(h_rs, h_2d) queue ask about the
+/// same state one after the other, so the last answer is kept in a cache that the leg owns (and
+/// every copy of the heuristic shares): Reeds-Shepp is solved once per state.
 struct rs_heuristic {
+  struct cache {
+    pose2d pose{std::nan(""), 0, 0};
+    double value = 0;
+  };
   pose2d goal;
   double radius;
-  double operator()(const car_state& s) const { return reeds_shepp_shortest(s.pose(), goal, radius).length(); }
+  cache* last;
+  double operator()(const car_state& s) const {
+    if (s.x == last->pose.x && s.y == last->pose.y && s.theta == last->pose.theta) return last->value;
+    last->pose = s.pose();
+    last->value = reeds_shepp_shortest(s.pose(), goal, radius).length();
+    return last->value;
+  }
 };
 
 struct recorder {
@@ -85,7 +98,8 @@ search_result<car_state, double> run_leg(const hybrid_domain& d, const car_state
                                          const holonomic_heuristic& h2d, const plan_options& o,
                                          clock_type::time_point deadline, std::uint64_t max_exp,
                                          std::vector<pose2d>* expanded) {
-  const rs_heuristic hrs{d.goal(), d.turning_radius()};
+  rs_heuristic::cache rs_cache;
+  const rs_heuristic hrs{d.goal(), d.turning_radius(), &rs_cache};
   stop_condition stop;
   stop.time_limit = std::chrono::duration<double>(std::max(0.0, std::chrono::duration<double>(deadline - clock_type::now()).count()));
   stop.max_expansions = max_exp;
@@ -147,7 +161,6 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
   }
 
   const holonomic_heuristic h_goal(grid, v, o.heuristic_resolution, s.goal);
-  const hybrid_domain forward(v, checker, s.start, s.goal, o.sample_step, o.domain);
   std::vector<pose2d>* rec = o.record_expansions ? &result.expanded : nullptr;
   const car_state start{s.start.x, s.start.y, s.start.theta, 0, 0, false, 0};
 
@@ -189,23 +202,48 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
   const auto expansions_left = [&]() -> std::uint64_t {
     return o.max_expansions > result.kpis.expanded_states ? o.max_expansions - result.kpis.expanded_states : 0;
   };
-  if (!o.bidirectional) {
-    auto r = run_leg(forward, start, is_goal, h_goal, o, deadline, o.max_expansions, rec);
-    add_stats(result.kpis, r.stats);
-    std::optional<hybrid_domain> retry;
-    // The coarse lattice ran dry (a start or goal pocket with little room): retry on a lattice
-    // shifted by half a cell, then with the fine lattice in tight spots.
-    for (int attempt = 0; attempt < 2 && r.status == status::no_solution; ++attempt) {
-      domain_options retry_opts = o.domain;
-      retry_opts.lattice_shift = 0.5;
-      if (attempt == 1) retry_opts.tight_room = o.tight_room;
-      retry.emplace(v, checker, s.start, s.goal, o.sample_step, retry_opts);
+
+  // One leg from `from` on a lattice rooted at `root`, aimed at `target`. A lattice that runs dry
+  // proves nothing (one state per cell can lose the way), so no_solution is retried: on a lattice
+  // shifted by half a cell, then with the fine lattice in tight spots, then both. A fine attempt
+  // gets a bounded share of the expansions, so what follows keeps its chance.
+  struct leg {
+    std::optional<hybrid_domain> domain;
+    search_result<car_state, double> result;
+    bool cut = false;  ///< a fine attempt ran out of its share (then no_solution proves nothing)
+  };
+  const auto solve_leg = [&](const domain_options& base, const pose2d& root, const pose2d& target,
+                             const car_state& from, const auto& goal_test, const holonomic_heuristic& h) {
+    leg out;
+    for (int attempt = 0; attempt < 4; ++attempt) {
+      domain_options opts = base;
+      if (attempt % 2 == 1) opts.lattice_shift = 0.5;
+      const bool fine = attempt >= 2;
+      if (fine) {
+        opts.tight_room = o.tight_room;
+        opts.analytic_radius = std::numeric_limits<double>::infinity();
+      }
+      out.domain.emplace(v, checker, root, target, o.sample_step, opts);
       const std::uint64_t left = expansions_left();
-      r = run_leg(*retry, start, is_goal, h_goal, o, deadline, left, rec);
-      add_stats(result.kpis, r.stats);
+      const std::uint64_t budget = fine ? std::min(left, o.tight_expansions) : left;
+      out.result = run_leg(*out.domain, from, goal_test, h, o, deadline, budget, rec);
+      add_stats(result.kpis, out.result.stats);
+      auto& r = out.result;
+      if (fine && r.status == status::stopped && r.stats.stopped_by == stop_reason::expansion_limit && budget < left) {
+        r.status = status::no_solution;
+        out.cut = true;
+      }
+      if (r.status != status::no_solution) break;
     }
-    if (!r.solved()) return fail(r);
-    result.path = sample_states(retry ? *retry : forward, r.path, o.sample_step);
+    // Every attempt failed, but one only for want of expansions: the plan stopped, unproven.
+    if (out.cut && out.result.status == status::no_solution) out.result.status = status::stopped;
+    return out;
+  };
+
+  if (!o.bidirectional) {
+    const leg only = solve_leg(o.domain, s.start, s.goal, start, is_goal, h_goal);
+    if (!only.result.solved()) return fail(only.result);
+    result.path = sample_states(*only.domain, only.result.path, o.sample_step);
     return finish("solved");
   }
 
@@ -213,58 +251,36 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
   const auto near_goal = [&](const car_state& c) {
     return c.analytic || std::hypot(c.x - s.goal.x, c.y - s.goal.y) <= o.d_fw1;
   };
-  const auto fr = run_leg(forward, start, near_goal, h_goal, o, deadline, o.max_expansions, rec);
-  add_stats(result.kpis, fr.stats);
-  if (!fr.solved()) return fail(fr);
-  auto fwd_samples = sample_states(forward, fr.path, o.sample_step);
-  if (fr.path.back().analytic) {
+  const leg fwd = solve_leg(o.domain, s.start, s.goal, start, near_goal, h_goal);
+  if (!fwd.result.solved()) return fail(fwd.result);
+  auto fwd_samples = sample_states(*fwd.domain, fwd.result.path, o.sample_step);
+  const car_state fwd_end = fwd.result.path.back();
+  if (fwd_end.analytic) {
     result.path = std::move(fwd_samples);
     return finish("solved");
   }
   // ... then backward from the goal toward the forward end. Within d_fw2 of it, every expansion
   // tries to join the two with a collision-free Reeds-Shepp curve (the backward domain's analytic
   // shot, aimed at the forward end); a failed join is retried from the next state expanded.
-  const pose2d fwd_end = fr.path.back().pose();
   domain_options back_opts = o.domain;
   back_opts.time_reversed = true;
   back_opts.analytic_radius = o.d_fw2;
-  const holonomic_heuristic h_fwd_end(grid, v, o.heuristic_resolution, fwd_end);
+  const holonomic_heuristic h_fwd_end(grid, v, o.heuristic_resolution, fwd_end.pose());
   const car_state goal_state{s.goal.x, s.goal.y, s.goal.theta, 0, 0, false, 0};
-  std::optional<hybrid_domain> backward;
-  search_result<car_state, double> br;
-  // If the coarse lattice cannot leave the goal's pocket (a slot with centimetres to spare),
-  // retry with the fine lattice in tight spots and joins allowed from every state.
-  for (int attempt = 0; attempt < 2; ++attempt) {
-    if (attempt == 1) {
-      back_opts.tight_room = o.tight_room;
-      back_opts.analytic_radius = std::numeric_limits<double>::infinity();
-    }
-    backward.emplace(v, checker, s.goal, fwd_end, o.sample_step, back_opts);
-    const std::uint64_t left = expansions_left();
-    // The fine retry gets a bounded share, so the forward fallback below keeps its chance.
-    const std::uint64_t budget = attempt == 1 ? std::min(left, o.tight_expansions) : left;
-    br = run_leg(*backward, goal_state, is_goal, h_fwd_end, o, deadline, budget, rec);
-    add_stats(result.kpis, br.stats);
-    if (attempt == 1 && br.status == status::stopped && br.stats.stopped_by == stop_reason::expansion_limit && budget < left)
-      br.status = status::no_solution;
-    if (br.status != status::no_solution) break;
-  }
-  if (br.status == status::no_solution) {
+  const leg back = solve_leg(back_opts, s.goal, fwd_end.pose(), goal_state, is_goal, h_fwd_end);
+  if (back.result.status == status::no_solution || back.cut) {
     // The goal's neighbourhood cannot be left backwards at all: finish forwards from the
     // forward end instead, where analytic shots into the goal may still succeed.
-    const car_state from = fr.path.back();
-    const std::uint64_t left = expansions_left();
-    const auto rest = run_leg(forward, from, is_goal, h_goal, o, deadline, left, rec);
-    add_stats(result.kpis, rest.stats);
-    if (!rest.solved()) return fail(rest);
-    auto more = sample_states(forward, rest.path, o.sample_step);
+    const leg rest = solve_leg(o.domain, s.start, s.goal, fwd_end, is_goal, h_goal);
+    if (!rest.result.solved()) return fail(rest.result);
+    auto more = sample_states(*rest.domain, rest.result.path, o.sample_step);
     result.path = std::move(fwd_samples);
     result.path.insert(result.path.end(), more.begin() + 1, more.end());
     return finish("solved");
   }
-  if (!br.solved()) return fail(br);
+  if (!back.result.solved()) return fail(back.result);
   // The backward samples driven in forward time: reversed, directions flipped.
-  const auto back_samples = sample_states(*backward, br.path, o.sample_step);
+  const auto back_samples = sample_states(*back.domain, back.result.path, o.sample_step);
   result.path = std::move(fwd_samples);
   for (std::size_t i = back_samples.size(); i-- > 1;)
     result.path.emplace_back(back_samples[i - 1].first, -back_samples[i].second);

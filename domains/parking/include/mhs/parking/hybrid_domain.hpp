@@ -45,8 +45,8 @@ struct domain_options {
   /// Shifts the lattice by this fraction of a cell in x and y (a retry on a shifted lattice
   /// keeps other states apart than the first try did).
   double lattice_shift = 0.0;
-  double reverse_factor = 1.0;
-  double switch_penalty = 0.0;
+  double reverse_factor = 1.5;
+  double switch_penalty = 2.0;
   bool analytic_expansion = true;
   /// Analytic shots are tried only from states within this distance of the goal, metres.
   double analytic_radius = 1e9;
@@ -126,6 +126,14 @@ class hybrid_domain {
   const domain_options& options() const { return options_; }
 
  private:
+  /// Output samples along a primitive of stored (float) length: equal parts no longer than
+  /// `step`. The float is a little off the driven length, so 10 um of slack keeps every part,
+  /// the last one to the exact end included, within `step`. drive() checks at twice this count.
+  int samples_along(float length, double step) const {
+    return std::max(1, static_cast<int>(std::ceil((static_cast<double>(length) + 1e-5) / step)));
+  }
+  int samples_along(float length) const { return samples_along(length, sample_step_); }
+
   double adaptive_step(const car_state& s) const;
   double room(const car_state& s) const { return checker_->clearance(s.pose()) - checker_->disk_radius(); }
   bool drive(const car_state& s, std::int8_t dir, std::int8_t steer, double length, car_state& out) const;

@@ -35,9 +35,12 @@ class occupancy_grid {
   }
   /// Lower and upper bounds on the true clearance of point p to every obstacle.
   double clearance_lower(point p) const { return distance(cell_x(p.x), cell_y(p.y)) - slack(); }
-  double clearance_upper(point p) const { return distance(cell_x(p.x), cell_y(p.y)) + 2 * slack(); }
-  /// The error of the raster: half a cell diagonal plus the edge-sampling step.
-  double slack() const { return res_ * (0.7072 + 0.25); }
+  /// (An occupied cell holds an obstacle point within half a diagonal of its centre.)
+  double clearance_upper(point p) const { return distance(cell_x(p.x), cell_y(p.y)) + 2 * 0.7072 * res_; }
+  /// The error of the raster for a lower bound: the point is up to half a cell diagonal from its
+  /// cell's centre, the nearest obstacle point up to half a diagonal plus half the edge-sampling
+  /// step from the centre of an occupied cell.
+  double slack() const { return res_ * (2 * 0.7072 + 0.125); }
 
  private:
   void rasterise(const polygon& p);

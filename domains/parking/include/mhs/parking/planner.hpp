@@ -40,7 +40,7 @@ struct plan_options {
   /// Bidirectional: when the backward leg cannot leave the goal's pocket on the coarse lattice,
   /// it is retried with the fine lattice wherever the room beyond the disks is below this.
   double tight_room = 0.0;
-  std::uint64_t tight_expansions = 50'000;  ///< expansion budget of that fine retry
+  std::uint64_t tight_expansions = 200'000;  ///< expansion budget of that fine retry
 };
 
 struct plan_kpis {
