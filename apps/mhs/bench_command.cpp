@@ -134,7 +134,8 @@ int run_sweep_command(const sweep_args& a) {
                  parking::plan_json(table.at(c, p), table.planners[p], table.cases[c], v));
   write_file(out / "kpis.csv", parking::sweep_csv(table));
   const auto improvements = parking::sweep_improvements(table);
-  const std::string title = std::to_string(cases.size()) + " cases: mean improvement per KPI";
+  const fs::path sweep_name = out.filename().empty() ? out.parent_path().filename() : out.filename();
+  const std::string title = sweep_name.string() + ", " + std::to_string(cases.size()) + " cases: mean improvement per KPI";
   write_file(out / "improvements.svg", parking::improvements_svg(improvements, title));
   write_file(out / "table.md", "## Mean improvements\n\n" + parking::improvements_markdown(improvements) +
                                    "\n## Per-case KPIs\n\n" + parking::sweep_markdown(table));
@@ -152,8 +153,10 @@ int run_sweep_command(const sweep_args& a) {
     for (const auto& p : planners) {
       auto o = p.options;
       o.record_expansions = true;
+      parking::scenario titled = cases[c];  // titled by the case's name, not its path
+      titled.name = table.cases[c] + " (" + p.name + ")";
       write_file(out / "pictures" / (table.cases[c] + "." + p.name + ".svg"),
-                 parking::plan_svg(parking::plan(cases[c], v, o), cases[c], v, true));
+                 parking::plan_svg(parking::plan(cases[c], v, o), titled, v, true));
     }
   std::size_t solved = 0;
   for (const auto& r : table.results) solved += r.status == "solved";

@@ -56,11 +56,22 @@ bool hybrid_domain::drive(const car_state& s, std::int8_t dir, std::int8_t steer
   const double k = curvatures_[static_cast<std::size_t>(steer)];
   // Checked twice as densely as the output samples (sample_motion), at the same points: every
   // output sample and every midpoint between two of them is a checked pose.
+  // The start's sine and cosine are shared by every sample, and each sample's own go on to the
+  // collision check: one sincos per checked pose.
+  const double s0 = std::sin(s.theta), c0 = std::cos(s.theta);
   const auto free_along = [&](double len, double& reached) {
     const int n = 2 * samples_along(static_cast<float>(len));
     reached = 0;
     for (int i = 1; i <= n; ++i) {
-      if (!checker_->free(arc_pose(s.pose(), dir, k, len * i / n))) return false;
+      const double sd = dir * (len * i / n);
+      bool ok;
+      if (std::abs(k) < 1e-12) {
+        ok = checker_->free({s.x + sd * c0, s.y + sd * s0, s.theta}, c0, s0);
+      } else {
+        const double th = s.theta + k * sd, st = std::sin(th), ct = std::cos(th);
+        ok = checker_->free({s.x + (st - s0) / k, s.y - (ct - c0) / k, th}, ct, st);
+      }
+      if (!ok) return false;
       reached = len * i / n;
     }
     return true;

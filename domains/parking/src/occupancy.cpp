@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "mhs/common/input_error.hpp"
 
@@ -104,32 +105,32 @@ void dt1d(const std::vector<double>& f, std::vector<double>& d, std::vector<int>
 
 void occupancy_grid::distance_transform() {
   // Columns first, by two linear scans (the input is binary, so the 1D distance is a count), both
-  // row by row so memory is read in order; then the exact 1D transform along each row.
+  // row by row so memory is read in order; then the exact 1D transform along each row, in place.
+  // One buffer, never zero-filled: every cell is written before it is read (fresh memory is
+  // what a plan's set-up spends most on).
   const std::size_t w = static_cast<std::size_t>(width_), h = static_cast<std::size_t>(height_);
-  constexpr std::uint32_t none = 1u << 30;  // no occupied cell in the column
-  std::vector<std::uint32_t> g(w * h);
-  for (std::size_t x = 0; x < w; ++x) g[x] = occ_[x] ? 0 : none;
+  constexpr float none = 1e9f;  // no occupied cell in the column (counts stay exact in float)
+  dist_.reset(new float[w * h]);
+  float* g = dist_.get();
+  for (std::size_t x = 0; x < w; ++x) g[x] = occ_[x] ? 0.0f : none;
   for (std::size_t y = 1; y < h; ++y)
-    for (std::size_t x = 0, i = y * w; x < w; ++x, ++i) g[i] = occ_[i] ? 0 : std::min(none, g[i - w] + 1);
+    for (std::size_t x = 0, i = y * w; x < w; ++x, ++i) g[i] = occ_[i] ? 0.0f : std::min(none, g[i - w] + 1.0f);
   for (std::size_t y = h - 1; y-- > 0;)
-    for (std::size_t x = 0, i = y * w; x < w; ++x, ++i) g[i] = std::min(g[i], g[i + w] + 1);
+    for (std::size_t x = 0, i = y * w; x < w; ++x, ++i) g[i] = std::min(g[i], g[i + w] + 1.0f);
   std::vector<double> f(w), d(w), z(w + 1);
   std::vector<int> v(w);
-  dist_.resize(w * h);
   // No obstacle at all: every cell is as far as the region is wide.
   const double far = res_ * static_cast<double>(w + h);
   for (std::size_t y = 0; y < h; ++y) {
-    for (std::size_t x = 0; x < w; ++x) {
-      const double c = g[y * w + x];
-      f[x] = g[y * w + x] >= none ? unreached : c * c;
-    }
+    float* row = g + y * w;
+    for (std::size_t x = 0; x < w; ++x) f[x] = row[x] >= none ? unreached : static_cast<double>(row[x]) * row[x];
     dt1d(f, d, v, z);
     for (std::size_t x = 0; x < w; ++x) {
       const double dist = d[x] >= unreached / 2 ? far : std::sqrt(d[x]) * res_;
       // Stored as float, rounded down so the clearance bounds stay conservative.
       float stored = static_cast<float>(dist);
       if (stored > dist) stored = std::nextafter(stored, 0.0f);
-      dist_[y * w + x] = stored;
+      row[x] = stored;
     }
   }
 }

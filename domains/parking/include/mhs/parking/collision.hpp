@@ -35,6 +35,8 @@ class collision_checker {
 
   /// True when the footprint at p overlaps no obstacle and lies inside the planning region.
   bool free(const pose2d& p) const;
+  /// The same, with cos and sin of p.theta already known (motions compute them anyway).
+  bool free(const pose2d& p, double cos_theta, double sin_theta) const;
   /// The smallest clearance lower bound over the disk centres (for adaptive step lengths).
   double clearance(const pose2d& p) const;
   /// The first obstacle (index) the footprint at p, grown by `inflate`, overlaps; or -1.

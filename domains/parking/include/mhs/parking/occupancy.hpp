@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "mhs/parking/scenario.hpp"
@@ -50,7 +51,7 @@ class occupancy_grid {
   int width_ = 0, height_ = 0;
   point origin_;
   std::vector<std::uint8_t> occ_;
-  std::vector<float> dist_;  // metres; float halves the memory (and page faults) of each plan
+  std::unique_ptr<float[]> dist_;  // metres; float halves the memory (and page faults) of a plan
 };
 
 }  // namespace mhs::parking

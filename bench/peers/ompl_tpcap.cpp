@@ -1,0 +1,136 @@
+// mhs_ompl_peers CASE.csv...: SMHA* (bidirectional, defaults) against OMPL on the same cases and
+// the same collision geometry (mhs's collision_checker decides every state OMPL asks about, at a
+// 5 cm motion resolution, on the same Reeds-Shepp space with the car's turning radius):
+//   - RRTConnect: time to its first solution, the median over 5 runs;
+//   - RRTConnect with path simplification, 5 runs, and BIT* for 10 s: the shortest path found.
+// Prints one CSV row per case with the ratios, then the medians. Built only with OMPL.
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/ReedsSheppStateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <vector>
+
+#include "mhs/common/input_error.hpp"
+#include "mhs/parking/collision.hpp"
+#include "mhs/parking/occupancy.hpp"
+#include "mhs/parking/planner.hpp"
+#include "mhs/parking/scenario.hpp"
+#include "mhs/parking/vehicle.hpp"
+
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using namespace mhs::parking;
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
+}
+
+struct peer_result {
+  double rrtc_first_ms = NAN, best_length = NAN, bitstar_length = NAN, rrtc_length = NAN;
+  int rrtc_solved = 0;
+};
+
+peer_result run_ompl(const scenario& s, const vehicle& v, double bitstar_s, int runs) {
+  const plan_options defaults;
+  const occupancy_grid grid(s, defaults.collision_resolution, defaults.margin, defaults.max_cells);
+  const collision_checker checker(v, s, grid);
+  auto space = std::make_shared<ob::ReedsSheppStateSpace>(v.min_turning_radius());
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0, grid.origin().x), bounds.setHigh(0, grid.origin().x + grid.width() * grid.resolution());
+  bounds.setLow(1, grid.origin().y), bounds.setHigh(1, grid.origin().y + grid.height() * grid.resolution());
+  space->setBounds(bounds);
+  og::SimpleSetup ss(space);
+  ss.setStateValidityChecker([&](const ob::State* st) {
+    const auto* se = st->as<ob::SE2StateSpace::StateType>();
+    return checker.free({se->getX(), se->getY(), se->getYaw()});
+  });
+  ss.getSpaceInformation()->setStateValidityCheckingResolution(0.05 / space->getMaximumExtent());
+  ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
+  start->setXY(s.start.x, s.start.y), start->setYaw(s.start.theta);
+  goal->setXY(s.goal.x, s.goal.y), goal->setYaw(s.goal.theta);
+  ss.setStartAndGoalStates(start, goal, 1e-3);
+  ss.setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(ss.getSpaceInformation()));
+
+  peer_result out;
+  std::vector<double> first_ms;
+  double best = std::numeric_limits<double>::infinity(), rrtc_best = best;
+  for (int run = 0; run < runs; ++run) {
+    ss.clear();
+    ss.setPlanner(std::make_shared<og::RRTConnect>(ss.getSpaceInformation()));
+    if (ss.solve(10.0) == ob::PlannerStatus::EXACT_SOLUTION) {
+      first_ms.push_back(ss.getLastPlanComputationTime() * 1000);
+      ss.simplifySolution();
+      rrtc_best = std::min(rrtc_best, ss.getSolutionPath().length());
+      ++out.rrtc_solved;
+    }
+  }
+  out.rrtc_first_ms = median(first_ms);
+  out.rrtc_length = std::isfinite(rrtc_best) ? rrtc_best : NAN;
+  ss.clear();
+  ss.setPlanner(std::make_shared<og::BITstar>(ss.getSpaceInformation()));
+  if (ss.solve(bitstar_s) == ob::PlannerStatus::EXACT_SOLUTION) out.bitstar_length = ss.getSolutionPath().length();
+  best = std::min(rrtc_best, std::isnan(out.bitstar_length) ? best : out.bitstar_length);
+  out.best_length = std::isfinite(best) ? best : NAN;
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::cerr << "usage: mhs_ompl_peers [--bitstar-seconds S] [--runs N] CASE.csv...\n";
+    return 2;
+  }
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  ompl::RNG::setSeed(1);
+  double bitstar_s = 10.0;
+  int runs = 5;
+  std::vector<std::string> files;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--bitstar-seconds" && i + 1 < argc) bitstar_s = std::stod(argv[++i]);
+    else if (a == "--runs" && i + 1 < argc) runs = std::stoi(argv[++i]);
+    else files.push_back(a);
+  }
+  const vehicle v = tpcap_vehicle();
+  std::printf("case,smha_ms,smha_length_m,rrtc_first_ms,rrtc_solved,rrtc_simplified_m,bitstar_m,ompl_best_m,time_ratio,length_ratio\n");
+  std::vector<double> smha_ms, rrtc_ms, ratios;
+  try {
+    for (const auto& f : files) {
+      const scenario s = load_tpcap(f);
+      plan_options o;
+      o.bidirectional = true;
+      const plan_result r = plan(s, v, o);
+      const peer_result p = run_ompl(s, v, bitstar_s, runs);
+      const bool solved = r.status == "solved";
+      const double t_ratio = solved ? r.kpis.time_ms / p.rrtc_first_ms : NAN;
+      const double l_ratio = solved ? r.kpis.path_length_m / p.best_length : NAN;
+      std::printf("%s,%.2f,%.2f,%.2f,%d,%.2f,%.2f,%.2f,%.3f,%.3f\n", std::filesystem::path(f).stem().c_str(),
+                  solved ? r.kpis.time_ms : NAN, solved ? r.kpis.path_length_m : NAN, p.rrtc_first_ms, p.rrtc_solved,
+                  p.rrtc_length, p.bitstar_length, p.best_length, t_ratio, l_ratio);
+      std::fflush(stdout);
+      if (solved) smha_ms.push_back(r.kpis.time_ms), ratios.push_back(l_ratio);
+      if (!std::isnan(p.rrtc_first_ms)) rrtc_ms.push_back(p.rrtc_first_ms);
+    }
+  } catch (const mhs::input_error& e) {
+    std::cerr << "mhs_ompl_peers: " << e.what() << "\n";
+    return 2;
+  }
+  std::printf("# median SMHA* time %.2f ms, median RRTConnect first-solution time %.2f ms; worst length ratio %.3f\n",
+              median(smha_ms), median(rrtc_ms), ratios.empty() ? NAN : *std::max_element(ratios.begin(), ratios.end()));
+  return 0;
+}
