@@ -105,25 +105,40 @@ TEST(Vehicle, PresetsAndJson) {
   EXPECT_NEAR(v.max_steer, leon_vehicle().max_steer, 1e-4);
 }
 
+/// One TPCAP case with the planner's collision checker and the verifier's polygons (both in the
+/// local frame), and uniform random poses at least 3 m inside the planning region. Built in place:
+/// the checker points at the scenario and grid members.
+struct collision_fixture {
+  scenario s;
+  occupancy_grid grid;
+  collision_checker checker;
+  std::vector<std::vector<verify::xy>> obs;
+
+  collision_fixture(int i, const vehicle& v)
+      : s(load_tpcap(case_path(i))), grid(s, 0.1, 5.0, 10'000'000), checker(v, s, grid) {
+    for (const auto& p : s.obstacles) {
+      obs.emplace_back();
+      for (const auto& q : p) obs.back().push_back({q.x, q.y});
+    }
+  }
+  mhs::pose2d random_pose(std::mt19937& rng) const {
+    std::uniform_real_distribution<double> ux(grid.origin().x + 3, grid.origin().x + grid.width() * 0.1 - 3);
+    std::uniform_real_distribution<double> uy(grid.origin().y + 3, grid.origin().y + grid.height() * 0.1 - 3);
+    std::uniform_real_distribution<double> ut(-M_PI, M_PI);
+    return {ux(rng), uy(rng), ut(rng)};
+  }
+};
+
 TEST(Collision, NeverCallsAnOverlappingPoseFree) {
   const vehicle v = tpcap_vehicle();
   const auto car = as_car(v);
   std::mt19937 rng(42);
   int free_poses = 0, hits = 0, checked = 0;
   for (int i : {1, 7, 13, 19, 20}) {
-    const auto s = load_tpcap(case_path(i));
-    const occupancy_grid grid(s, 0.1, 5.0, 10'000'000);
-    const collision_checker checker(v, s, grid);
-    std::vector<std::vector<verify::xy>> obs;
-    for (const auto& p : s.obstacles) {
-      obs.emplace_back();
-      for (const auto& q : p) obs.back().push_back({q.x, q.y});
-    }
-    std::uniform_real_distribution<double> ux(grid.origin().x + 3, grid.origin().x + grid.width() * 0.1 - 3);
-    std::uniform_real_distribution<double> uy(grid.origin().y + 3, grid.origin().y + grid.height() * 0.1 - 3);
-    std::uniform_real_distribution<double> ut(-M_PI, M_PI);
+    const collision_fixture f(i, v);
+    const auto& [s, grid, checker, obs] = f;
     for (int k = 0; k < 4000; ++k) {
-      const mhs::pose2d p{ux(rng), uy(rng), ut(rng)};
+      const mhs::pose2d p = f.random_pose(rng);
       const bool truth = verify::collides(car, obs, p.x, p.y, p.theta);
       const bool said_free = checker.free(p);
       ++checked;
@@ -149,21 +164,12 @@ TEST(Collision, PosesAtTheContactAreNeverFree) {
   const auto car = as_car(v);
   std::mt19937 rng(7);
   int contacts = 0;
+  std::uniform_real_distribution<double> near(-1.0, 1.0);
   for (int i : {1, 7, 13, 20}) {
-    const auto s = load_tpcap(case_path(i));
-    const occupancy_grid grid(s, 0.1, 5.0, 10'000'000);
-    const collision_checker checker(v, s, grid);
-    std::vector<std::vector<verify::xy>> obs;
-    for (const auto& p : s.obstacles) {
-      obs.emplace_back();
-      for (const auto& q : p) obs.back().push_back({q.x, q.y});
-    }
-    std::uniform_real_distribution<double> ux(grid.origin().x + 3, grid.origin().x + grid.width() * 0.1 - 3);
-    std::uniform_real_distribution<double> uy(grid.origin().y + 3, grid.origin().y + grid.height() * 0.1 - 3);
-    std::uniform_real_distribution<double> ut(-M_PI, M_PI), near(-1.0, 1.0);
-    const auto hits = [&](const mhs::pose2d& p) { return verify::collides(car, obs, p.x, p.y, p.theta); };
+    const collision_fixture f(i, v);
+    const auto hits = [&](const mhs::pose2d& p) { return verify::collides(car, f.obs, p.x, p.y, p.theta); };
     for (int k = 0; k < 6000; ++k) {
-      const mhs::pose2d in{ux(rng), uy(rng), ut(rng)};
+      const mhs::pose2d in = f.random_pose(rng);
       const mhs::pose2d out{in.x + near(rng), in.y + near(rng), in.theta + 0.3 * near(rng)};
       if (!hits(in) || hits(out)) continue;
       double a = 0, b = 1;  // a collides, b is free
@@ -171,7 +177,7 @@ TEST(Collision, PosesAtTheContactAreNeverFree) {
         return mhs::pose2d{in.x + t * (out.x - in.x), in.y + t * (out.y - in.y), in.theta + t * (out.theta - in.theta)};
       };
       while (b - a > 1e-5) (hits(at((a + b) / 2)) ? a : b) = (a + b) / 2;
-      ASSERT_FALSE(checker.free(at(a))) << "case " << i << " pose " << at(a).x << "," << at(a).y << "," << at(a).theta;
+      ASSERT_FALSE(f.checker.free(at(a))) << "case " << i << " pose " << at(a).x << "," << at(a).y << "," << at(a).theta;
       ++contacts;
     }
   }
