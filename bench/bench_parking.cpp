@@ -25,8 +25,10 @@ scenario lot_case_with(int slots) {
 double area_m2(const scenario& s) {
   double x0 = 1e18, x1 = -1e18, y0 = 1e18, y1 = -1e18;
   for (const auto& p : s.obstacles)
-    for (const auto& q : p) x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
-  return (x1 - x0 + 10) * (y1 - y0 + 10);  // with the 5 m margin each side
+    for (const auto& q : p)
+      x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y),
+      y1 = std::max(y1, q.y);
+  return (x1 - x0 + 10) * (y1 - y0 + 10); // with the 5 m margin each side
 }
 
 // Args: slots (28 -> about 73 x 38 m with the margin), resolution in cm.
@@ -41,10 +43,13 @@ void BM_DistanceTransform_Lot(benchmark::State& state) {
   }
   state.counters["cells"] = static_cast<double>(cells);
   state.counters["area_m2"] = area_m2(s);
-  state.counters["ns_per_cell"] = benchmark::Counter(static_cast<double>(cells) * state.iterations() * 1e-9,
-                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_cell"] =
+      benchmark::Counter(static_cast<double>(cells) * state.iterations() * 1e-9,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_DistanceTransform_Lot)->ArgsProduct({{8, 28, 112}, {20, 10, 5}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DistanceTransform_Lot)
+    ->ArgsProduct({{8, 28, 112}, {20, 10, 5}})
+    ->Unit(benchmark::kMillisecond);
 
 // The 2D cost-to-go table from the goal on the passable cells of a grid at the given resolution.
 void BM_GridDijkstra_Lot(benchmark::State& state) {
@@ -60,17 +65,20 @@ void BM_GridDijkstra_Lot(benchmark::State& state) {
   const double cells = static_cast<double>(g.width()) * g.height();
   state.counters["cells"] = cells;
   state.counters["area_m2"] = area_m2(s);
-  state.counters["ns_per_cell"] =
-      benchmark::Counter(cells * state.iterations() * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_cell"] = benchmark::Counter(
+      cells * state.iterations() * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_GridDijkstra_Lot)->ArgsProduct({{8, 28, 112}, {60, 30, 15}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GridDijkstra_Lot)
+    ->ArgsProduct({{8, 28, 112}, {60, 30, 15}})
+    ->Unit(benchmark::kMillisecond);
 
 /// Random pose pairs within 20 m, the same for every Reeds-Shepp benchmark.
 std::vector<std::pair<mhs::pose2d, mhs::pose2d>> pose_pairs() {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> xy(-20, 20), th(-M_PI, M_PI);
   std::vector<std::pair<mhs::pose2d, mhs::pose2d>> out(1024);
-  for (auto& [a, b] : out) a = {xy(rng), xy(rng), th(rng)}, b = {xy(rng), xy(rng), th(rng)};
+  for (auto& [a, b] : out)
+    a = {xy(rng), xy(rng), th(rng)}, b = {xy(rng), xy(rng), th(rng)};
   return out;
 }
 
@@ -81,7 +89,8 @@ void BM_ReedsShepp_Distance_Mhs(benchmark::State& state) {
     const auto& [a, b] = pairs[i++ & 1023];
     benchmark::DoNotOptimize(mhs::reeds_shepp_shortest(a, b, 3.0).length());
   }
-  state.counters["evals/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["evals/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ReedsShepp_Distance_Mhs);
 
@@ -92,15 +101,16 @@ void BM_Plan_ParallelLotSlot27(benchmark::State& state) {
   o.planner = static_cast<planner_kind>(state.range(0));
   o.bidirectional = state.range(1) != 0;
   plan_result r;
-  for (auto _ : state) r = plan(s, tpcap_vehicle(), o);
+  for (auto _ : state)
+    r = plan(s, tpcap_vehicle(), o);
   state.SetLabel(to_string(o.planner) + (o.bidirectional ? "-bidirectional" : "") + " " + r.status);
   state.counters["expansions"] = static_cast<double>(r.kpis.expanded_states);
   state.counters["path_m"] = r.kpis.path_length_m;
 }
 BENCHMARK(BM_Plan_ParallelLotSlot27)
-    ->ArgsProduct({{static_cast<int>(planner_kind::hybrid_astar), static_cast<int>(planner_kind::smha),
-                    static_cast<int>(planner_kind::imha)},
+    ->ArgsProduct({{static_cast<int>(planner_kind::hybrid_astar),
+                    static_cast<int>(planner_kind::smha), static_cast<int>(planner_kind::imha)},
                    {0, 1}})
     ->Unit(benchmark::kMillisecond);
 
-}  // namespace
+} // namespace

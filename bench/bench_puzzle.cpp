@@ -19,8 +19,7 @@ std::vector<state> korf_starts() {
   return s;
 }
 
-template <bool Smha>
-void run(benchmark::State& st) {
+template <bool Smha> void run(benchmark::State& st) {
   const auto starts = korf_starts();
   const sliding_puzzle<4> p;
   const state goal = state::goal();
@@ -29,22 +28,30 @@ void run(benchmark::State& st) {
   long long cost = 0;
   for (auto _ : st) {
     for (const auto& s : starts) {
-      const auto r = Smha ? mhs::smha_star(p, s, is_goal, manhattan{},
-                                           std::tuple{linear_conflict{}, manhattan_plus_misplaced{}},
-                                           {.w1 = 2, .w2 = 2})
-                          : mhs::astar(p, s, is_goal, manhattan{}, {.weight = 4});
+      const auto r = Smha
+                         ? mhs::smha_star(p, s, is_goal, manhattan{},
+                                          std::tuple{linear_conflict{}, manhattan_plus_misplaced{}},
+                                          {.w1 = 2, .w2 = 2})
+                         : mhs::astar(p, s, is_goal, manhattan{}, {.weight = 4});
       expansions += r.stats.expansions;
       cost += r.cost;
     }
   }
-  st.counters["expansions/s"] = benchmark::Counter(static_cast<double>(expansions), benchmark::Counter::kIsRate);
-  st.counters["expansions/iter"] = benchmark::Counter(static_cast<double>(expansions), benchmark::Counter::kAvgIterations);
-  st.counters["mean_cost"] = static_cast<double>(cost) / static_cast<double>(st.iterations() * starts.size());
+  st.counters["expansions/s"] =
+      benchmark::Counter(static_cast<double>(expansions), benchmark::Counter::kIsRate);
+  st.counters["expansions/iter"] =
+      benchmark::Counter(static_cast<double>(expansions), benchmark::Counter::kAvgIterations);
+  st.counters["mean_cost"] =
+      static_cast<double>(cost) / static_cast<double>(st.iterations() * starts.size());
 }
 
-void BM_Smha_Puzzle15_Korf100(benchmark::State& st) { run<true>(st); }
-void BM_WAStar_Puzzle15_Korf100(benchmark::State& st) { run<false>(st); }
+void BM_Smha_Puzzle15_Korf100(benchmark::State& st) {
+  run<true>(st);
+}
+void BM_WAStar_Puzzle15_Korf100(benchmark::State& st) {
+  run<false>(st);
+}
 BENCHMARK(BM_Smha_Puzzle15_Korf100)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WAStar_Puzzle15_Korf100)->Unit(benchmark::kMillisecond);
 
-}  // namespace
+} // namespace

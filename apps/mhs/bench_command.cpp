@@ -34,10 +34,13 @@ struct sweep_args {
 bool natural_less(const std::string& a, const std::string& b) {
   std::size_t i = 0, j = 0;
   while (i < a.size() && j < b.size()) {
-    if (std::isdigit(static_cast<unsigned char>(a[i])) && std::isdigit(static_cast<unsigned char>(b[j]))) {
+    if (std::isdigit(static_cast<unsigned char>(a[i])) &&
+        std::isdigit(static_cast<unsigned char>(b[j]))) {
       std::size_t ie = i, je = j;
-      while (ie < a.size() && std::isdigit(static_cast<unsigned char>(a[ie]))) ++ie;
-      while (je < b.size() && std::isdigit(static_cast<unsigned char>(b[je]))) ++je;
+      while (ie < a.size() && std::isdigit(static_cast<unsigned char>(a[ie])))
+        ++ie;
+      while (je < b.size() && std::isdigit(static_cast<unsigned char>(b[je])))
+        ++je;
       const auto na = std::stoull(a.substr(i, std::min<std::size_t>(ie - i, 18)));
       const auto nb = std::stoull(b.substr(j, std::min<std::size_t>(je - j, 18)));
       if (na != nb) return na < nb;
@@ -73,7 +76,8 @@ std::vector<std::string> case_files(const std::vector<std::string>& inputs) {
       }
     } else {
       for (const auto& e : fs::directory_iterator(in))
-        if (e.is_regular_file() && e.path().extension() == ".csv") found.push_back(e.path().string());
+        if (e.is_regular_file() && e.path().extension() == ".csv")
+          found.push_back(e.path().string());
       std::sort(found.begin(), found.end(), natural_less);
     }
     if (found.empty()) throw make_input_error(in, 0, "no case files (*.csv) in this directory");
@@ -104,23 +108,27 @@ int run_sweep_command(const sweep_args& a) {
     cases.push_back(parking::load_tpcap(f));
     table.cases.push_back(fs::path(f).stem().string());
   }
-  for (const auto& p : planners) table.planners.push_back(p.name);
+  for (const auto& p : planners)
+    table.planners.push_back(p.name);
   std::error_code ec;
   for (const char* sub : {"", "plans", "pictures"}) {
     fs::create_directories(fs::path(a.out_dir) / sub, ec);
-    if (ec) throw make_input_error(a.out_dir, 0, "cannot create the output directory (" + ec.message() + ")");
+    if (ec)
+      throw make_input_error(a.out_dir, 0,
+                             "cannot create the output directory (" + ec.message() + ")");
   }
 
   const bool tty = isatty(fileno(stderr)) != 0;
   const auto progress = [&](std::size_t done, std::size_t total, std::size_t c, std::size_t p,
                             const parking::plan_result& r) {
     std::ostringstream line;
-    line << std::fixed << std::setprecision(1) << "sweep " << done << '/' << total << ": " << table.cases[c] << ' '
-         << table.planners[p] << ' ' << r.status << ' ' << r.kpis.time_ms << " ms";
+    line << std::fixed << std::setprecision(1) << "sweep " << done << '/' << total << ": "
+         << table.cases[c] << ' ' << table.planners[p] << ' ' << r.status << ' ' << r.kpis.time_ms
+         << " ms";
     if (tty) {
       const int width = 30, filled = static_cast<int>(width * done / total);
-      std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, '.') << "] " << line.str()
-                << "\033[K" << (done == total ? "\n" : "") << std::flush;
+      std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, '.') << "] "
+                << line.str() << "\033[K" << (done == total ? "\n" : "") << std::flush;
     } else {
       std::cerr << line.str() << '\n';
     }
@@ -134,10 +142,13 @@ int run_sweep_command(const sweep_args& a) {
                  parking::plan_json(table.at(c, p), table.planners[p], table.cases[c], v));
   write_file(out / "kpis.csv", parking::sweep_csv(table));
   const auto improvements = parking::sweep_improvements(table);
-  const fs::path sweep_name = out.filename().empty() ? out.parent_path().filename() : out.filename();
-  const std::string title = sweep_name.string() + ", " + std::to_string(cases.size()) + " cases: mean improvement per KPI";
+  const fs::path sweep_name =
+      out.filename().empty() ? out.parent_path().filename() : out.filename();
+  const std::string title = sweep_name.string() + ", " + std::to_string(cases.size()) +
+                            " cases: mean improvement per KPI";
   write_file(out / "improvements.svg", parking::improvements_svg(improvements, title));
-  write_file(out / "table.md", "## Mean improvements\n\n" + parking::improvements_markdown(improvements) +
+  write_file(out / "table.md", "## Mean improvements\n\n" +
+                                   parking::improvements_markdown(improvements) +
                                    "\n## Per-case KPIs\n\n" + parking::sweep_markdown(table));
 
   // Pictures, with the expanded states: the chosen cases, or slot 27, or the first case. They
@@ -153,27 +164,32 @@ int run_sweep_command(const sweep_args& a) {
     for (const auto& p : planners) {
       auto o = p.options;
       o.record_expansions = true;
-      parking::scenario titled = cases[c];  // titled by the case's name, not its path
+      parking::scenario titled = cases[c]; // titled by the case's name, not its path
       titled.name = table.cases[c] + " (" + p.name + ")";
       write_file(out / "pictures" / (table.cases[c] + "." + p.name + ".svg"),
                  parking::plan_svg(parking::plan(cases[c], v, o), titled, v, true));
     }
   std::size_t solved = 0;
-  for (const auto& r : table.results) solved += r.status == "solved";
-  std::cerr << "mhs bench sweep: " << solved << '/' << table.results.size() << " runs solved; wrote "
-            << (out / "table.md").string() << ", kpis.csv, improvements.svg, plans/ and pictures/\n";
+  for (const auto& r : table.results)
+    solved += r.status == "solved";
+  std::cerr << "mhs bench sweep: " << solved << '/' << table.results.size()
+            << " runs solved; wrote " << (out / "table.md").string()
+            << ", kpis.csv, improvements.svg, plans/ and pictures/\n";
   return solved == table.results.size() ? 0 : 1;
 }
 
-}  // namespace
+} // namespace
 
 command add_bench_command(CLI::App& app) {
   auto a = std::make_shared<sweep_args>();
   CLI::App* bench = app.add_subcommand("bench", "benchmark runs over many cases");
   bench->require_subcommand(1);
-  CLI::App* cmd = bench->add_subcommand("sweep", "plan every case with every planner; KPI tables and charts");
-  cmd->add_option("INPUTS", a->inputs, "case files, or directories of them (as `mhs lot` writes)")->required();
-  cmd->add_option("--planners", a->planners, "comma-separated: hybrid-astar, weighted-hybrid-astar (weight w1*w2), smha, imha")
+  CLI::App* cmd =
+      bench->add_subcommand("sweep", "plan every case with every planner; KPI tables and charts");
+  cmd->add_option("INPUTS", a->inputs, "case files, or directories of them (as `mhs lot` writes)")
+      ->required();
+  cmd->add_option("--planners", a->planners,
+                  "comma-separated: hybrid-astar, weighted-hybrid-astar (weight w1*w2), smha, imha")
       ->delimiter(',');
   cmd->add_flag("--bidirectional", a->options.bidirectional, "every planner runs Algorithm 1");
   cmd->add_option("--jobs", a->jobs, "parallel runs (default 1)")->check(CLI::Range(1, 256));
@@ -181,13 +197,18 @@ command add_bench_command(CLI::App& app) {
   cmd->add_option("--vehicle", a->vehicle, "tpcap | leon | FILE.json");
   add_number(*cmd, "--w1", a->options.w1, 1.0, 1e6, "SMHA*/IMHA* inflation, >= 1 (default 2)");
   add_number(*cmd, "--w2", a->options.w2, 1.0, 1e6, "SMHA*/IMHA* anchor factor, >= 1 (default 5)");
-  add_number(*cmd, "--time-limit", a->options.time_limit_s, 0.001, 1e6, "seconds per run (default 10)");
-  add_number(*cmd, "--reverse-factor", a->options.domain.reverse_factor, 1.0, 100.0, "cost factor for reverse motion, >= 1");
-  add_number(*cmd, "--switch-penalty", a->options.domain.switch_penalty, 0.0, 1000.0, "cost of a direction change, metres");
-  cmd->add_option("--max-expansions", a->options.max_expansions, "expansion limit per run")->check(CLI::Range(1.0, 1e12));
-  cmd->add_option("--pictures", a->pictures, "comma-separated case names to draw (default: slot 27, else the first case)")
+  add_number(*cmd, "--time-limit", a->options.time_limit_s, 0.001, 1e6,
+             "seconds per run (default 10)");
+  add_number(*cmd, "--reverse-factor", a->options.domain.reverse_factor, 1.0, 100.0,
+             "cost factor for reverse motion, >= 1");
+  add_number(*cmd, "--switch-penalty", a->options.domain.switch_penalty, 0.0, 1000.0,
+             "cost of a direction change, metres");
+  cmd->add_option("--max-expansions", a->options.max_expansions, "expansion limit per run")
+      ->check(CLI::Range(1.0, 1e12));
+  cmd->add_option("--pictures", a->pictures,
+                  "comma-separated case names to draw (default: slot 27, else the first case)")
       ->delimiter(',');
   return [a] { return run_sweep_command(*a); };
 }
 
-}  // namespace mhs::app
+} // namespace mhs::app

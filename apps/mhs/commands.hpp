@@ -27,9 +27,9 @@ struct planner_options {
   planner which = planner::astar;
   double w1 = 1.0;
   double w2 = 1.0;
-  double time_limit_s = 10.0;  ///< per problem; 0 = none
+  double time_limit_s = 10.0; ///< per problem; 0 = none
   std::uint64_t max_expansions = std::numeric_limits<std::uint64_t>::max();
-  double max_memory_gib = 4.0;  ///< search nodes are counted against this
+  double max_memory_gib = 4.0; ///< search nodes are counted against this
 };
 void add_planner_options(CLI::App& cmd, planner_options& o, bool with_bidirectional);
 
@@ -37,4 +37,4 @@ void add_planner_options(CLI::App& cmd, planner_options& o, bool with_bidirectio
 CLI::Option* add_number(CLI::App& cmd, const std::string& name, double& value, double lo, double hi,
                         const std::string& help);
 
-}  // namespace mhs::app
+} // namespace mhs::app

@@ -52,9 +52,10 @@ int run_grid(const grid_args& a) {
     search_result<std::uint32_t, double> r;
     if (a.planner.which == planner::bidirectional) {
       const grid::octile_distance to_start{{problem.layout(), s.start_x, s.start_y}};
-      r = bidirectional_search(problem, problem, start, goal, to_goal, to_start,
-                               same_key_connector<grid::grid_problem<grid::connectivity::eight>>{&problem},
-                               {.weight = a.planner.w1, .stop = stop_for(a.planner, 64)});
+      r = bidirectional_search(
+          problem, problem, start, goal, to_goal, to_start,
+          same_key_connector<grid::grid_problem<grid::connectivity::eight>>{&problem},
+          {.weight = a.planner.w1, .stop = stop_for(a.planner, 64)});
     } else if (multi) {
       r = run_planner(a.planner, problem, start, is_goal, to_goal,
                       std::tuple{pivots->to(problem.layout(), s.goal_x, s.goal_y),
@@ -84,11 +85,12 @@ int run_grid(const grid_args& a) {
   return solved == scen.size() ? 0 : 1;
 }
 
-}  // namespace
+} // namespace
 
 command add_grid_command(CLI::App& app) {
   auto args = std::make_shared<grid_args>();
-  CLI::App* cmd = app.add_subcommand("grid", "solve every line of a MovingAI .scen file (8-connected, no corner cutting)");
+  CLI::App* cmd = app.add_subcommand(
+      "grid", "solve every line of a MovingAI .scen file (8-connected, no corner cutting)");
   cmd->add_option("MAP", args->map_path, "MovingAI .map file")->required();
   cmd->add_option("SCEN", args->scen_path, "MovingAI .map.scen file")->required();
   add_planner_options(*cmd, args->planner, true);
@@ -98,4 +100,4 @@ command add_grid_command(CLI::App& app) {
   return [args] { return run_grid(*args); };
 }
 
-}  // namespace mhs::app
+} // namespace mhs::app

@@ -20,14 +20,17 @@ void add_planner_options(CLI::App& cmd, planner_options& o, bool with_bidirectio
   cmd.add_option_function<std::string>(
          "--planner", [&o](const std::string& name) { o.which = names.at(name); },
          "astar | wastar (weight w1*w2) | smha | imha" +
-             std::string(with_bidirectional ? " | bidirectional (A* from both ends, weight w1)" : ""))
+             std::string(with_bidirectional ? " | bidirectional (A* from both ends, weight w1)"
+                                            : ""))
       ->check(CLI::IsMember(allowed));
   add_number(cmd, "--w1", o.w1, 1.0, 1e6, "heuristic inflation, >= 1");
   add_number(cmd, "--w2", o.w2, 1.0, 1e6, "anchor factor for SMHA*/IMHA*, >= 1");
-  add_number(cmd, "--time-limit", o.time_limit_s, 0.0, 1e7, "seconds per problem (default 10; 0 = no limit)");
+  add_number(cmd, "--time-limit", o.time_limit_s, 0.0, 1e7,
+             "seconds per problem (default 10; 0 = no limit)");
   cmd.add_option("--max-expansions", o.max_expansions, "expansion limit per problem")
       ->check(CLI::PositiveNumber);
-  add_number(cmd, "--max-memory", o.max_memory_gib, 1e-4, 1024, "memory for search nodes, GiB (default 4)");
+  add_number(cmd, "--max-memory", o.max_memory_gib, 1e-4, 1024,
+             "memory for search nodes, GiB (default 4)");
 }
 
 CLI::Option* add_number(CLI::App& cmd, const std::string& name, double& value, double lo, double hi,
@@ -39,7 +42,8 @@ CLI::Option* add_number(CLI::App& cmd, const std::string& name, double& value, d
             const auto v = parse_double(text);
             if (!v) throw CLI::ValidationError(name, "'" + text + "' is not a number");
             if (*v < lo || *v > hi)
-              throw CLI::ValidationError(name, text + " is out of range [" + CLI::detail::to_string(lo) + ", " +
+              throw CLI::ValidationError(name, text + " is out of range [" +
+                                                   CLI::detail::to_string(lo) + ", " +
                                                    CLI::detail::to_string(hi) + "]");
             value = *v;
           },
@@ -47,10 +51,11 @@ CLI::Option* add_number(CLI::App& cmd, const std::string& name, double& value, d
       ->type_name("NUMBER");
 }
 
-}  // namespace mhs::app
+} // namespace mhs::app
 
 int main(int argc, char** argv) {
-  CLI::App app{"mhs: multi-heuristic search (A*, weighted A*, SMHA*, IMHA*, bidirectional) and parking"};
+  CLI::App app{
+      "mhs: multi-heuristic search (A*, weighted A*, SMHA*, IMHA*, bidirectional) and parking"};
   app.require_subcommand(1);
   const auto grid = mhs::app::add_grid_command(app);
   const auto puzzle = mhs::app::add_puzzle_command(app);

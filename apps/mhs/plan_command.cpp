@@ -30,13 +30,15 @@ void write_file(const std::string& path, const std::string& text) {
 
 int run_plan(plan_args& a) {
   static const std::map<std::string, parking::planner_kind> kinds{
-      {"smha", parking::planner_kind::smha}, {"imha", parking::planner_kind::imha},
+      {"smha", parking::planner_kind::smha},
+      {"imha", parking::planner_kind::imha},
       {"hybrid-astar", parking::planner_kind::hybrid_astar}};
   a.options.planner = kinds.at(a.planner);
   a.options.record_expansions = a.show_expanded;
   // Check the outputs can be written before planning.
   for (const auto& p : {a.json_path, a.svg_path})
-    if (!p.empty() && !std::ofstream(p, std::ios::app)) throw make_input_error(p, 0, "cannot open output file for writing");
+    if (!p.empty() && !std::ofstream(p, std::ios::app))
+      throw make_input_error(p, 0, "cannot open output file for writing");
   const parking::vehicle v = parking::load_vehicle(a.vehicle);
   const std::string planner_name = a.planner + (a.options.bidirectional ? "-bidirectional" : "");
   parking::plan_result r;
@@ -49,22 +51,26 @@ int run_plan(plan_args& a) {
     r.status = "invalid_input";
     r.error = e.what();
   }
-  if (r.status == "invalid_input" && r.error.find(a.case_path) != 0) r.error = a.case_path + ": " + r.error;
-  if (!a.json_path.empty()) write_file(a.json_path, parking::plan_json(r, planner_name, a.case_path, v));
-  if (!a.svg_path.empty() && r.status != "invalid_input") write_file(a.svg_path, parking::plan_svg(r, s, v, a.show_expanded));
+  if (r.status == "invalid_input" && r.error.find(a.case_path) != 0)
+    r.error = a.case_path + ": " + r.error;
+  if (!a.json_path.empty())
+    write_file(a.json_path, parking::plan_json(r, planner_name, a.case_path, v));
+  if (!a.svg_path.empty() && r.status != "invalid_input")
+    write_file(a.svg_path, parking::plan_svg(r, s, v, a.show_expanded));
   if (r.status == "invalid_input") {
     std::cerr << "mhs: " << r.error << "\n";
     return 2;
   }
-  std::cerr << std::fixed << std::setprecision(2) << "mhs plan: " << a.case_path << ": " << r.status << " with "
-            << planner_name << "; path " << r.kpis.path_length_m << " m (" << r.kpis.reverse_length_m
-            << " m reverse, " << r.kpis.direction_changes << " direction changes); " << r.kpis.expanded_states
-            << " expansions, " << r.kpis.iterations << " iterations; " << r.kpis.time_ms << " ms"
+  std::cerr << std::fixed << std::setprecision(2) << "mhs plan: " << a.case_path << ": " << r.status
+            << " with " << planner_name << "; path " << r.kpis.path_length_m << " m ("
+            << r.kpis.reverse_length_m << " m reverse, " << r.kpis.direction_changes
+            << " direction changes); " << r.kpis.expanded_states << " expansions, "
+            << r.kpis.iterations << " iterations; " << r.kpis.time_ms << " ms"
             << (r.stopped_by.empty() ? "" : " (stopped by " + r.stopped_by + ")") << "\n";
   return r.status == "solved" ? 0 : 1;
 }
 
-}  // namespace
+} // namespace
 
 command add_plan_command(CLI::App& app) {
   auto a = std::make_shared<plan_args>();
@@ -72,29 +78,42 @@ command add_plan_command(CLI::App& app) {
   cmd->add_option("CASE", a->case_path, "TPCAP case CSV")->required();
   cmd->add_option("--planner", a->planner, "smha | imha | hybrid-astar")
       ->check(CLI::IsMember({"smha", "imha", "hybrid-astar"}));
-  cmd->add_flag("--bidirectional", a->options.bidirectional, "forward, backward, then a Reeds-Shepp join (Algorithm 1)");
+  cmd->add_flag("--bidirectional", a->options.bidirectional,
+                "forward, backward, then a Reeds-Shepp join (Algorithm 1)");
   cmd->add_option("--vehicle", a->vehicle, "tpcap | leon | FILE.json");
   add_number(*cmd, "--w1", a->options.w1, 1.0, 1e6, "SMHA*/IMHA* inflation, >= 1 (default 2)");
   add_number(*cmd, "--w2", a->options.w2, 1.0, 1e6, "SMHA*/IMHA* anchor factor, >= 1 (default 5)");
   add_number(*cmd, "--hybrid-weight", a->options.hybrid_weight, 1.0, 1e6, "Hybrid A* weight, >= 1");
   add_number(*cmd, "--time-limit", a->options.time_limit_s, 0.001, 1e6, "seconds (default 10)");
-  cmd->add_option("--max-expansions", a->options.max_expansions, "expansion limit")->check(CLI::Range(1.0, 1e12));
+  cmd->add_option("--max-expansions", a->options.max_expansions, "expansion limit")
+      ->check(CLI::Range(1.0, 1e12));
   cmd->add_option_function<double>(
          "--max-memory", [a](double gib) { a->options.max_memory_bytes = gib * (1u << 30); },
          "memory for search nodes, GiB (default 4)")
       ->check(CLI::Range(0.0001, 1024.0));
-  cmd->add_option("--margin", a->options.margin, "planning region margin around everything, metres")->check(CLI::Range(0.0, 1000.0));
-  cmd->add_option("--reverse-factor", a->options.domain.reverse_factor, "cost factor for reverse motion, >= 1")->check(CLI::Range(1.0, 100.0));
-  cmd->add_option("--switch-penalty", a->options.domain.switch_penalty, "cost of a direction change, metres")->check(CLI::Range(0.0, 1000.0));
-  cmd->add_option("--xy-resolution", a->options.domain.xy_resolution, "lattice cell, metres")->check(CLI::Range(0.02, 10.0));
-  cmd->add_option("--heading-bins", a->options.domain.heading_bins, "lattice heading bins")->check(CLI::Range(8, 3600));
-  cmd->add_option("--steering-angles", a->options.domain.steering_angles, "odd number of steering angles per direction, >= 3")->check(CLI::Range(3, 15));
-  cmd->add_option("--min-step", a->options.domain.min_step, "shortest primitive, metres")->check(CLI::Range(0.02, 10.0));
-  cmd->add_option("--max-step", a->options.domain.max_step, "longest primitive, metres")->check(CLI::Range(0.02, 50.0));
+  cmd->add_option("--margin", a->options.margin, "planning region margin around everything, metres")
+      ->check(CLI::Range(0.0, 1000.0));
+  cmd->add_option("--reverse-factor", a->options.domain.reverse_factor,
+                  "cost factor for reverse motion, >= 1")
+      ->check(CLI::Range(1.0, 100.0));
+  cmd->add_option("--switch-penalty", a->options.domain.switch_penalty,
+                  "cost of a direction change, metres")
+      ->check(CLI::Range(0.0, 1000.0));
+  cmd->add_option("--xy-resolution", a->options.domain.xy_resolution, "lattice cell, metres")
+      ->check(CLI::Range(0.02, 10.0));
+  cmd->add_option("--heading-bins", a->options.domain.heading_bins, "lattice heading bins")
+      ->check(CLI::Range(8, 3600));
+  cmd->add_option("--steering-angles", a->options.domain.steering_angles,
+                  "odd number of steering angles per direction, >= 3")
+      ->check(CLI::Range(3, 15));
+  cmd->add_option("--min-step", a->options.domain.min_step, "shortest primitive, metres")
+      ->check(CLI::Range(0.02, 10.0));
+  cmd->add_option("--max-step", a->options.domain.max_step, "longest primitive, metres")
+      ->check(CLI::Range(0.02, 50.0));
   cmd->add_option("--json", a->json_path, "write the plan JSON here");
   cmd->add_option("--svg", a->svg_path, "write an SVG picture here");
   cmd->add_flag("--show-expanded", a->show_expanded, "draw expanded states in the SVG");
   return [a] { return run_plan(*a); };
 }
 
-}  // namespace mhs::app
+} // namespace mhs::app

@@ -33,7 +33,8 @@ std::set<int> parse_ids(const std::string& text) {
     const auto hi = dash == std::string_view::npos ? lo : parse_count(part.substr(dash + 1));
     if (!lo || !hi || *hi < *lo || *hi - *lo > 1'000'000)
       throw make_input_error("--ids", 0, "bad id range '" + std::string(part) + "'");
-    for (long long i = *lo; i <= *hi; ++i) ids.insert(static_cast<int>(i));
+    for (long long i = *lo; i <= *hi; ++i)
+      ids.insert(static_cast<int>(i));
   }
   if (ids.empty()) throw make_input_error("--ids", 0, "no ids given");
   return ids;
@@ -64,7 +65,8 @@ int solve_all(const puzzle_args& a, const std::vector<puzzle::puzzle_instance>& 
           for (int i = 0; i < N * N; ++i) {
             if (s.tiles[i] == 0) continue;
             int j = 0;
-            while (target.tiles[j] != s.tiles[i]) ++j;
+            while (target.tiles[j] != s.tiles[i])
+              ++j;
             h += std::abs(i / N - j / N) + std::abs(i % N - j % N);
           }
           return h;
@@ -82,15 +84,17 @@ int solve_all(const puzzle_args& a, const std::vector<puzzle::puzzle_instance>& 
     std::cout << ',';
     if (inst.optimal >= 0) std::cout << inst.optimal;
     std::cout << ',' << r.stats.expansions << ',' << std::fixed << std::setprecision(3)
-              << r.stats.time_ms << std::defaultfloat << ',' << (r.solved() ? puzzle::moves_of<N>(r.path) : "")
-              << '\n';
+              << r.stats.time_ms << std::defaultfloat << ','
+              << (r.solved() ? puzzle::moves_of<N>(r.path) : "") << '\n';
     if (r.solved()) {
       ++solved;
       if (r.cost == inst.optimal) ++optimal_matches;
     } else {
       std::cerr << "mhs puzzle: instance " << inst.id << ": " << to_string(r.status)
                 << (puzzle::solvable(start) ? "" : " (unsolvable parity)")
-                << (r.stats.stopped_by == stop_reason::none ? "" : " by " + std::string(to_string(r.stats.stopped_by)))
+                << (r.stats.stopped_by == stop_reason::none
+                        ? ""
+                        : " by " + std::string(to_string(r.stats.stopped_by)))
                 << "\n";
     }
   }
@@ -103,21 +107,22 @@ int run_puzzle(const puzzle_args& a) {
   const auto instances = puzzle::load_instances(a.path);
   const std::set<int> ids = a.ids.empty() ? std::set<int>{} : parse_ids(a.ids);
   switch (instances.front().n) {
-    case 3: return solve_all<3>(a, instances, ids);
-    case 4: return solve_all<4>(a, instances, ids);
-    default: return solve_all<5>(a, instances, ids);
+  case 3: return solve_all<3>(a, instances, ids);
+  case 4: return solve_all<4>(a, instances, ids);
+  default: return solve_all<5>(a, instances, ids);
   }
 }
 
-}  // namespace
+} // namespace
 
 command add_puzzle_command(CLI::App& app) {
   auto args = std::make_shared<puzzle_args>();
-  CLI::App* cmd = app.add_subcommand("puzzle", "solve sliding-tile instances (Korf's format or one board per line)");
+  CLI::App* cmd = app.add_subcommand(
+      "puzzle", "solve sliding-tile instances (Korf's format or one board per line)");
   cmd->add_option("INSTANCES", args->path, "instance file")->required();
   add_planner_options(*cmd, args->planner, true);
   cmd->add_option("--ids", args->ids, "instance ids to solve, e.g. 1,5-9 (default: all)");
   return [args] { return run_puzzle(*args); };
 }
 
-}  // namespace mhs::app
+} // namespace mhs::app

@@ -17,7 +17,8 @@ inline stop_condition stop_for(const planner_options& o, std::size_t bytes_per_n
   stop_condition stop;
   if (o.time_limit_s > 0) stop.time_limit = std::chrono::duration<double>(o.time_limit_s);
   stop.max_expansions = o.max_expansions;
-  stop.max_nodes = static_cast<std::size_t>(o.max_memory_gib * (1u << 30) / static_cast<double>(bytes_per_node));
+  stop.max_nodes =
+      static_cast<std::size_t>(o.max_memory_gib * (1u << 30) / static_cast<double>(bytes_per_node));
   return stop;
 }
 
@@ -43,4 +44,4 @@ inline double bound_of(const planner_options& o) {
   return o.which == planner::astar ? 1.0 : o.which == planner::bidirectional ? o.w1 : o.w1 * o.w2;
 }
 
-}  // namespace mhs::app
+} // namespace mhs::app

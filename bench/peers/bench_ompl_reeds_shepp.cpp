@@ -23,8 +23,9 @@ void BM_ReedsShepp_Distance_Ompl(benchmark::State& state) {
     const std::size_t k = i++ & 1023;
     benchmark::DoNotOptimize(space->distance(a[k].get(), b[k].get()));
   }
-  state.counters["evals/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["evals/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ReedsShepp_Distance_Ompl);
 
-}  // namespace
+} // namespace

@@ -50,8 +50,10 @@ peer_result run_ompl(const scenario& s, const vehicle& v, double bitstar_s, int 
   const collision_checker checker(v, s, grid);
   auto space = std::make_shared<ob::ReedsSheppStateSpace>(v.min_turning_radius());
   ob::RealVectorBounds bounds(2);
-  bounds.setLow(0, grid.origin().x), bounds.setHigh(0, grid.origin().x + grid.width() * grid.resolution());
-  bounds.setLow(1, grid.origin().y), bounds.setHigh(1, grid.origin().y + grid.height() * grid.resolution());
+  bounds.setLow(0, grid.origin().x),
+      bounds.setHigh(0, grid.origin().x + grid.width() * grid.resolution());
+  bounds.setLow(1, grid.origin().y),
+      bounds.setHigh(1, grid.origin().y + grid.height() * grid.resolution());
   space->setBounds(bounds);
   og::SimpleSetup ss(space);
   ss.setStateValidityChecker([&](const ob::State* st) {
@@ -63,7 +65,8 @@ peer_result run_ompl(const scenario& s, const vehicle& v, double bitstar_s, int 
   start->setXY(s.start.x, s.start.y), start->setYaw(s.start.theta);
   goal->setXY(s.goal.x, s.goal.y), goal->setYaw(s.goal.theta);
   ss.setStartAndGoalStates(start, goal, 1e-3);
-  ss.setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(ss.getSpaceInformation()));
+  ss.setOptimizationObjective(
+      std::make_shared<ob::PathLengthOptimizationObjective>(ss.getSpaceInformation()));
 
   peer_result out;
   std::vector<double> first_ms;
@@ -82,13 +85,14 @@ peer_result run_ompl(const scenario& s, const vehicle& v, double bitstar_s, int 
   out.rrtc_length = std::isfinite(rrtc_best) ? rrtc_best : NAN;
   ss.clear();
   ss.setPlanner(std::make_shared<og::BITstar>(ss.getSpaceInformation()));
-  if (ss.solve(bitstar_s) == ob::PlannerStatus::EXACT_SOLUTION) out.bitstar_length = ss.getSolutionPath().length();
+  if (ss.solve(bitstar_s) == ob::PlannerStatus::EXACT_SOLUTION)
+    out.bitstar_length = ss.getSolutionPath().length();
   best = std::min(rrtc_best, std::isnan(out.bitstar_length) ? best : out.bitstar_length);
   out.best_length = std::isfinite(best) ? best : NAN;
   return out;
 }
 
-}  // namespace
+} // namespace
 
 int main(int argc, char** argv) {
   if (argc < 2) {
@@ -102,12 +106,16 @@ int main(int argc, char** argv) {
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--bitstar-seconds" && i + 1 < argc) bitstar_s = std::stod(argv[++i]);
-    else if (a == "--runs" && i + 1 < argc) runs = std::stoi(argv[++i]);
-    else files.push_back(a);
+    if (a == "--bitstar-seconds" && i + 1 < argc)
+      bitstar_s = std::stod(argv[++i]);
+    else if (a == "--runs" && i + 1 < argc)
+      runs = std::stoi(argv[++i]);
+    else
+      files.push_back(a);
   }
   const vehicle v = tpcap_vehicle();
-  std::printf("case,smha_ms,smha_length_m,rrtc_first_ms,rrtc_solved,rrtc_simplified_m,bitstar_m,ompl_best_m,time_ratio,length_ratio\n");
+  std::printf("case,smha_ms,smha_length_m,rrtc_first_ms,rrtc_solved,rrtc_simplified_m,bitstar_m,"
+              "ompl_best_m,time_ratio,length_ratio\n");
   std::vector<double> smha_ms, rrtc_ms, ratios;
   try {
     for (const auto& f : files) {
@@ -119,8 +127,9 @@ int main(int argc, char** argv) {
       const bool solved = r.status == "solved";
       const double t_ratio = solved ? r.kpis.time_ms / p.rrtc_first_ms : NAN;
       const double l_ratio = solved ? r.kpis.path_length_m / p.best_length : NAN;
-      std::printf("%s,%.2f,%.2f,%.2f,%d,%.2f,%.2f,%.2f,%.3f,%.3f\n", std::filesystem::path(f).stem().c_str(),
-                  solved ? r.kpis.time_ms : NAN, solved ? r.kpis.path_length_m : NAN, p.rrtc_first_ms, p.rrtc_solved,
+      std::printf("%s,%.2f,%.2f,%.2f,%d,%.2f,%.2f,%.2f,%.3f,%.3f\n",
+                  std::filesystem::path(f).stem().c_str(), solved ? r.kpis.time_ms : NAN,
+                  solved ? r.kpis.path_length_m : NAN, p.rrtc_first_ms, p.rrtc_solved,
                   p.rrtc_length, p.bitstar_length, p.best_length, t_ratio, l_ratio);
       std::fflush(stdout);
       if (solved) smha_ms.push_back(r.kpis.time_ms), ratios.push_back(l_ratio);
@@ -130,7 +139,9 @@ int main(int argc, char** argv) {
     std::cerr << "mhs_ompl_peers: " << e.what() << "\n";
     return 2;
   }
-  std::printf("# median SMHA* time %.2f ms, median RRTConnect first-solution time %.2f ms; worst length ratio %.3f\n",
-              median(smha_ms), median(rrtc_ms), ratios.empty() ? NAN : *std::max_element(ratios.begin(), ratios.end()));
+  std::printf("# median SMHA* time %.2f ms, median RRTConnect first-solution time %.2f ms; worst "
+              "length ratio %.3f\n",
+              median(smha_ms), median(rrtc_ms),
+              ratios.empty() ? NAN : *std::max_element(ratios.begin(), ratios.end()));
   return 0;
 }

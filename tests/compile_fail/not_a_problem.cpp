@@ -9,6 +9,7 @@ struct not_a_problem {
 };
 
 int main() {
-  const auto r = mhs::astar(not_a_problem{}, 0, [](int) { return true; }, [](int) { return 0.0; });
+  const auto r = mhs::astar(
+      not_a_problem{}, 0, [](int) { return true; }, [](int) { return 0.0; });
   return r.solved() ? 0 : 1;
 }

@@ -19,7 +19,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // A map, then optionally "---scen---" and a scenario list checked against it.
     const auto cut = text.find("---scen---");
     const auto map = mhs::grid::parse_movingai_map(text.substr(0, cut), "fuzz.map");
-    if (cut != std::string::npos) (void)mhs::grid::parse_movingai_scen(text.substr(cut + 10), "fuzz.scen", &map);
+    if (cut != std::string::npos)
+      (void)mhs::grid::parse_movingai_scen(text.substr(cut + 10), "fuzz.scen", &map);
 #elif MHS_FUZZ_TARGET == 3
     (void)mhs::puzzle::parse_instances(text, "fuzz.txt");
 #elif MHS_FUZZ_TARGET == 4

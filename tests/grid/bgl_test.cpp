@@ -17,8 +17,7 @@ struct found_goal {};
 struct goal_visitor : boost::default_astar_visitor {
   std::size_t goal;
   explicit goal_visitor(std::size_t g) : goal(g) {}
-  template <class G>
-  void examine_vertex(std::size_t u, const G&) {
+  template <class G> void examine_vertex(std::size_t u, const G&) {
     if (u == goal) throw found_goal{};
   }
 };
@@ -30,7 +29,8 @@ struct bgl_octile : boost::astar_heuristic<boost_grid_graph, double> {
 
 TEST(BoostGraph, EngineAgreesWithBoostAstarAndDijkstra) {
   const auto map = load_movingai_map(std::string(MHS_DATA_DIR) + "/movingai/den312d.map");
-  const auto scen = load_movingai_scen(std::string(MHS_DATA_DIR) + "/movingai/den312d.map.scen", &map);
+  const auto scen =
+      load_movingai_scen(std::string(MHS_DATA_DIR) + "/movingai/den312d.map.scen", &map);
   const grid_problem grid(map);
   const boost_grid_graph g = to_boost_graph(grid);
   const auto weights = get(boost::edge_weight, g);
@@ -40,8 +40,9 @@ TEST(BoostGraph, EngineAgreesWithBoostAstarAndDijkstra) {
     const std::size_t start = grid.cell(s.start_x, s.start_y), goal = grid.cell(s.goal_x, s.goal_y);
     const octile_distance h{{grid.layout(), s.goal_x, s.goal_y}};
 
-    const auto mine = mhs::astar(problem, start, [goal](std::size_t v) { return v == goal; },
-                                 [&h](std::size_t v) { return h(static_cast<std::uint32_t>(v)); });
+    const auto mine = mhs::astar(
+        problem, start, [goal](std::size_t v) { return v == goal; },
+        [&h](std::size_t v) { return h(static_cast<std::uint32_t>(v)); });
     ASSERT_TRUE(mine.solved());
 
     std::vector<double> dist(num_vertices(g));
@@ -60,4 +61,4 @@ TEST(BoostGraph, EngineAgreesWithBoostAstarAndDijkstra) {
   }
 }
 
-}  // namespace
+} // namespace

@@ -18,7 +18,9 @@ using namespace mhs::grid;
 const std::string data = std::string(MHS_DATA_DIR) + "/movingai/";
 
 /// Scen files round to 6 significant digits or 8 decimals.
-double tolerance(double opt) { return 5e-3 + 1e-5 * opt; }
+double tolerance(double opt) {
+  return 5e-3 + 1e-5 * opt;
+}
 
 struct loaded {
   grid_map map;
@@ -28,8 +30,7 @@ struct loaded {
         scen(load_movingai_scen(data + name + ".map.scen", &map)) {}
 };
 
-template <class P>
-double path_cost_checked(const P& p, const std::vector<std::uint32_t>& path) {
+template <class P> double path_cost_checked(const P& p, const std::vector<std::uint32_t>& path) {
   const grid_map& m = p.map();
   const cell_layout& c = p.layout();
   double sum = 0;
@@ -50,7 +51,7 @@ double path_cost_checked(const P& p, const std::vector<std::uint32_t>& path) {
 }
 
 class MovingAiMap : public ::testing::TestWithParam<std::string> {
- protected:
+protected:
   /// Every line on the small maps; every 32nd line on the large ones for the engines that run
   /// 12 searches per line (A* still checks every line there), to keep the slow suite bounded.
   static std::size_t stride() {
@@ -65,9 +66,9 @@ TEST_P(MovingAiMap, AStarMatchesPublishedOptimum) {
   mhs::astar_engine engine(problem);
   for (const auto& s : l.scen) {
     const auto goal = problem.cell(s.goal_x, s.goal_y);
-    const auto r = engine.solve(problem.cell(s.start_x, s.start_y),
-                              [goal](std::uint32_t c) { return c == goal; },
-                              octile_distance{{problem.layout(), s.goal_x, s.goal_y}});
+    const auto r = engine.solve(
+        problem.cell(s.start_x, s.start_y), [goal](std::uint32_t c) { return c == goal; },
+        octile_distance{{problem.layout(), s.goal_x, s.goal_y}});
     ASSERT_TRUE(r.solved()) << "line " << s.line;
     EXPECT_NEAR(r.cost, s.optimal, tolerance(s.optimal)) << GetParam() << " line " << s.line;
     EXPECT_NEAR(path_cost_checked(problem, r.path), r.cost, 1e-6);
@@ -85,9 +86,11 @@ TEST_P(MovingAiMap, BoundedEnginesStayWithinBound) {
     const auto goal = problem.cell(s.goal_x, s.goal_y);
     const auto is_goal = [goal](std::uint32_t c) { return c == goal; };
     const octile_distance anchor{{problem.layout(), s.goal_x, s.goal_y}};
-    const auto inad = std::tuple{pivots.to(problem.layout(), s.goal_x, s.goal_y), manhattan_distance{{problem.layout(), s.goal_x, s.goal_y}}};
+    const auto inad = std::tuple{pivots.to(problem.layout(), s.goal_x, s.goal_y),
+                                 manhattan_distance{{problem.layout(), s.goal_x, s.goal_y}}};
     for (auto [w1, w2] : weights) {
-      const double lo = s.optimal - tolerance(s.optimal), hi = w1 * w2 * s.optimal + tolerance(s.optimal);
+      const double lo = s.optimal - tolerance(s.optimal),
+                   hi = w1 * w2 * s.optimal + tolerance(s.optimal);
       const auto wa = mhs::astar(problem, start, is_goal, anchor, {.weight = w1 * w2});
       const auto sm = mhs::smha_star(problem, start, is_goal, anchor, inad, {.w1 = w1, .w2 = w2});
       const auto im = mhs::imha_star(problem, start, is_goal, anchor, inad, {.w1 = w1, .w2 = w2});
@@ -123,13 +126,16 @@ TEST_P(MovingAiMap, BidirectionalMatchesPublishedOptimum) {
 INSTANTIATE_TEST_SUITE_P(Small, MovingAiMap,
                          ::testing::Values("arena", "den312d", "Boston_0_256", "Berlin_0_256"));
 INSTANTIATE_TEST_SUITE_P(Large, MovingAiMap,
-                         ::testing::Values("brc202d", "8room_000", "maze512-32-9", "random512-40-5"));
+                         ::testing::Values("brc202d", "8room_000", "maze512-32-9",
+                                           "random512-40-5"));
 
 TEST(GridProblem, FourConnectedMatchesManhattanOnOpenMap) {
-  const auto m = parse_movingai_map("type octile\nheight 5\nwidth 6\nmap\n......\n......\n......\n......\n......\n", "open");
+  const auto m = parse_movingai_map(
+      "type octile\nheight 5\nwidth 6\nmap\n......\n......\n......\n......\n......\n", "open");
   const grid_problem<connectivity::four> p(m);
-  const auto r = mhs::astar(p, p.cell(0, 0), [&](std::uint32_t c) { return c == p.cell(5, 4); },
-                            manhattan_distance{{p.layout(), 5, 4}});
+  const auto r = mhs::astar(
+      p, p.cell(0, 0), [&](std::uint32_t c) { return c == p.cell(5, 4); },
+      manhattan_distance{{p.layout(), 5, 4}});
   ASSERT_TRUE(r.solved());
   EXPECT_EQ(r.cost, 9.0);
 }
@@ -138,8 +144,9 @@ TEST(GridProblem, NoCornerCutting) {
   // From (0,0) to (1,1) past a wall at (1,0): the diagonal is forbidden, cost 2.
   const auto m = parse_movingai_map("type octile\nheight 2\nwidth 2\nmap\n.@\n..\n", "c");
   const grid_problem p(m);
-  const auto r = mhs::astar(p, p.cell(0, 0), [&](std::uint32_t c) { return c == p.cell(1, 1); },
-                            octile_distance{{p.layout(), 1, 1}});
+  const auto r = mhs::astar(
+      p, p.cell(0, 0), [&](std::uint32_t c) { return c == p.cell(1, 1); },
+      octile_distance{{p.layout(), 1, 1}});
   ASSERT_TRUE(r.solved());
   EXPECT_EQ(r.cost, 2.0);
 }
@@ -147,9 +154,10 @@ TEST(GridProblem, NoCornerCutting) {
 TEST(GridProblem, WalledOffGoalHasNoSolution) {
   const auto m = parse_movingai_map("type octile\nheight 3\nwidth 3\nmap\n.@.\n@@.\n...\n", "w");
   const grid_problem p(m);
-  const auto r = mhs::astar(p, p.cell(0, 0), [&](std::uint32_t c) { return c == p.cell(2, 2); },
-                            octile_distance{{p.layout(), 2, 2}});
+  const auto r = mhs::astar(
+      p, p.cell(0, 0), [&](std::uint32_t c) { return c == p.cell(2, 2); },
+      octile_distance{{p.layout(), 2, 2}});
   EXPECT_EQ(r.status, mhs::status::no_solution);
 }
 
-}  // namespace
+} // namespace

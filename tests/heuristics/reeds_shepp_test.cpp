@@ -20,16 +20,19 @@ struct rs_row {
 std::vector<rs_row> ompl_rows() {
   std::ifstream in(std::string(MHS_DATA_DIR) + "/reeds_shepp/ompl_reference.csv");
   std::string line;
-  std::getline(in, line);  // header
+  std::getline(in, line); // header
   std::vector<rs_row> rows;
   while (std::getline(in, line)) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     std::stringstream ss(line);
     std::string f[9];
-    for (auto& x : f) std::getline(ss, x, ',');
+    for (auto& x : f)
+      std::getline(ss, x, ',');
     rows.push_back({{std::stod(f[0]), std::stod(f[1]), std::stod(f[2])},
                     {std::stod(f[3]), std::stod(f[4]), std::stod(f[5])},
-                    std::stod(f[6]), std::stod(f[7]), f[8]});
+                    std::stod(f[6]),
+                    std::stod(f[7]),
+                    f[8]});
   }
   return rows;
 }
@@ -41,7 +44,8 @@ TEST(ReedsShepp, MatchesOmplOnEveryReferenceRow) {
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& r = rows[i];
     const auto p = mhs::reeds_shepp_shortest(r.from, r.to, r.radius);
-    ASSERT_NEAR(p.length(), r.length, 1e-6 * std::max(1.0, r.length)) << "row " << i + 2 << " " << p.word();
+    ASSERT_NEAR(p.length(), r.length, 1e-6 * std::max(1.0, r.length))
+        << "row " << i + 2 << " " << p.word();
     const auto end = p.at(r.from, p.length());
     ASSERT_NEAR(end.x, r.to.x, 1e-6) << "row " << i + 2;
     ASSERT_NEAR(end.y, r.to.y, 1e-6) << "row " << i + 2;
@@ -66,7 +70,8 @@ TEST(ReedsShepp, SamplesAreDenseAndEndOnTarget) {
 
 TEST(ReedsShepp, SymmetricAndZeroAtGoal) {
   const mhs::pose2d a{1, 2, 0.3}, b{7, -1, -2.0};
-  EXPECT_NEAR(mhs::reeds_shepp_shortest(a, b, 2).length(), mhs::reeds_shepp_shortest(b, a, 2).length(), 1e-9);
+  EXPECT_NEAR(mhs::reeds_shepp_shortest(a, b, 2).length(),
+              mhs::reeds_shepp_shortest(b, a, 2).length(), 1e-9);
   EXPECT_NEAR(mhs::reeds_shepp_shortest(a, a, 2).length(), 0.0, 1e-9);
 }
 
@@ -80,7 +85,7 @@ TEST(GridDijkstra, MatchesMovingAiOptimalLengths) {
     EXPECT_NEAR(d(s.start_x, s.start_y), s.optimal, 1e-6) << "line " << s.line;
   }
   const mhs::grid_dijkstra blocked(map.width, map.height, map.passable, 0, 0);
-  EXPECT_TRUE(std::isinf(blocked(0, 0)));  // (0, 0) is a wall in den312d
+  EXPECT_TRUE(std::isinf(blocked(0, 0))); // (0, 0) is a wall in den312d
 }
 
-}  // namespace
+} // namespace

@@ -16,7 +16,9 @@ namespace {
 
 using namespace mhs::parking;
 
-scenario as_scenario(const lot_case& c) { return parse_tpcap(tpcap_csv(c), c.name); }
+scenario as_scenario(const lot_case& c) {
+  return parse_tpcap(tpcap_csv(c), c.name);
+}
 
 const lot_case& find_case(const std::vector<lot_case>& cases, const std::string& name) {
   for (const auto& c : cases)
@@ -28,7 +30,8 @@ TEST(Lot, DefaultLotHasTwentyEightSlotsEachEnteredAndLeft) {
   const auto cases = generate_lot({}, tpcap_vehicle());
   ASSERT_EQ(cases.size(), 56u);
   std::set<std::string> names;
-  for (const auto& c : cases) names.insert(c.name);
+  for (const auto& c : cases)
+    names.insert(c.name);
   EXPECT_EQ(names.size(), 56u);
   const auto& c27 = find_case(cases, "parallel_enter_27");
   EXPECT_EQ(c27.slot, 27);
@@ -51,7 +54,7 @@ TEST_P(LotGeometry, StartsAndGoalsAreFreeAndEverySlotButTheTargetIsTaken) {
     const auto cases = generate_lot({.layout = GetParam()}, v);
     const auto car = verify::as_car(v);
     for (const auto& c : cases) {
-      const scenario s = as_scenario(c);  // the written CSV reads back
+      const scenario s = as_scenario(c); // the written CSV reads back
       ASSERT_EQ(s.obstacles.size(), c.obstacles.size());
       const auto obs = verify::obstacles_in_file_frame(s);
       EXPECT_FALSE(verify::collides(car, obs, c.start.x, c.start.y, c.start.theta)) << c.name;
@@ -67,7 +70,8 @@ TEST_P(LotGeometry, StartsAndGoalsAreFreeAndEverySlotButTheTargetIsTaken) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Layouts, LotGeometry, ::testing::Values(lot_layout::parallel, lot_layout::perpendicular),
+INSTANTIATE_TEST_SUITE_P(Layouts, LotGeometry,
+                         ::testing::Values(lot_layout::parallel, lot_layout::perpendicular),
                          [](const auto& info) { return to_string(info.param); });
 
 TEST(Lot, FarSlotIsReachedOnlyAroundTheIsland) {
@@ -76,7 +80,8 @@ TEST(Lot, FarSlotIsReachedOnlyAroundTheIsland) {
   plan_options o;
   o.planner = planner_kind::hybrid_astar;
   o.bidirectional = true;
-  for (const auto& [name, lo, hi] : {std::tuple{"parallel_enter_27", 80.0, 110.0}, std::tuple{"parallel_enter_2", 5.0, 25.0}}) {
+  for (const auto& [name, lo, hi] :
+       {std::tuple{"parallel_enter_27", 80.0, 110.0}, std::tuple{"parallel_enter_2", 5.0, 25.0}}) {
     const scenario s = as_scenario(find_case(cases, name));
     const auto r = plan(s, v, o);
     ASSERT_EQ(r.status, "solved") << name;
@@ -90,12 +95,14 @@ TEST(Lot, FarSlotIsReachedOnlyAroundTheIsland) {
 // A pose a plan once went through: its front corner overlaps a parked car's corner by 0.2 mm.
 TEST(Lot, CornerGrazingPoseIsNotFree) {
   const vehicle v = tpcap_vehicle();
-  const scenario s = as_scenario(find_case(generate_lot({.layout = lot_layout::perpendicular}, v), "perpendicular_enter_5"));
+  const scenario s = as_scenario(
+      find_case(generate_lot({.layout = lot_layout::perpendicular}, v), "perpendicular_enter_5"));
   const occupancy_grid grid(s, 0.1, 5.0, 10'000'000);
   const collision_checker checker(v, s, grid);
   const mhs::pose2d file_pose{7.734431779808129, 7.838487476986383, -0.16875515301408625};
   const mhs::pose2d p{file_pose.x - s.origin.x, file_pose.y - s.origin.y, file_pose.theta};
-  ASSERT_TRUE(verify::collides(verify::as_car(v), verify::obstacles_in_file_frame(s), file_pose.x, file_pose.y, file_pose.theta));
+  ASSERT_TRUE(verify::collides(verify::as_car(v), verify::obstacles_in_file_frame(s), file_pose.x,
+                               file_pose.y, file_pose.theta));
   EXPECT_FALSE(checker.free(p));
   EXPECT_GE(checker.first_hit(p), 0);
 }
@@ -133,16 +140,19 @@ TEST(Sweep, ThreadCountDoesNotChangeAnyResult) {
   const vehicle v = tpcap_vehicle();
   const auto lot = generate_lot({.layout = lot_layout::perpendicular, .slots = 8}, v);
   std::vector<scenario> cases;
-  for (const auto& c : lot) cases.push_back(as_scenario(c));
+  for (const auto& c : lot)
+    cases.push_back(as_scenario(c));
   plan_options base;
   base.bidirectional = true;
-  const std::vector<sweep_planner> planners{make_sweep_planner("hybrid-astar", base), make_sweep_planner("smha", base)};
+  const std::vector<sweep_planner> planners{make_sweep_planner("hybrid-astar", base),
+                                            make_sweep_planner("smha", base)};
   std::size_t calls = 0;
   const auto serial = run_sweep(cases, v, planners, 1);
-  const auto threaded = run_sweep(cases, v, planners, 2, [&](std::size_t done, std::size_t total, auto...) {
-    ++calls;
-    EXPECT_LE(done, total);
-  });
+  const auto threaded =
+      run_sweep(cases, v, planners, 2, [&](std::size_t done, std::size_t total, auto...) {
+        ++calls;
+        EXPECT_LE(done, total);
+      });
   EXPECT_EQ(calls, serial.size());
   ASSERT_EQ(serial.size(), cases.size() * planners.size());
   for (std::size_t i = 0; i < serial.size(); ++i) {
@@ -171,8 +181,8 @@ TEST(Sweep, ImprovementsAreRatiosOfMeansOverCasesBothSolved) {
     return r;
   };
   // Case c is not solved by SMHA*, so it is left out of both means.
-  t.results = {run("solved", 100, 10), run("solved", 50, 4), run("solved", 200, 30), run("solved", 100, 4),
-               run("solved", 5, 1), run("stopped", 1, 1)};
+  t.results = {run("solved", 100, 10), run("solved", 50, 4), run("solved", 200, 30),
+               run("solved", 100, 4),  run("solved", 5, 1),  run("stopped", 1, 1)};
   const auto imp = sweep_improvements(t);
   ASSERT_EQ(imp.size(), 1u);
   EXPECT_EQ(imp[0].planner, "smha");
@@ -182,17 +192,18 @@ TEST(Sweep, ImprovementsAreRatiosOfMeansOverCasesBothSolved) {
       if (name == kpi) return v;
     return std::nan("");
   };
-  EXPECT_DOUBLE_EQ(value("expanded_states"), 0.5);  // 1 - 75 / 150
-  EXPECT_DOUBLE_EQ(value("time_ms"), 0.8);          // 1 - 4 / 20
+  EXPECT_DOUBLE_EQ(value("expanded_states"), 0.5); // 1 - 75 / 150
+  EXPECT_DOUBLE_EQ(value("time_ms"), 0.8);         // 1 - 4 / 20
   EXPECT_DOUBLE_EQ(value("path_length_m"), 0.0);
-  EXPECT_EQ(value("direction_changes"), 0.0);       // 0 against 0
+  EXPECT_EQ(value("direction_changes"), 0.0); // 0 against 0
   const std::string csv = sweep_csv(t);
-  EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "case,planner,status,stopped_by,expanded_states,iterations,time_ms,path_length_m,reverse_length_m,"
-            "direction_changes");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "case,planner,status,stopped_by,expanded_states,"
+                                           "iterations,time_ms,path_length_m,reverse_length_m,"
+                                           "direction_changes");
   EXPECT_NE(sweep_markdown(t).find("| c | 5 | stopped |"), std::string::npos);
   EXPECT_THROW(make_sweep_planner("rrt", {}), std::invalid_argument);
-  EXPECT_EQ(make_sweep_planner("weighted-hybrid-astar", {.w1 = 2, .w2 = 3}).options.hybrid_weight, 6.0);
+  EXPECT_EQ(make_sweep_planner("weighted-hybrid-astar", {.w1 = 2, .w2 = 3}).options.hybrid_weight,
+            6.0);
 }
 
-}  // namespace
+} // namespace

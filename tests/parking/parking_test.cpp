@@ -9,20 +9,22 @@
 #include <sstream>
 
 #include "../expect_input_error.hpp"
-#include "plan_verifier.hpp"
 #include "mhs/common/input_error.hpp"
 #include "mhs/parking/collision.hpp"
 #include "mhs/parking/occupancy.hpp"
 #include "mhs/parking/planner.hpp"
 #include "mhs/parking/scenario.hpp"
 #include "mhs/parking/vehicle.hpp"
+#include "plan_verifier.hpp"
 
 namespace {
 
 using namespace mhs::parking;
 const std::string tpcap = std::string(MHS_DATA_DIR) + "/tpcap/";
 
-std::string case_path(int i) { return tpcap + "Case" + std::to_string(i) + ".csv"; }
+std::string case_path(int i) {
+  return tpcap + "Case" + std::to_string(i) + ".csv";
+}
 
 using verify::as_car;
 using verify::obstacles_in_file_frame;
@@ -54,11 +56,12 @@ TEST(Tpcap, LoadsAllTwentyCasesWithOriginAtStart) {
 }
 
 TEST(Tpcap, FarCoordinatesKeepLocalPrecision) {
-  const auto s = load_tpcap(case_path(14));  // near 4.5e9, -5.5e9
+  const auto s = load_tpcap(case_path(14)); // near 4.5e9, -5.5e9
   EXPECT_GT(std::abs(s.origin.x), 1e9);
   EXPECT_LT(std::hypot(s.goal.x, s.goal.y), 100.0);
   for (const auto& p : s.obstacles)
-    for (const auto& q : p) EXPECT_LT(std::hypot(q.x, q.y), 200.0);
+    for (const auto& q : p)
+      EXPECT_LT(std::hypot(q.x, q.y), 200.0);
 }
 
 TEST(Tpcap, RepeatedVerticesAreDropped) {
@@ -97,11 +100,14 @@ TEST(Vehicle, PresetsAndJson) {
   const double r = leon.min_turning_radius();
   EXPECT_NEAR(2 * std::hypot(r + leon.width / 2, leon.wheelbase), 10.9, 1e-9);
   EXPECT_THROW(load_vehicle("/nonexistent.json"), mhs::input_error);
-  EXPECT_THROW(parse_vehicle_json("2234337E3268", "overflow.json"), mhs::input_error);  // found by fuzzing
+  EXPECT_THROW(parse_vehicle_json("2234337E3268", "overflow.json"),
+               mhs::input_error); // found by fuzzing
   EXPECT_THROW(parse_vehicle_json("{\"wheelbase\": 1e999}", "big.json"), mhs::input_error);
   EXPECT_THROW(parse_vehicle_json("[1, 2]", "array.json"), mhs::input_error);
-  const auto v = parse_vehicle_json(R"({"wheelbase": 2.63, "front_overhang": 0.861, "rear_overhang": 1.06,
-                                        "width": 1.816, "max_steer": 0.5974})", "leon.json");
+  const auto v =
+      parse_vehicle_json(R"({"wheelbase": 2.63, "front_overhang": 0.861, "rear_overhang": 1.06,
+                                        "width": 1.816, "max_steer": 0.5974})",
+                         "leon.json");
   EXPECT_NEAR(v.max_steer, leon_vehicle().max_steer, 1e-4);
 }
 
@@ -118,12 +124,15 @@ struct collision_fixture {
       : s(load_tpcap(case_path(i))), grid(s, 0.1, 5.0, 10'000'000), checker(v, s, grid) {
     for (const auto& p : s.obstacles) {
       obs.emplace_back();
-      for (const auto& q : p) obs.back().push_back({q.x, q.y});
+      for (const auto& q : p)
+        obs.back().push_back({q.x, q.y});
     }
   }
   mhs::pose2d random_pose(std::mt19937& rng) const {
-    std::uniform_real_distribution<double> ux(grid.origin().x + 3, grid.origin().x + grid.width() * 0.1 - 3);
-    std::uniform_real_distribution<double> uy(grid.origin().y + 3, grid.origin().y + grid.height() * 0.1 - 3);
+    std::uniform_real_distribution<double> ux(grid.origin().x + 3,
+                                              grid.origin().x + grid.width() * 0.1 - 3);
+    std::uniform_real_distribution<double> uy(grid.origin().y + 3,
+                                              grid.origin().y + grid.height() * 0.1 - 3);
     std::uniform_real_distribution<double> ut(-M_PI, M_PI);
     return {ux(rng), uy(rng), ut(rng)};
   }
@@ -167,17 +176,22 @@ TEST(Collision, PosesAtTheContactAreNeverFree) {
   std::uniform_real_distribution<double> near(-1.0, 1.0);
   for (int i : {1, 7, 13, 20}) {
     const collision_fixture f(i, v);
-    const auto hits = [&](const mhs::pose2d& p) { return verify::collides(car, f.obs, p.x, p.y, p.theta); };
+    const auto hits = [&](const mhs::pose2d& p) {
+      return verify::collides(car, f.obs, p.x, p.y, p.theta);
+    };
     for (int k = 0; k < 6000; ++k) {
       const mhs::pose2d in = f.random_pose(rng);
       const mhs::pose2d out{in.x + near(rng), in.y + near(rng), in.theta + 0.3 * near(rng)};
       if (!hits(in) || hits(out)) continue;
-      double a = 0, b = 1;  // a collides, b is free
+      double a = 0, b = 1; // a collides, b is free
       const auto at = [&](double t) {
-        return mhs::pose2d{in.x + t * (out.x - in.x), in.y + t * (out.y - in.y), in.theta + t * (out.theta - in.theta)};
+        return mhs::pose2d{in.x + t * (out.x - in.x), in.y + t * (out.y - in.y),
+                           in.theta + t * (out.theta - in.theta)};
       };
-      while (b - a > 1e-5) (hits(at((a + b) / 2)) ? a : b) = (a + b) / 2;
-      ASSERT_FALSE(f.checker.free(at(a))) << "case " << i << " pose " << at(a).x << "," << at(a).y << "," << at(a).theta;
+      while (b - a > 1e-5)
+        (hits(at((a + b) / 2)) ? a : b) = (a + b) / 2;
+      ASSERT_FALSE(f.checker.free(at(a)))
+          << "case " << i << " pose " << at(a).x << "," << at(a).y << "," << at(a).theta;
       ++contacts;
     }
   }
@@ -227,8 +241,10 @@ struct planner_case {
 };
 
 class TpcapPlanning : public ::testing::TestWithParam<planner_case> {
- protected:
-  static bool solves_case_7() { return GetParam().bidirectional && GetParam().kind == planner_kind::hybrid_astar; }
+protected:
+  static bool solves_case_7() {
+    return GetParam().bidirectional && GetParam().kind == planner_kind::hybrid_astar;
+  }
 };
 
 TEST_P(TpcapPlanning, EveryPathPassesTheExactVerifier) {
@@ -245,7 +261,8 @@ TEST_P(TpcapPlanning, EveryPathPassesTheExactVerifier) {
     const auto r = plan(s, v, o);
     ASSERT_EQ(r.status, "solved") << "case " << i;
     const auto errors = verify::check_plan(s, v, r);
-    EXPECT_TRUE(errors.empty()) << "case " << i << ": " << errors.size() << " errors, first: " << errors.front();
+    EXPECT_TRUE(errors.empty()) << "case " << i << ": " << errors.size()
+                                << " errors, first: " << errors.front();
     EXPECT_GT(r.kpis.expanded_states, 0u);
     ++solved;
   }
@@ -260,8 +277,10 @@ INSTANTIATE_TEST_SUITE_P(Planners, TpcapPlanning,
                                            planner_case{planner_kind::imha, true},
                                            planner_case{planner_kind::hybrid_astar, true}),
                          [](const ::testing::TestParamInfo<planner_case>& info) {
-                           std::string n = to_string(info.param.kind) + (info.param.bidirectional ? "_bidirectional" : "");
-                           for (char& c : n) c = c == '-' ? '_' : c;
+                           std::string n = to_string(info.param.kind) +
+                                           (info.param.bidirectional ? "_bidirectional" : "");
+                           for (char& c : n)
+                             c = c == '-' ? '_' : c;
                            return n;
                          });
 
@@ -274,13 +293,16 @@ TEST(Planning, WalledOffGoalIsNoSolutionAtOnce) {
   const auto fp_out = footprint(v, s.goal, 0.8);
   for (std::size_t i = 0; i < 4; ++i) {
     const std::size_t j = (i + 1) % 4;
-    s.obstacles.push_back({{fp[i].x, fp[i].y}, {fp[j].x, fp[j].y}, {fp_out[j].x, fp_out[j].y}, {fp_out[i].x, fp_out[i].y}});
+    s.obstacles.push_back({{fp[i].x, fp[i].y},
+                           {fp[j].x, fp[j].y},
+                           {fp_out[j].x, fp_out[j].y},
+                           {fp_out[i].x, fp_out[i].y}});
   }
   plan_options o;
   o.time_limit_s = 10;
   const auto r = plan(s, v, o);
   EXPECT_EQ(r.status, "no_solution") << r.error;
-  EXPECT_EQ(r.kpis.expanded_states, 0u);  // decided by the 2D reachability table alone
+  EXPECT_EQ(r.kpis.expanded_states, 0u); // decided by the 2D reachability table alone
 }
 
 TEST(Planning, StartInCollisionIsInvalidInput) {
@@ -288,10 +310,12 @@ TEST(Planning, StartInCollisionIsInvalidInput) {
   s.obstacles.push_back({{-1, -1}, {1, -1}, {1, 1}, {-1, 1}});
   const auto r = plan(s, tpcap_vehicle(), {});
   EXPECT_EQ(r.status, "invalid_input");
-  EXPECT_NE(r.error.find("start pose collides with obstacle " + std::to_string(s.obstacles.size())), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("start pose collides with obstacle " + std::to_string(s.obstacles.size())),
+            std::string::npos)
+      << r.error;
 }
 
-}  // namespace
+} // namespace
 
 namespace {
 
@@ -301,7 +325,9 @@ TEST(Limits, HundredThousandObstaclesFinishWithinTheLimit) {
   std::uniform_real_distribution<double> u(-150, 150);
   while (s.obstacles.size() < 100'000) {
     const double x = u(rng), y = u(rng);
-    if (std::hypot(x - s.start.x, y - s.start.y) < 10 || std::hypot(x - s.goal.x, y - s.goal.y) < 10) continue;
+    if (std::hypot(x - s.start.x, y - s.start.y) < 10 ||
+        std::hypot(x - s.goal.x, y - s.goal.y) < 10)
+      continue;
     s.obstacles.push_back({{x, y}, {x + 0.2, y}, {x + 0.2, y + 0.2}, {x, y + 0.2}});
   }
   plan_options o;
@@ -339,4 +365,4 @@ TEST(Determinism, SamePlanTwice) {
   }
 }
 
-}  // namespace
+} // namespace

@@ -20,20 +20,23 @@ inline std::vector<std::vector<xy>> obstacles_in_file_frame(const mhs::parking::
   std::vector<std::vector<xy>> out;
   for (const auto& p : s.obstacles) {
     out.emplace_back();
-    for (const auto& q : p) out.back().push_back({q.x + s.origin.x, q.y + s.origin.y});
+    for (const auto& q : p)
+      out.back().push_back({q.x + s.origin.x, q.y + s.origin.y});
   }
   return out;
 }
 
 /// Every error the verifier finds in a solved plan (empty: the plan is good).
-inline std::vector<std::string> check_plan(const mhs::parking::scenario& s, const mhs::parking::vehicle& v,
+inline std::vector<std::string> check_plan(const mhs::parking::scenario& s,
+                                           const mhs::parking::vehicle& v,
                                            const mhs::parking::plan_result& r) {
   std::vector<sample> path;
-  for (const auto& [p, dir] : r.path) path.push_back({p.x, p.y, p.theta, dir});
+  for (const auto& [p, dir] : r.path)
+    path.push_back({p.x, p.y, p.theta, dir});
   const auto start = s.to_file(s.start), goal = s.to_file(s.goal);
   return check_path(as_car(v), obstacles_in_file_frame(s), path, {start.x, start.y, start.theta, 0},
-                    {goal.x, goal.y, goal.theta, 0}, 0.1, r.kpis.path_length_m, r.kpis.reverse_length_m,
-                    r.kpis.direction_changes);
+                    {goal.x, goal.y, goal.theta, 0}, 0.1, r.kpis.path_length_m,
+                    r.kpis.reverse_length_m, r.kpis.direction_changes);
 }
 
-}  // namespace verify
+} // namespace verify

@@ -30,7 +30,8 @@ TEST(Korf, LoaderReadsAllHundred) {
   EXPECT_EQ(korf()[0].id, 1);
   EXPECT_EQ(korf()[0].optimal, 57);
   EXPECT_EQ(korf()[99].id, 100);
-  for (const auto& k : korf()) EXPECT_TRUE(solvable(state15::from(k.tiles))) << k.id;
+  for (const auto& k : korf())
+    EXPECT_TRUE(solvable(state15::from(k.tiles))) << k.id;
 }
 
 TEST(Korf, AStarManhattanFindsPublishedOptimum) {
@@ -40,7 +41,8 @@ TEST(Korf, AStarManhattanFindsPublishedOptimum) {
   for (const auto& k : korf()) {
     if (k.ida_nodes >= 2'000'000) continue;
     const auto start = state15::from(k.tiles);
-    const auto r = mhs::astar(p, start, [&](const state15& s) { return s == goal; }, manhattan{});
+    const auto r = mhs::astar(
+        p, start, [&](const state15& s) { return s == goal; }, manhattan{});
     ASSERT_TRUE(r.solved()) << k.id;
     EXPECT_EQ(r.cost, k.optimal) << "instance " << k.id;
     auto s = start;
@@ -58,8 +60,9 @@ void check_mha_all_hundred(bool shared) {
   const auto inad = std::tuple{linear_conflict{}, manhattan_plus_misplaced{}};
   for (const auto& k : korf()) {
     const auto start = state15::from(k.tiles);
-    const auto r = shared ? mhs::smha_star(p, start, is_goal, manhattan{}, inad, {.w1 = 2, .w2 = 2})
-                          : mhs::imha_star(p, start, is_goal, manhattan{}, inad, {.w1 = 2, .w2 = 2});
+    const auto r = shared
+                       ? mhs::smha_star(p, start, is_goal, manhattan{}, inad, {.w1 = 2, .w2 = 2})
+                       : mhs::imha_star(p, start, is_goal, manhattan{}, inad, {.w1 = 2, .w2 = 2});
     ASSERT_TRUE(r.solved()) << k.id;
     EXPECT_GE(r.cost, k.optimal) << k.id;
     EXPECT_LE(r.cost, 4 * k.optimal) << k.id;
@@ -70,8 +73,12 @@ void check_mha_all_hundred(bool shared) {
     EXPECT_EQ(s, goal) << k.id;
   }
 }
-TEST(Korf, SmhaSolvesAllHundredWithinBound) { check_mha_all_hundred(true); }
-TEST(Korf, ImhaSolvesAllHundredWithinBound) { check_mha_all_hundred(false); }
+TEST(Korf, SmhaSolvesAllHundredWithinBound) {
+  check_mha_all_hundred(true);
+}
+TEST(Korf, ImhaSolvesAllHundredWithinBound) {
+  check_mha_all_hundred(false);
+}
 
 /// Exact distances to the goal for every solvable 8-puzzle board (181440), by BFS.
 std::unordered_map<puzzle_state<3>, int, puzzle_state_hash<3>> exact_8puzzle() {
@@ -102,24 +109,29 @@ TEST(EightPuzzle, HeuristicsAdmissibleConsistentAndAStarExact) {
     ASSERT_LE(mt, d);
     ASSERT_GE(lc, md);
     p.successors(s, [&](const puzzle_state<3>& t, int) {
-      ASSERT_LE(std::abs(manhattan{}(s) - manhattan{}(t)), 1);
-      ASSERT_LE(std::abs(linear_conflict{}(s) - linear_conflict{}(t)), 1);
+      ASSERT_LE(std::abs(manhattan{}(s)-manhattan{}(t)), 1);
+      ASSERT_LE(std::abs(linear_conflict{}(s)-linear_conflict{}(t)), 1);
     });
     if (++n % 997 == 0) {
       const auto goal = puzzle_state<3>::goal();
-      const auto r = mhs::astar(p, s, [&](const puzzle_state<3>& x) { return x == goal; }, linear_conflict{});
+      const auto r = mhs::astar(
+          p, s, [&](const puzzle_state<3>& x) { return x == goal; }, linear_conflict{});
       ASSERT_TRUE(r.solved());
       EXPECT_EQ(r.cost, d);
-      const auto b = mhs::bidirectional_search(p, p, s, goal, manhattan{}, [&s](const puzzle_state<3>& x) {
-        int h = 0;  // Manhattan distance toward the start board
-        for (int i = 0; i < 9; ++i) {
-          if (x.tiles[i] == 0) continue;
-          int j = 0;
-          while (s.tiles[j] != x.tiles[i]) ++j;
-          h += std::abs(i / 3 - j / 3) + std::abs(i % 3 - j % 3);
-        }
-        return h;
-      }, mhs::same_key_connector<sliding_puzzle<3>>{&p});
+      const auto b = mhs::bidirectional_search(
+          p, p, s, goal, manhattan{},
+          [&s](const puzzle_state<3>& x) {
+            int h = 0; // Manhattan distance toward the start board
+            for (int i = 0; i < 9; ++i) {
+              if (x.tiles[i] == 0) continue;
+              int j = 0;
+              while (s.tiles[j] != x.tiles[i])
+                ++j;
+              h += std::abs(i / 3 - j / 3) + std::abs(i % 3 - j % 3);
+            }
+            return h;
+          },
+          mhs::same_key_connector<sliding_puzzle<3>>{&p});
       ASSERT_TRUE(b.solved());
       EXPECT_EQ(b.cost, d);
     }
@@ -127,7 +139,7 @@ TEST(EightPuzzle, HeuristicsAdmissibleConsistentAndAStarExact) {
 }
 
 TEST(EightPuzzle, UnsolvableParityIsDetected) {
-  auto s = puzzle_state<3>::from({0, 2, 1, 3, 4, 5, 6, 7, 8});  // one swap away from the goal
+  auto s = puzzle_state<3>::from({0, 2, 1, 3, 4, 5, 6, 7, 8}); // one swap away from the goal
   EXPECT_FALSE(solvable(s));
   EXPECT_TRUE(solvable(puzzle_state<3>::from({1, 0, 2, 3, 4, 5, 6, 7, 8})));
   EXPECT_TRUE(solvable(puzzle_state<5>::goal()));
@@ -152,8 +164,8 @@ TEST(TwentyFourPuzzle, SmhaSolvesAScrambledBoard) {
   auto s = puzzle_state<5>::goal();
   ASSERT_TRUE(replay(s, "DDRRDRURDDLLURRULDLURRDDLLULDRRUURDLUL"));
   const auto goal = puzzle_state<5>::goal();
-  const auto r = mhs::smha_star(p, s, [&](const puzzle_state<5>& x) { return x == goal; }, manhattan{},
-                                std::tuple{linear_conflict{}}, {.w1 = 2, .w2 = 2});
+  const auto r = mhs::smha_star(p, s, [&](const puzzle_state<5>& x) { return x == goal; },
+                                manhattan{}, std::tuple{linear_conflict{}}, {.w1 = 2, .w2 = 2});
   ASSERT_TRUE(r.solved());
   EXPECT_LE(r.cost, 38);
   auto t = s;
@@ -161,4 +173,4 @@ TEST(TwentyFourPuzzle, SmhaSolvesAScrambledBoard) {
   EXPECT_EQ(t, goal);
 }
 
-}  // namespace
+} // namespace

@@ -32,9 +32,9 @@ struct random_graph {
   std::vector<std::pair<double, double>> pos;
 
   key_type key(state_type s) const { return s; }
-  template <class Sink>
-  void successors(state_type s, Sink&& sink) const {
-    for (const edge& e : out[s]) sink(e.to, e.w);
+  template <class Sink> void successors(state_type s, Sink&& sink) const {
+    for (const edge& e : out[s])
+      sink(e.to, e.w);
   }
 
   random_graph reversed() const {
@@ -42,7 +42,8 @@ struct random_graph {
     r.pos = pos;
     r.out.resize(out.size());
     for (std::uint32_t u = 0; u < out.size(); ++u)
-      for (const edge& e : out[u]) r.out[e.to].push_back({u, e.w});
+      for (const edge& e : out[u])
+        r.out[e.to].push_back({u, e.w});
     return r;
   }
 
@@ -51,7 +52,8 @@ struct random_graph {
     std::uniform_real_distribution<double> coord(0, 100), stretch(1.0, 2.0);
     random_graph g;
     g.out.resize(n);
-    for (std::uint32_t i = 0; i < n; ++i) g.pos.emplace_back(coord(rng), coord(rng));
+    for (std::uint32_t i = 0; i < n; ++i)
+      g.pos.emplace_back(coord(rng), coord(rng));
     for (std::uint32_t u = 0; u < n; ++u)
       for (int k = 0; k < degree; ++k) {
         const auto v = static_cast<std::uint32_t>(rng() % n);
@@ -92,7 +94,7 @@ struct to_node {
   std::uint32_t target;
   double operator()(std::uint32_t s) const { return g->dist(s, target); }
 };
-struct scaled {  // inadmissible: 3x Euclidean
+struct scaled { // inadmissible: 3x Euclidean
   to_node h;
   double operator()(std::uint32_t s) const { return 3.0 * h(s); }
 };
@@ -136,8 +138,7 @@ struct bidirectional_engine {
   }
 };
 
-template <class E>
-class EngineInvariants : public ::testing::Test {};
+template <class E> class EngineInvariants : public ::testing::Test {};
 using engines = ::testing::Types<astar_engine, smha_engine, imha_engine, bidirectional_engine>;
 TYPED_TEST_SUITE(EngineInvariants, engines);
 
@@ -147,7 +148,8 @@ TYPED_TEST(EngineInvariants, CostWithinBoundAndPathIsReal) {
   std::mt19937 rng(3);
   int checked = 0;
   for (int q = 0; q < 40; ++q) {
-    const auto s = static_cast<std::uint32_t>(rng() % 400), t = static_cast<std::uint32_t>(rng() % 400);
+    const auto s = static_cast<std::uint32_t>(rng() % 400),
+               t = static_cast<std::uint32_t>(rng() % 400);
     const double opt = dijkstra(g, s)[t];
     for (auto [w1, w2] : weights) {
       const auto r = TypeParam::run(g, s, t, w1, w2);
@@ -165,7 +167,8 @@ TYPED_TEST(EngineInvariants, CostWithinBoundAndPathIsReal) {
       ASSERT_EQ(r.path.front(), s);
       ASSERT_EQ(r.path.back(), t);
       double sum = 0;
-      for (std::size_t i = 1; i < r.path.size(); ++i) sum += g.edge_cost(r.path[i - 1], r.path[i]);
+      for (std::size_t i = 1; i < r.path.size(); ++i)
+        sum += g.edge_cost(r.path[i - 1], r.path[i]);
       EXPECT_NEAR(sum, r.cost, 1e-9);
     }
   }
@@ -213,7 +216,8 @@ TEST(Visitor, EventsFireInDocumentedOrder) {
   const auto d = dijkstra(g, 1);
   for (std::uint32_t i = 0; i < d.size(); ++i)
     if (std::isfinite(d[i]) && d[i] > d[t]) t = i;
-  const auto r = mhs::astar(g, 1u, [t](std::uint32_t x) { return x == t; }, to_node{&g, t}, {}, rec);
+  const auto r = mhs::astar(
+      g, 1u, [t](std::uint32_t x) { return x == t; }, to_node{&g, t}, {}, rec);
   ASSERT_TRUE(r.solved());
   ASSERT_FALSE(rec.events.empty());
   EXPECT_EQ(rec.events.front(), 'e');
@@ -235,9 +239,9 @@ struct line_world {
   using key_type = long;
   using cost_type = double;
   key_type key(double x) const { return static_cast<long>(std::floor(x)); }
-  template <class Sink>
-  void successors(double x, Sink&& sink) const {
-    for (double step : {0.7, 1.3, 2.9, -0.7}) sink(x + step, std::abs(step));
+  template <class Sink> void successors(double x, Sink&& sink) const {
+    for (double step : {0.7, 1.3, 2.9, -0.7})
+      sink(x + step, std::abs(step));
   }
 };
 
@@ -259,10 +263,12 @@ TEST(HybridState, PathIsAChainOfMoves) {
     EXPECT_GE(r.path.back(), 40.0);
   };
   check(mhs::astar(w, 0.0, goal, h));
-  check(mhs::smha_star(w, 0.0, goal, h, std::tuple{[](double x) { return std::max(0.0, 3 * (40.0 - x)); }},
+  check(mhs::smha_star(w, 0.0, goal, h,
+                       std::tuple{[](double x) { return std::max(0.0, 3 * (40.0 - x)); }},
                        {.w1 = 2, .w2 = 2}));
-  check(mhs::imha_star(w, 0.0, goal, h, std::tuple{[](double x) { return std::max(0.0, 3 * (40.0 - x)); }},
+  check(mhs::imha_star(w, 0.0, goal, h,
+                       std::tuple{[](double x) { return std::max(0.0, 3 * (40.0 - x)); }},
                        {.w1 = 2, .w2 = 2}));
 }
 
-}  // namespace
+} // namespace

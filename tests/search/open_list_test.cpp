@@ -12,7 +12,7 @@ namespace {
 TEST(OpenList, MatchesReferenceUnderRandomOperations) {
   std::mt19937 rng(7);
   mhs::open_list<double> heap;
-  std::map<mhs::node_index, std::pair<double, double>> ref;  // node -> (key, g)
+  std::map<mhs::node_index, std::pair<double, double>> ref; // node -> (key, g)
   const auto best = [&] {
     auto it = ref.begin();
     for (auto j = ref.begin(); j != ref.end(); ++j) {
@@ -36,7 +36,7 @@ TEST(OpenList, MatchesReferenceUnderRandomOperations) {
       ASSERT_EQ(heap.min_key(), it->second.first);
       const auto top = heap.top();
       ASSERT_EQ(top.key, it->second.first);
-      ASSERT_EQ(top.g, it->second.second);  // ties broken the same way
+      ASSERT_EQ(top.g, it->second.second); // ties broken the same way
       ref.erase(heap.pop());
     }
     ASSERT_EQ(heap.size(), ref.size());
@@ -51,4 +51,4 @@ TEST(OpenList, EmptyMinKeyIsInfinite) {
   EXPECT_EQ(iheap.min_key(), std::numeric_limits<int>::max());
 }
 
-}  // namespace
+} // namespace

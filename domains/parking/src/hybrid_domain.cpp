@@ -13,7 +13,7 @@ hybrid_domain::hybrid_domain(const vehicle& v, const collision_checker& checker,
       radius_(v.min_turning_radius()), options_(o) {
   const int n = std::max(3, o.steering_angles | 1);
   for (int i = 0; i < n; ++i) {
-    const double steer = v.max_steer * (1.0 - 2.0 * i / (n - 1));  // left first
+    const double steer = v.max_steer * (1.0 - 2.0 * i / (n - 1)); // left first
     curvatures_.push_back(std::tan(steer) / v.wheelbase);
   }
 }
@@ -30,17 +30,20 @@ hybrid_domain::key_type hybrid_domain::key(const car_state& s) const {
   const double shift = 0.5 + options_.lattice_shift;
   const auto ix = static_cast<std::int64_t>(std::floor((s.x - root_.x) / res + shift));
   const auto iy = static_cast<std::int64_t>(std::floor((s.y - root_.y) / res + shift));
-  const double t = wrap_angle(s.theta - root_.theta) + std::numbers::pi;  // (0, 2 pi]
+  const double t = wrap_angle(s.theta - root_.theta) + std::numbers::pi; // (0, 2 pi]
   auto it = static_cast<std::int64_t>(std::floor(t / (2 * std::numbers::pi) * bins));
   it %= bins;
-  const auto u = [](std::int64_t v) { return static_cast<std::uint64_t>(v + (1 << 22)) & 0x7FFFFF; };
+  const auto u = [](std::int64_t v) {
+    return static_cast<std::uint64_t>(v + (1 << 22)) & 0x7FFFFF;
+  };
   return (static_cast<std::uint64_t>(tight) << 63) | (u(ix) << 40) | (u(iy) << 16) |
          static_cast<std::uint64_t>(it);
 }
 
 double hybrid_domain::adaptive_step(const car_state& s) const {
   const double r = room(s);
-  return std::clamp(r, r < options_.tight_room ? options_.tight_min_step : options_.min_step, options_.max_step);
+  return std::clamp(r, r < options_.tight_room ? options_.tight_min_step : options_.min_step,
+                    options_.max_step);
 }
 
 pose2d hybrid_domain::arc_pose(const pose2d& p, int dir, double k, double d) const {
@@ -48,7 +51,8 @@ pose2d hybrid_domain::arc_pose(const pose2d& p, int dir, double k, double d) con
   if (std::abs(k) < 1e-12)
     return {p.x + sd * std::cos(p.theta), p.y + sd * std::sin(p.theta), p.theta};
   const double th = p.theta + k * sd;
-  return {p.x + (std::sin(th) - std::sin(p.theta)) / k, p.y - (std::cos(th) - std::cos(p.theta)) / k, th};
+  return {p.x + (std::sin(th) - std::sin(p.theta)) / k,
+          p.y - (std::cos(th) - std::cos(p.theta)) / k, th};
 }
 
 bool hybrid_domain::drive(const car_state& s, std::int8_t dir, std::int8_t steer, double length,
@@ -110,7 +114,13 @@ bool hybrid_domain::shoot(const car_state& s, car_state& out, double& cost) cons
   int last_dir = s.dir;
   for (std::size_t i = 0; i < path.size(); ++i)
     if (std::abs(path.lengths[i]) > 1e-9) last_dir = path.lengths[i] > 0 ? 1 : -1;
-  out = {goal_.x, goal_.y, goal_.theta, static_cast<std::int8_t>(last_dir), 0, true, static_cast<float>(total)};
+  out = {goal_.x,
+         goal_.y,
+         goal_.theta,
+         static_cast<std::int8_t>(last_dir),
+         0,
+         true,
+         static_cast<float>(total)};
   cost = path_cost(s.dir, path);
   return true;
 }
@@ -120,8 +130,9 @@ void hybrid_domain::sample_motion(const car_state& from, const car_state& to, do
   if (!to.analytic) {
     const double k = curvatures_[static_cast<std::size_t>(to.steer)];
     const int n = samples_along(to.length, step);
-    for (int i = 1; i < n; ++i) out.emplace_back(arc_pose(from.pose(), to.dir, k, to.length * i / n), to.dir);
-    out.emplace_back(to.pose(), to.dir);  // the stored end, exactly
+    for (int i = 1; i < n; ++i)
+      out.emplace_back(arc_pose(from.pose(), to.dir, k, to.length * i / n), to.dir);
+    out.emplace_back(to.pose(), to.dir); // the stored end, exactly
     return;
   }
   const auto path = reeds_shepp_shortest(from.pose(), goal_, radius_);
@@ -129,7 +140,7 @@ void hybrid_domain::sample_motion(const car_state& from, const car_state& to, do
     out.emplace_back(p, dir);
     return true;
   });
-  if (!out.empty()) out.back().first = goal_;  // end exactly on the goal
+  if (!out.empty()) out.back().first = goal_; // end exactly on the goal
 }
 
-}  // namespace mhs::parking
+} // namespace mhs::parking

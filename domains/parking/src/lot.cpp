@@ -9,25 +9,31 @@
 
 namespace mhs::parking {
 
-std::string to_string(lot_layout l) { return l == lot_layout::parallel ? "parallel" : "perpendicular"; }
-std::string to_string(lot_use u) { return u == lot_use::enter ? "enter" : "exit"; }
+std::string to_string(lot_layout l) {
+  return l == lot_layout::parallel ? "parallel" : "perpendicular";
+}
+std::string to_string(lot_use u) {
+  return u == lot_use::enter ? "enter" : "exit";
+}
 
 namespace {
 
-constexpr double wall = 0.3;    // wall thickness
-constexpr double median = 1.0;  // the island's kerb between its two rows
-constexpr double apron = 3.0;   // free space between the west wall and the first slot
+constexpr double wall = 0.3;   // wall thickness
+constexpr double median = 1.0; // the island's kerb between its two rows
+constexpr double apron = 3.0;  // free space between the west wall and the first slot
 constexpr double entry_y = 10.0;
-constexpr double road = 10.0;   // the entry road west of the gate, closed at its far end
+constexpr double road = 10.0; // the entry road west of the gate, closed at its far end
 
-polygon box(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
+polygon box(double x0, double y0, double x1, double y1) {
+  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
 
 /// The lot's geometry: four rows of slots along two lanes around the island.
 struct lot_geometry {
-  double along = 0, depth = 0, aisle = 0;  // slot size along the row and into it; lane width
+  double along = 0, depth = 0, aisle = 0; // slot size along the row and into it; lane width
   int per_row = 0;
-  double x_end = 0, x_east = 0;   // end of the rows; the east wall
-  double row_y[4]{};              // lower edge of rows A, B, C, D
+  double x_end = 0, x_east = 0; // end of the rows; the east wall
+  double row_y[4]{};            // lower edge of rows A, B, C, D
   double y_south = 0, y_north = 0;
 
   lot_geometry(const lot_options& o, const vehicle& v) {
@@ -87,11 +93,12 @@ polygon car_polygon(const vehicle& v, const pose2d& p) {
   return {corners.begin(), corners.end()};
 }
 
-}  // namespace
+} // namespace
 
 std::vector<lot_case> generate_lot(const lot_options& o, const vehicle& v) {
   if (o.slots < 1 || o.slots > 400) throw std::invalid_argument("the lot needs 1 to 400 slots");
-  if (o.aisle != 0 && (o.aisle < 3 || o.aisle > 30)) throw std::invalid_argument("the aisle must be 3 to 30 m wide");
+  if (o.aisle != 0 && (o.aisle < 3 || o.aisle > 30))
+    throw std::invalid_argument("the aisle must be 3 to 30 m wide");
   const lot_geometry g(o, v);
   const std::vector<polygon> fixed = g.fixed_obstacles();
   const pose2d entry{0, entry_y, 0}, way_out{0, entry_y, std::numbers::pi};
@@ -122,13 +129,15 @@ std::vector<lot_case> generate_lot(const lot_options& o, const vehicle& v) {
 std::string tpcap_csv(const lot_case& c) {
   std::ostringstream o;
   o.precision(12);
-  o << c.start.x << ',' << c.start.y << ',' << c.start.theta << ',' << c.goal.x << ',' << c.goal.y << ','
-    << c.goal.theta << ',' << c.obstacles.size();
-  for (const auto& p : c.obstacles) o << ',' << p.size();
+  o << c.start.x << ',' << c.start.y << ',' << c.start.theta << ',' << c.goal.x << ',' << c.goal.y
+    << ',' << c.goal.theta << ',' << c.obstacles.size();
   for (const auto& p : c.obstacles)
-    for (const auto& q : p) o << ',' << q.x << ',' << q.y;
+    o << ',' << p.size();
+  for (const auto& p : c.obstacles)
+    for (const auto& q : p)
+      o << ',' << q.x << ',' << q.y;
   o << '\n';
   return o.str();
 }
 
-}  // namespace mhs::parking
+} // namespace mhs::parking

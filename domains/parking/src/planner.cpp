@@ -18,9 +18,9 @@ namespace mhs::parking {
 
 std::string to_string(planner_kind k) {
   switch (k) {
-    case planner_kind::hybrid_astar: return "hybrid-astar";
-    case planner_kind::smha: return "smha";
-    case planner_kind::imha: return "imha";
+  case planner_kind::hybrid_astar: return "hybrid-astar";
+  case planner_kind::smha: return "smha";
+  case planner_kind::imha: return "imha";
   }
   return "unknown";
 }
@@ -32,8 +32,9 @@ using clock_type = std::chrono::steady_clock;
 /// 2D cost-to-go from one pose on a coarse grid whose free cells are those the rear-axle centre
 /// may occupy (clearance at least the footprint's smallest half-extent around it).
 class holonomic_heuristic {
- public:
-  holonomic_heuristic(const occupancy_grid& fine, const vehicle& v, double res, const pose2d& target)
+public:
+  holonomic_heuristic(const occupancy_grid& fine, const vehicle& v, double res,
+                      const pose2d& target)
       : res_(res), origin_(fine.origin()) {
     width_ = std::max(1, static_cast<int>(std::ceil(fine.width() * fine.resolution() / res)));
     height_ = std::max(1, static_cast<int>(std::ceil(fine.height() * fine.resolution() / res)));
@@ -46,8 +47,10 @@ class holonomic_heuristic {
             fine.distance(fine.cell_x(c.x), fine.cell_y(c.y)) > need ? 1 : 0;
       }
     const int tx = cell(target.x, origin_.x), ty = cell(target.y, origin_.y);
-    passable[static_cast<std::size_t>(std::clamp(ty, 0, height_ - 1)) * width_ + std::clamp(tx, 0, width_ - 1)] = 1;
-    table_.emplace(width_, height_, passable, std::clamp(tx, 0, width_ - 1), std::clamp(ty, 0, height_ - 1), res);
+    passable[static_cast<std::size_t>(std::clamp(ty, 0, height_ - 1)) * width_ +
+             std::clamp(tx, 0, width_ - 1)] = 1;
+    table_.emplace(width_, height_, passable, std::clamp(tx, 0, width_ - 1),
+                   std::clamp(ty, 0, height_ - 1), res);
   }
   double operator()(const car_state& s) const {
     const double d = (*table_)(cell(s.x, origin_.x), cell(s.y, origin_.y));
@@ -58,7 +61,7 @@ class holonomic_heuristic {
   }
   static constexpr double unreachable = 1e9;
 
- private:
+private:
   int cell(double v, double o) const { return static_cast<int>(std::floor((v - o) / res_)); }
   double res_;
   point origin_;
@@ -78,7 +81,8 @@ struct rs_heuristic {
   double radius;
   cache* last;
   double operator()(const car_state& s) const {
-    if (s.x == last->pose.x && s.y == last->pose.y && s.theta == last->pose.theta) return last->value;
+    if (s.x == last->pose.x && s.y == last->pose.y && s.theta == last->pose.theta)
+      return last->value;
     last->pose = s.pose();
     last->value = reeds_shepp_shortest(s.pose(), goal, radius).length();
     return last->value;
@@ -94,31 +98,36 @@ struct recorder {
 
 /// One leg: the chosen engine from `start` until `goal_test`, toward `target`.
 template <class Goal>
-search_result<car_state, double> run_leg(const hybrid_domain& d, const car_state& start, const Goal& goal_test,
-                                         const holonomic_heuristic& h2d, const plan_options& o,
-                                         clock_type::time_point deadline, std::uint64_t max_exp,
-                                         std::vector<pose2d>* expanded) {
+search_result<car_state, double> run_leg(const hybrid_domain& d, const car_state& start,
+                                         const Goal& goal_test, const holonomic_heuristic& h2d,
+                                         const plan_options& o, clock_type::time_point deadline,
+                                         std::uint64_t max_exp, std::vector<pose2d>* expanded) {
   rs_heuristic::cache rs_cache;
   const rs_heuristic hrs{d.goal(), d.turning_radius(), &rs_cache};
   stop_condition stop;
-  stop.time_limit = std::chrono::duration<double>(std::max(0.0, std::chrono::duration<double>(deadline - clock_type::now()).count()));
+  stop.time_limit = std::chrono::duration<double>(
+      std::max(0.0, std::chrono::duration<double>(deadline - clock_type::now()).count()));
   stop.max_expansions = max_exp;
   // Each queue keeps its own table in IMHA*; SMHA* and Hybrid A* share one.
   using table = node_table<hybrid_domain, 3>;
-  stop.max_nodes = static_cast<std::size_t>(o.max_memory_bytes / static_cast<double>(table::bytes_per_node));
+  stop.max_nodes =
+      static_cast<std::size_t>(o.max_memory_bytes / static_cast<double>(table::bytes_per_node));
   stop.check_every = 16;
   recorder rec{expanded};
   switch (o.planner) {
-    case planner_kind::hybrid_astar:
-      return astar(d, start, goal_test, max_of(hrs, std::cref(h2d)), {.weight = o.hybrid_weight, .stop = stop}, rec);
-    // SMHA*/IMHA*: the consistent anchor h_rs; inadmissible queues h_2d (sees obstacles, blind to
-    // heading) and max(h_rs, h_2d) (Hybrid A*'s own guidance, which h_2d lacks near the goal).
-    case planner_kind::smha:
-      return smha_star(d, start, goal_test, hrs, std::tuple{std::cref(h2d), max_of(hrs, std::cref(h2d))},
-                       {.w1 = o.w1, .w2 = o.w2, .stop = stop}, rec);
-    case planner_kind::imha:
-      return imha_star(d, start, goal_test, hrs, std::tuple{std::cref(h2d), max_of(hrs, std::cref(h2d))},
-                       {.w1 = o.w1, .w2 = o.w2, .stop = stop}, rec);
+  case planner_kind::hybrid_astar:
+    return astar(d, start, goal_test, max_of(hrs, std::cref(h2d)),
+                 {.weight = o.hybrid_weight, .stop = stop}, rec);
+  // SMHA*/IMHA*: the consistent anchor h_rs; inadmissible queues h_2d (sees obstacles, blind to
+  // heading) and max(h_rs, h_2d) (Hybrid A*'s own guidance, which h_2d lacks near the goal).
+  case planner_kind::smha:
+    return smha_star(d, start, goal_test, hrs,
+                     std::tuple{std::cref(h2d), max_of(hrs, std::cref(h2d))},
+                     {.w1 = o.w1, .w2 = o.w2, .stop = stop}, rec);
+  case planner_kind::imha:
+    return imha_star(d, start, goal_test, hrs,
+                     std::tuple{std::cref(h2d), max_of(hrs, std::cref(h2d))},
+                     {.w1 = o.w1, .w2 = o.w2, .stop = stop}, rec);
   }
   return {};
 }
@@ -126,27 +135,33 @@ search_result<car_state, double> run_leg(const hybrid_domain& d, const car_state
 void add_stats(plan_kpis& k, const search_stats& s) {
   k.expanded_states += s.expansions;
   k.iterations += s.iterations;
-  if (k.expansions_per_queue.size() < s.expansions_per_queue.size()) k.expansions_per_queue.resize(s.expansions_per_queue.size(), 0);
-  for (std::size_t i = 0; i < s.expansions_per_queue.size(); ++i) k.expansions_per_queue[i] += s.expansions_per_queue[i];
+  if (k.expansions_per_queue.size() < s.expansions_per_queue.size())
+    k.expansions_per_queue.resize(s.expansions_per_queue.size(), 0);
+  for (std::size_t i = 0; i < s.expansions_per_queue.size(); ++i)
+    k.expansions_per_queue[i] += s.expansions_per_queue[i];
 }
 
 /// Samples a state path of domain d into poses with their direction of travel.
-std::vector<std::pair<pose2d, int>> sample_states(const hybrid_domain& d, const std::vector<car_state>& states, double step) {
+std::vector<std::pair<pose2d, int>>
+sample_states(const hybrid_domain& d, const std::vector<car_state>& states, double step) {
   std::vector<std::pair<pose2d, int>> out;
   if (states.empty()) return out;
   out.emplace_back(states.front().pose(), 0);
-  for (std::size_t i = 1; i < states.size(); ++i) d.sample_motion(states[i - 1], states[i], step, out);
+  for (std::size_t i = 1; i < states.size(); ++i)
+    d.sample_motion(states[i - 1], states[i], step, out);
   return out;
 }
 
-std::string status_name(status s) { return std::string(mhs::to_string(s)); }
+std::string status_name(status s) {
+  return std::string(mhs::to_string(s));
+}
 
-
-}  // namespace
+} // namespace
 
 plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
   const auto t0 = clock_type::now();
-  const auto deadline = t0 + std::chrono::duration_cast<clock_type::duration>(std::chrono::duration<double>(o.time_limit_s));
+  const auto deadline = t0 + std::chrono::duration_cast<clock_type::duration>(
+                                 std::chrono::duration<double>(o.time_limit_s));
   plan_result result;
   const occupancy_grid grid(s, o.collision_resolution, o.margin, o.max_cells);
   const collision_checker checker(v, s, grid);
@@ -155,7 +170,8 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
     if (const int hit = checker.first_hit(pose); hit >= 0) {
       result.status = "invalid_input";
       result.error = std::string(what) + " pose collides with obstacle " + std::to_string(hit + 1);
-      result.kpis.time_ms = std::chrono::duration<double, std::milli>(clock_type::now() - t0).count();
+      result.kpis.time_ms =
+          std::chrono::duration<double, std::milli>(clock_type::now() - t0).count();
       return result;
     }
   }
@@ -181,9 +197,11 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
     }
     if (!result.path.empty()) {
       result.path.front().second = result.path.size() > 1 ? result.path[1].second : 1;
-      for (auto& [p, dir] : result.path) p = s.to_file(p);
+      for (auto& [p, dir] : result.path)
+        p = s.to_file(p);
     }
-    for (auto& p : result.expanded) p = s.to_file(p);
+    for (auto& p : result.expanded)
+      p = s.to_file(p);
     result.kpis.time_ms = std::chrono::duration<double, std::milli>(clock_type::now() - t0).count();
     return result;
   };
@@ -200,7 +218,9 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
   const auto is_goal = [](const car_state& c) { return c.analytic; };
   // The expansion limit covers all legs and retries of one plan together.
   const auto expansions_left = [&]() -> std::uint64_t {
-    return o.max_expansions > result.kpis.expanded_states ? o.max_expansions - result.kpis.expanded_states : 0;
+    return o.max_expansions > result.kpis.expanded_states
+               ? o.max_expansions - result.kpis.expanded_states
+               : 0;
   };
 
   // One leg from `from` on a lattice rooted at `root`, aimed at `target`. A lattice that runs dry
@@ -210,10 +230,11 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
   struct leg {
     std::optional<hybrid_domain> domain;
     search_result<car_state, double> result;
-    bool cut = false;  ///< a fine attempt ran out of its share (then no_solution proves nothing)
+    bool cut = false; ///< a fine attempt ran out of its share (then no_solution proves nothing)
   };
   const auto solve_leg = [&](const domain_options& base, const pose2d& root, const pose2d& target,
-                             const car_state& from, const auto& goal_test, const holonomic_heuristic& h) {
+                             const car_state& from, const auto& goal_test,
+                             const holonomic_heuristic& h) {
     leg out;
     for (int attempt = 0; attempt < 4; ++attempt) {
       domain_options opts = base;
@@ -229,7 +250,8 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
       out.result = run_leg(*out.domain, from, goal_test, h, o, deadline, budget, rec);
       add_stats(result.kpis, out.result.stats);
       auto& r = out.result;
-      if (fine && r.status == status::stopped && r.stats.stopped_by == stop_reason::expansion_limit && budget < left) {
+      if (fine && r.status == status::stopped &&
+          r.stats.stopped_by == stop_reason::expansion_limit && budget < left) {
         r.status = status::no_solution;
         out.cut = true;
       }
@@ -287,4 +309,4 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
   return finish("solved");
 }
 
-}  // namespace mhs::parking
+} // namespace mhs::parking

@@ -9,18 +9,22 @@
 
 namespace mhs::parking {
 
-std::string plan_json(const plan_result& r, const std::string& planner, const std::string& case_name,
-                      const vehicle& v) {
+std::string plan_json(const plan_result& r, const std::string& planner,
+                      const std::string& case_name, const vehicle& v) {
   nlohmann::ordered_json j;
   j["status"] = r.status;
   if (!r.error.empty()) j["error"] = r.error;
   if (!r.stopped_by.empty()) j["stopped_by"] = r.stopped_by;
   j["planner"] = planner;
   j["case"] = case_name;
-  j["vehicle"] = {{"wheelbase", v.wheelbase}, {"front_overhang", v.front_overhang},
-                  {"rear_overhang", v.rear_overhang}, {"width", v.width}, {"max_steer", v.max_steer}};
+  j["vehicle"] = {{"wheelbase", v.wheelbase},
+                  {"front_overhang", v.front_overhang},
+                  {"rear_overhang", v.rear_overhang},
+                  {"width", v.width},
+                  {"max_steer", v.max_steer}};
   auto path = nlohmann::json::array();
-  for (const auto& [p, dir] : r.path) path.push_back({p.x, p.y, p.theta, dir});
+  for (const auto& [p, dir] : r.path)
+    path.push_back({p.x, p.y, p.theta, dir});
   j["path"] = std::move(path);
   j["kpis"] = {{"expanded_states", r.kpis.expanded_states},
                {"iterations", r.kpis.iterations},
@@ -32,13 +36,18 @@ std::string plan_json(const plan_result& r, const std::string& planner, const st
   return j.dump(1) + "\n";
 }
 
-std::string plan_svg(const plan_result& r, const scenario& s, const vehicle& v, bool show_expanded) {
+std::string plan_svg(const plan_result& r, const scenario& s, const vehicle& v,
+                     bool show_expanded) {
   // Everything is drawn in file coordinates, shifted by the case origin for a sane viewBox.
-  const auto local = [&](const pose2d& p) { return pose2d{p.x - s.origin.x, p.y - s.origin.y, p.theta}; };
+  const auto local = [&](const pose2d& p) {
+    return pose2d{p.x - s.origin.x, p.y - s.origin.y, p.theta};
+  };
   double x0 = std::min(s.start.x, s.goal.x), x1 = std::max(s.start.x, s.goal.x);
   double y0 = std::min(s.start.y, s.goal.y), y1 = std::max(s.start.y, s.goal.y);
   for (const auto& p : s.obstacles)
-    for (const auto& q : p) x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
+    for (const auto& q : p)
+      x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y),
+      y1 = std::max(y1, q.y);
   x0 -= 3, y0 -= 3, x1 += 3, y1 += 3;
   const double scale = 800.0 / std::max(x1 - x0, y1 - y0);
   const auto X = [&](double x) { return (x - x0) * scale; };
@@ -46,18 +55,22 @@ std::string plan_svg(const plan_result& r, const scenario& s, const vehicle& v, 
   std::ostringstream o;
   o.precision(5);
   o << std::fixed;
-  o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << X(x1) << "' height='" << Y(y0) << "' viewBox='0 0 "
-    << X(x1) << ' ' << Y(y0) << "'>\n<rect width='100%' height='100%' fill='white'/>\n";
+  o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << X(x1) << "' height='" << Y(y0)
+    << "' viewBox='0 0 " << X(x1) << ' ' << Y(y0)
+    << "'>\n<rect width='100%' height='100%' fill='white'/>\n";
   const auto poly = [&](const auto& pts, const char* style) {
     o << "<polygon points='";
-    for (const auto& q : pts) o << X(q.x) << ',' << Y(q.y) << ' ';
+    for (const auto& q : pts)
+      o << X(q.x) << ',' << Y(q.y) << ' ';
     o << "' style='" << style << "'/>\n";
   };
-  for (const auto& p : s.obstacles) poly(p, "fill:#888;stroke:#333;stroke-width:1");
+  for (const auto& p : s.obstacles)
+    poly(p, "fill:#888;stroke:#333;stroke-width:1");
   if (show_expanded)
     for (const auto& e : r.expanded) {
       const auto p = local(e);
-      o << "<circle cx='" << X(p.x) << "' cy='" << Y(p.y) << "' r='1.5' fill='#f0a030' opacity='0.5'/>\n";
+      o << "<circle cx='" << X(p.x) << "' cy='" << Y(p.y)
+        << "' r='1.5' fill='#f0a030' opacity='0.5'/>\n";
     }
   poly(footprint(v, s.start), "fill:none;stroke:#2a7;stroke-width:2");
   poly(footprint(v, s.goal), "fill:none;stroke:#c22;stroke-width:2");
@@ -68,16 +81,17 @@ std::string plan_svg(const plan_result& r, const scenario& s, const vehicle& v, 
       << "' stroke='" << (r.path[i].second < 0 ? "#d33" : "#27c") << "' stroke-width='2'/>\n";
     since += std::hypot(b.x - a.x, b.y - a.y);
     if (since >= 1.0) {
-      poly(footprint(v, b), r.path[i].second < 0 ? "fill:none;stroke:#d33;stroke-width:0.5;opacity:0.6"
-                                                   : "fill:none;stroke:#27c;stroke-width:0.5;opacity:0.6");
+      poly(footprint(v, b), r.path[i].second < 0
+                                ? "fill:none;stroke:#d33;stroke-width:0.5;opacity:0.6"
+                                : "fill:none;stroke:#27c;stroke-width:0.5;opacity:0.6");
       since = 0;
     }
   }
   o << "<text x='10' y='20' font-family='sans-serif' font-size='14'>" << s.name << ": " << r.status
     << ", " << r.kpis.path_length_m << " m, " << r.kpis.reverse_length_m << " m reverse, "
-    << r.kpis.direction_changes << " direction changes, " << r.kpis.expanded_states << " expansions, "
-    << r.kpis.time_ms << " ms</text>\n</svg>\n";
+    << r.kpis.direction_changes << " direction changes, " << r.kpis.expanded_states
+    << " expansions, " << r.kpis.time_ms << " ms</text>\n</svg>\n";
   return o.str();
 }
 
-}  // namespace mhs::parking
+} // namespace mhs::parking

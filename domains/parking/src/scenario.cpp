@@ -13,26 +13,41 @@ scenario parse_tpcap(const std::string& text, const std::string& name) {
   v.reserve(fields.size());
   for (std::size_t i = 0; i < fields.size(); ++i) {
     const auto d = parse_double(fields[i]);
-    if (!d) throw make_input_error(name, 0, "value " + std::to_string(i + 1) + " ('" +
-                                               std::string(fields[i].substr(0, 20)) + "') is not a finite number");
-    if (std::abs(*d) > 1e12) throw make_input_error(name, 0, "value " + std::to_string(i + 1) + " is beyond 1e12");
+    if (!d)
+      throw make_input_error(name, 0,
+                             "value " + std::to_string(i + 1) + " ('" +
+                                 std::string(fields[i].substr(0, 20)) +
+                                 "') is not a finite number");
+    if (std::abs(*d) > 1e12)
+      throw make_input_error(name, 0, "value " + std::to_string(i + 1) + " is beyond 1e12");
     v.push_back(*d);
   }
-  if (v.size() < 7) throw make_input_error(name, 0, "needs at least 7 values (start, goal, obstacle count), found " + std::to_string(v.size()));
+  if (v.size() < 7)
+    throw make_input_error(name, 0,
+                           "needs at least 7 values (start, goal, obstacle count), found " +
+                               std::to_string(v.size()));
   const double m = v[6];
-  if (m < 0 || m != std::floor(m)) throw make_input_error(name, 0, "obstacle count " + std::to_string(m) + " is not a non-negative integer");
+  if (m < 0 || m != std::floor(m))
+    throw make_input_error(
+        name, 0, "obstacle count " + std::to_string(m) + " is not a non-negative integer");
   if (m > 1e6 || 7 + m > static_cast<double>(v.size()))
-    throw make_input_error(name, 0, "obstacle count " + std::to_string(static_cast<long long>(m)) + " exceeds the values in the file");
+    throw make_input_error(name, 0,
+                           "obstacle count " + std::to_string(static_cast<long long>(m)) +
+                               " exceeds the values in the file");
   const auto n_obs = static_cast<std::size_t>(m);
   std::size_t expected = 7 + n_obs;
   for (std::size_t i = 0; i < n_obs; ++i) {
     const double c = v[7 + i];
     if (c < 3 || c != std::floor(c) || c > 1e6)
-      throw make_input_error(name, 0, "obstacle " + std::to_string(i + 1) + " has vertex count " + std::to_string(c) + " (needs an integer >= 3)");
+      throw make_input_error(name, 0,
+                             "obstacle " + std::to_string(i + 1) + " has vertex count " +
+                                 std::to_string(c) + " (needs an integer >= 3)");
     expected += 2 * static_cast<std::size_t>(c);
   }
   if (expected != v.size())
-    throw make_input_error(name, 0, "the counts call for " + std::to_string(expected) + " values, the file has " + std::to_string(v.size()));
+    throw make_input_error(name, 0,
+                           "the counts call for " + std::to_string(expected) +
+                               " values, the file has " + std::to_string(v.size()));
 
   scenario s;
   s.name = name;
@@ -45,16 +60,23 @@ scenario parse_tpcap(const std::string& text, const std::string& name) {
     polygon p;
     for (std::size_t j = 0; j < c; ++j, k += 2) {
       const point q{v[k] - s.origin.x, v[k + 1] - s.origin.y};
-      if (!p.empty() && std::abs(p.back().x - q.x) < 1e-9 && std::abs(p.back().y - q.y) < 1e-9) continue;
+      if (!p.empty() && std::abs(p.back().x - q.x) < 1e-9 && std::abs(p.back().y - q.y) < 1e-9)
+        continue;
       p.push_back(q);
     }
-    while (p.size() > 1 && std::abs(p.back().x - p.front().x) < 1e-9 && std::abs(p.back().y - p.front().y) < 1e-9) p.pop_back();
-    if (p.size() < 3) throw make_input_error(name, 0, "obstacle " + std::to_string(i + 1) + " has fewer than 3 distinct vertices");
+    while (p.size() > 1 && std::abs(p.back().x - p.front().x) < 1e-9 &&
+           std::abs(p.back().y - p.front().y) < 1e-9)
+      p.pop_back();
+    if (p.size() < 3)
+      throw make_input_error(
+          name, 0, "obstacle " + std::to_string(i + 1) + " has fewer than 3 distinct vertices");
     s.obstacles.push_back(std::move(p));
   }
   return s;
 }
 
-scenario load_tpcap(const std::string& path) { return parse_tpcap(read_text_file(path), path); }
+scenario load_tpcap(const std::string& path) {
+  return parse_tpcap(read_text_file(path), path);
+}
 
-}  // namespace mhs::parking
+} // namespace mhs::parking

@@ -24,7 +24,8 @@ sweep_planner make_sweep_planner(const std::string& name, const plan_options& ba
   } else if (name == "imha") {
     p.options.planner = planner_kind::imha;
   } else {
-    throw std::invalid_argument("unknown planner '" + name + "' (hybrid-astar, weighted-hybrid-astar, smha, imha)");
+    throw std::invalid_argument("unknown planner '" + name +
+                                "' (hybrid-astar, weighted-hybrid-astar, smha, imha)");
   }
   return p;
 }
@@ -46,9 +47,11 @@ std::vector<plan_result> run_sweep(const std::vector<scenario>& cases, const veh
       if (progress) progress(done, total, c, p, results[i]);
     }
   };
-  const int threads = static_cast<int>(std::clamp<std::size_t>(static_cast<std::size_t>(std::max(1, jobs)), 1, std::max<std::size_t>(1, total)));
+  const int threads = static_cast<int>(std::clamp<std::size_t>(
+      static_cast<std::size_t>(std::max(1, jobs)), 1, std::max<std::size_t>(1, total)));
   std::vector<std::jthread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  for (int t = 1; t < threads; ++t)
+    pool.emplace_back(worker);
   worker();
   return results;
 }
@@ -61,15 +64,19 @@ struct kpi {
   int decimals;
 };
 const kpi kpis[] = {
-    {"expanded_states", [](const plan_result& r) { return static_cast<double>(r.kpis.expanded_states); }, 0},
+    {"expanded_states",
+     [](const plan_result& r) { return static_cast<double>(r.kpis.expanded_states); }, 0},
     {"iterations", [](const plan_result& r) { return static_cast<double>(r.kpis.iterations); }, 0},
     {"time_ms", [](const plan_result& r) { return r.kpis.time_ms; }, 2},
     {"path_length_m", [](const plan_result& r) { return r.kpis.path_length_m; }, 2},
     {"reverse_length_m", [](const plan_result& r) { return r.kpis.reverse_length_m; }, 2},
-    {"direction_changes", [](const plan_result& r) { return static_cast<double>(r.kpis.direction_changes); }, 0},
+    {"direction_changes",
+     [](const plan_result& r) { return static_cast<double>(r.kpis.direction_changes); }, 0},
 };
 
-bool is_baseline(const std::string& planner) { return planner.find("hybrid-astar") != std::string::npos; }
+bool is_baseline(const std::string& planner) {
+  return planner.find("hybrid-astar") != std::string::npos;
+}
 
 std::string fixed(double v, int decimals) {
   std::ostringstream o;
@@ -78,32 +85,38 @@ std::string fixed(double v, int decimals) {
 }
 
 /// Cases solved by every planner in `which`.
-std::vector<std::size_t> solved_by_all(const sweep_table& t, const std::vector<std::size_t>& which) {
+std::vector<std::size_t> solved_by_all(const sweep_table& t,
+                                       const std::vector<std::size_t>& which) {
   std::vector<std::size_t> out;
   for (std::size_t c = 0; c < t.cases.size(); ++c)
-    if (std::all_of(which.begin(), which.end(), [&](std::size_t p) { return t.at(c, p).status == "solved"; }))
+    if (std::all_of(which.begin(), which.end(),
+                    [&](std::size_t p) { return t.at(c, p).status == "solved"; }))
       out.push_back(c);
   return out;
 }
 
-double mean_of(const sweep_table& t, const kpi& k, std::size_t p, const std::vector<std::size_t>& cases) {
+double mean_of(const sweep_table& t, const kpi& k, std::size_t p,
+               const std::vector<std::size_t>& cases) {
   double sum = 0;
-  for (const std::size_t c : cases) sum += k.get(t.at(c, p));
+  for (const std::size_t c : cases)
+    sum += k.get(t.at(c, p));
   return cases.empty() ? 0.0 : sum / static_cast<double>(cases.size());
 }
 
-}  // namespace
+} // namespace
 
 std::string sweep_csv(const sweep_table& t) {
   std::ostringstream o;
   o << "case,planner,status,stopped_by";
-  for (const auto& k : kpis) o << ',' << k.name;
+  for (const auto& k : kpis)
+    o << ',' << k.name;
   o << '\n';
   for (std::size_t c = 0; c < t.cases.size(); ++c)
     for (std::size_t p = 0; p < t.planners.size(); ++p) {
       const auto& r = t.at(c, p);
       o << t.cases[c] << ',' << t.planners[p] << ',' << r.status << ',' << r.stopped_by;
-      for (const auto& k : kpis) o << ',' << fixed(k.get(r), k.decimals == 0 ? 0 : 3);
+      for (const auto& k : kpis)
+        o << ',' << fixed(k.get(r), k.decimals == 0 ? 0 : 3);
       o << '\n';
     }
   return o.str();
@@ -111,21 +124,26 @@ std::string sweep_csv(const sweep_table& t) {
 
 std::string sweep_markdown(const sweep_table& t) {
   std::vector<std::size_t> all(t.planners.size());
-  for (std::size_t p = 0; p < all.size(); ++p) all[p] = p;
+  for (std::size_t p = 0; p < all.size(); ++p)
+    all[p] = p;
   const auto common = solved_by_all(t, all);
   std::ostringstream o;
   o << "Solved:";
   for (std::size_t p = 0; p < t.planners.size(); ++p) {
     std::size_t n = 0;
-    for (std::size_t c = 0; c < t.cases.size(); ++c) n += t.at(c, p).status == "solved";
+    for (std::size_t c = 0; c < t.cases.size(); ++c)
+      n += t.at(c, p).status == "solved";
     o << (p ? ", " : " ") << t.planners[p] << ' ' << n << '/' << t.cases.size();
   }
-  o << ". Means are over the " << common.size() << " cases every planner solved; a run that did not solve shows its status.\n";
+  o << ". Means are over the " << common.size()
+    << " cases every planner solved; a run that did not solve shows its status.\n";
   for (const auto& k : kpis) {
     o << "\n#### " << k.name << "\n\n| case |";
-    for (const auto& p : t.planners) o << ' ' << p << " |";
+    for (const auto& p : t.planners)
+      o << ' ' << p << " |";
     o << "\n|---|";
-    for (std::size_t p = 0; p < t.planners.size(); ++p) o << "---:|";
+    for (std::size_t p = 0; p < t.planners.size(); ++p)
+      o << "---:|";
     o << '\n';
     for (std::size_t c = 0; c < t.cases.size(); ++c) {
       o << "| " << t.cases[c] << " |";
@@ -136,7 +154,8 @@ std::string sweep_markdown(const sweep_table& t) {
       o << '\n';
     }
     o << "| **mean** |";
-    for (std::size_t p = 0; p < t.planners.size(); ++p) o << " **" << fixed(mean_of(t, k, p, common), 2) << "** |";
+    for (std::size_t p = 0; p < t.planners.size(); ++p)
+      o << " **" << fixed(mean_of(t, k, p, common), 2) << "** |";
     o << '\n';
   }
   return o.str();
@@ -163,16 +182,20 @@ std::vector<improvement> sweep_improvements(const sweep_table& t) {
 std::string improvements_markdown(const std::vector<improvement>& imp) {
   std::ostringstream o;
   o << "| planner | against | cases |";
-  for (const auto& k : kpis) o << ' ' << k.name << " |";
+  for (const auto& k : kpis)
+    o << ' ' << k.name << " |";
   o << "\n|---|---|---:|";
-  for (std::size_t i = 0; i < std::size(kpis); ++i) o << "---:|";
+  for (std::size_t i = 0; i < std::size(kpis); ++i)
+    o << "---:|";
   o << '\n';
   for (const auto& m : imp) {
     o << "| " << m.planner << " | " << m.baseline << " | " << m.cases << " |";
-    for (const auto& [name, value] : m.by_kpi) o << ' ' << (std::isfinite(value) ? fixed(100 * value, 1) + "%" : "n/a") << " |";
+    for (const auto& [name, value] : m.by_kpi)
+      o << ' ' << (std::isfinite(value) ? fixed(100 * value, 1) + "%" : "n/a") << " |";
     o << '\n';
   }
-  o << "\nImprovement = 1 - mean(planner) / mean(baseline) over the cases both solved; positive means lower.\n";
+  o << "\nImprovement = 1 - mean(planner) / mean(baseline) over the cases both solved; positive "
+       "means lower.\n";
   return o.str();
 }
 
@@ -182,39 +205,46 @@ std::string improvements_svg(const std::vector<improvement>& imp, const std::str
   const double group_w = 150, bar_w = std::min(40.0, 120.0 / std::max<std::size_t>(1, imp.size()));
   const double left = 60, top = 50, plot_h = 300, width = left + group_w * std::size(kpis) + 20;
   const double zero_y = top + plot_h / 2;
-  static constexpr const char* colours[] = {"#2b6cb0", "#dd6b20", "#38a169", "#805ad5", "#c53030", "#718096"};
+  static constexpr const char* colours[] = {"#2b6cb0", "#dd6b20", "#38a169",
+                                            "#805ad5", "#c53030", "#718096"};
   std::ostringstream o;
   o << std::fixed << std::setprecision(1);
-  o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='" << top + plot_h + 60 + 18 * imp.size()
-    << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n";
+  o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='"
+    << top + plot_h + 60 + 18 * imp.size()
+    << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' "
+       "fill='white'/>\n";
   o << "<text x='" << left << "' y='25' font-size='15'>" << title << "</text>\n";
   for (int pct = -100; pct <= 100; pct += 50) {
     const double y = zero_y - pct / 100.0 * plot_h / 2;
-    o << "<line x1='" << left << "' x2='" << width - 20 << "' y1='" << y << "' y2='" << y << "' stroke='"
-      << (pct == 0 ? "#000" : "#ddd") << "'/>\n<text x='" << left - 8 << "' y='" << y + 4 << "' text-anchor='end'>" << pct
-      << "%</text>\n";
+    o << "<line x1='" << left << "' x2='" << width - 20 << "' y1='" << y << "' y2='" << y
+      << "' stroke='" << (pct == 0 ? "#000" : "#ddd") << "'/>\n<text x='" << left - 8 << "' y='"
+      << y + 4 << "' text-anchor='end'>" << pct << "%</text>\n";
   }
   for (std::size_t k = 0; k < std::size(kpis); ++k) {
     const double gx = left + group_w * static_cast<double>(k);
     for (std::size_t i = 0; i < imp.size(); ++i) {
-      const double v = imp[i].by_kpi[k].second, shown = std::isfinite(v) ? std::clamp(v, -1.0, 1.0) : 0.0;
+      const double v = imp[i].by_kpi[k].second,
+                   shown = std::isfinite(v) ? std::clamp(v, -1.0, 1.0) : 0.0;
       const double x = gx + 15 + bar_w * static_cast<double>(i), h = std::abs(shown) * plot_h / 2;
-      o << "<rect x='" << x << "' y='" << (shown >= 0 ? zero_y - h : zero_y) << "' width='" << bar_w - 4 << "' height='" << h
-        << "' fill='" << colours[i % std::size(colours)] << "'/>\n<text x='" << x + (bar_w - 4) / 2 << "' y='"
-        << (shown >= 0 ? zero_y - h - 4 : zero_y + h + 12) << "' text-anchor='middle' font-size='10'>"
+      o << "<rect x='" << x << "' y='" << (shown >= 0 ? zero_y - h : zero_y) << "' width='"
+        << bar_w - 4 << "' height='" << h << "' fill='" << colours[i % std::size(colours)]
+        << "'/>\n<text x='" << x + (bar_w - 4) / 2 << "' y='"
+        << (shown >= 0 ? zero_y - h - 4 : zero_y + h + 12)
+        << "' text-anchor='middle' font-size='10'>"
         << (std::isfinite(v) ? fixed(100 * v, 0) + "%" : "n/a") << "</text>\n";
     }
-    o << "<text x='" << gx + group_w / 2 << "' y='" << top + plot_h + 20 << "' text-anchor='middle'>" << kpis[k].name
-      << "</text>\n";
+    o << "<text x='" << gx + group_w / 2 << "' y='" << top + plot_h + 20
+      << "' text-anchor='middle'>" << kpis[k].name << "</text>\n";
   }
   for (std::size_t i = 0; i < imp.size(); ++i) {
     const double y = top + plot_h + 40 + 18 * static_cast<double>(i);
-    o << "<rect x='" << left << "' y='" << y - 10 << "' width='12' height='12' fill='" << colours[i % std::size(colours)]
-      << "'/>\n<text x='" << left + 18 << "' y='" << y << "'>" << imp[i].planner << " against " << imp[i].baseline << " ("
-      << imp[i].cases << " cases)</text>\n";
+    o << "<rect x='" << left << "' y='" << y - 10 << "' width='12' height='12' fill='"
+      << colours[i % std::size(colours)] << "'/>\n<text x='" << left + 18 << "' y='" << y << "'>"
+      << imp[i].planner << " against " << imp[i].baseline << " (" << imp[i].cases
+      << " cases)</text>\n";
   }
   o << "</svg>\n";
   return o.str();
 }
 
-}  // namespace mhs::parking
+} // namespace mhs::parking

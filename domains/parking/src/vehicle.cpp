@@ -6,7 +6,9 @@
 
 namespace mhs::parking {
 
-vehicle tpcap_vehicle() { return {}; }
+vehicle tpcap_vehicle() {
+  return {};
+}
 
 vehicle leon_vehicle() {
   vehicle v;
@@ -31,18 +33,21 @@ vehicle parse_vehicle_json(const std::string& text, const std::string& name) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {  // parse errors, and number overflow (out_of_range)
+  } catch (const nlohmann::json::exception& e) { // parse errors, and number overflow (out_of_range)
     throw make_input_error(name, 0, std::string("not valid JSON (") + e.what() + ")");
   }
   if (!j.is_object()) throw make_input_error(name, 0, "expected a JSON object");
   vehicle v;
   const auto field = [&](const char* key, double& out, double lo, double hi) {
-    if (!j.contains(key)) throw make_input_error(name, 0, std::string("missing field '") + key + "'");
-    if (!j[key].is_number()) throw make_input_error(name, 0, std::string("field '") + key + "' is not a number");
+    if (!j.contains(key))
+      throw make_input_error(name, 0, std::string("missing field '") + key + "'");
+    if (!j[key].is_number())
+      throw make_input_error(name, 0, std::string("field '") + key + "' is not a number");
     out = j[key].get<double>();
     if (!std::isfinite(out) || out < lo || out > hi)
-      throw make_input_error(name, 0, std::string("field '") + key + "' out of range [" +
-                                          std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      throw make_input_error(name, 0,
+                             std::string("field '") + key + "' out of range [" +
+                                 std::to_string(lo) + ", " + std::to_string(hi) + "]");
   };
   field("wheelbase", v.wheelbase, 0.1, 20);
   field("front_overhang", v.front_overhang, 0, 10);
@@ -52,4 +57,4 @@ vehicle parse_vehicle_json(const std::string& text, const std::string& name) {
   return v;
 }
 
-}  // namespace mhs::parking
+} // namespace mhs::parking

@@ -8,26 +8,21 @@
 
 namespace mhs {
 
-template <class... H>
-struct max_of {
+template <class... H> struct max_of {
   std::tuple<H...> parts;
   explicit max_of(H... h) : parts(std::move(h)...) {}
-  template <class S>
-  auto operator()(const S& s) const {
+  template <class S> auto operator()(const S& s) const {
     return std::apply([&](const auto&... h) { return std::max({h(s)...}); }, parts);
   }
 };
 
-template <class H>
-struct weighted {
+template <class H> struct weighted {
   H h;
   double w;
-  template <class S>
-  auto operator()(const S& s) const {
+  template <class S> auto operator()(const S& s) const {
     return static_cast<decltype(h(s))>(w * h(s));
   }
 };
-template <class H>
-weighted(H, double) -> weighted<H>;
+template <class H> weighted(H, double) -> weighted<H>;
 
-}  // namespace mhs
+} // namespace mhs

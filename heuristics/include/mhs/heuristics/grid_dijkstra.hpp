@@ -16,7 +16,7 @@
 namespace mhs {
 
 class grid_dijkstra {
- public:
+public:
   /// passable is row-major, width * height, nonzero = free. The source must be in bounds.
   grid_dijkstra(int width, int height, std::span<const std::uint8_t> passable, int source_x,
                 int source_y, double cell_size = 1.0)
@@ -57,7 +57,8 @@ class grid_dijkstra {
   }
 
   double operator()(int x, int y) const {
-    if (x < 0 || y < 0 || x >= width_ || y >= height_) return std::numeric_limits<double>::infinity();
+    if (x < 0 || y < 0 || x >= width_ || y >= height_)
+      return std::numeric_limits<double>::infinity();
     return dist_[static_cast<std::size_t>(y) * width_ + x];
   }
   double at(std::size_t index) const { return dist_[index]; }
@@ -65,9 +66,9 @@ class grid_dijkstra {
   int height() const { return height_; }
   const std::vector<double>& table() const { return dist_; }
 
- private:
+private:
   int width_, height_;
   std::vector<double> dist_;
 };
 
-}  // namespace mhs
+} // namespace mhs

@@ -44,13 +44,15 @@ struct reeds_shepp_path {
 
   std::size_t size() const {
     std::size_t n = 0;
-    while (n < 5 && type[n] != rs_segment::none) ++n;
+    while (n < 5 && type[n] != rs_segment::none)
+      ++n;
     return n;
   }
   /// Total length in metres.
   double length() const {
     double l = 0;
-    for (std::size_t i = 0; i < size(); ++i) l += std::abs(lengths[i]);
+    for (std::size_t i = 0; i < size(); ++i)
+      l += std::abs(lengths[i]);
     return l * radius;
   }
   /// The word with directions, e.g. "L+R-S-L-"; zero-length segments are dropped.
@@ -80,14 +82,14 @@ struct reeds_shepp_path {
   static pose2d advance(const pose2d& p, rs_segment t, double l, double r) {
     const double c = std::cos(p.theta), s = std::sin(p.theta);
     switch (t) {
-      case rs_segment::left:
-        return {p.x + r * (std::sin(p.theta + l) - s), p.y + r * (c - std::cos(p.theta + l)),
-                p.theta + l};
-      case rs_segment::right:
-        return {p.x + r * (s - std::sin(p.theta - l)), p.y + r * (std::cos(p.theta - l) - c),
-                p.theta - l};
-      case rs_segment::straight: return {p.x + r * l * c, p.y + r * l * s, p.theta};
-      default: return p;
+    case rs_segment::left:
+      return {p.x + r * (std::sin(p.theta + l) - s), p.y + r * (c - std::cos(p.theta + l)),
+              p.theta + l};
+    case rs_segment::right:
+      return {p.x + r * (s - std::sin(p.theta - l)), p.y + r * (std::cos(p.theta - l) - c),
+              p.theta - l};
+    case rs_segment::straight: return {p.x + r * l * c, p.y + r * l * s, p.theta};
+    default: return p;
     }
   }
 };
@@ -116,7 +118,8 @@ struct best_path {
   double total = std::numeric_limits<double>::infinity();
   void offer(std::array<seg, 5> type, std::array<double, 5> l) {
     double sum = 0;
-    for (std::size_t i = 0; i < 5; ++i) sum += std::abs(l[i]);
+    for (std::size_t i = 0; i < 5; ++i)
+      sum += std::abs(l[i]);
     if (sum < total - 1e-12) {
       total = sum;
       path.type = type;
@@ -125,10 +128,11 @@ struct best_path {
   }
 };
 
-// Each base formula solves for segment lengths (t, u, v) from the origin to (x, y, phi), unit radius.
+// Each base formula solves for segment lengths (t, u, v) from the origin to (x, y, phi), unit
+// radius.
 
 inline bool lsl(const target& q, double& t, double& u, double& v) {
-  const auto [x, y, phi, sin_phi, cos_phi] = q;  // 8.1
+  const auto [x, y, phi, sin_phi, cos_phi] = q; // 8.1
   polar(x - sin_phi, y - 1 + cos_phi, u, t);
   if (t < -eps) return false;
   v = wrap_angle(phi - t);
@@ -136,7 +140,7 @@ inline bool lsl(const target& q, double& t, double& u, double& v) {
 }
 
 inline bool lsr(const target& q, double& t, double& u, double& v) {
-  const auto [x, y, phi, sin_phi, cos_phi] = q;  // 8.2
+  const auto [x, y, phi, sin_phi, cos_phi] = q; // 8.2
   double u1, t1;
   polar(x + sin_phi, y - 1 - cos_phi, u1, t1);
   u1 *= u1;
@@ -148,7 +152,7 @@ inline bool lsr(const target& q, double& t, double& u, double& v) {
 }
 
 inline bool lrl(const target& q, double& t, double& u, double& v) {
-  const auto [x, y, phi, sin_phi, cos_phi] = q;  // 8.3 / 8.4
+  const auto [x, y, phi, sin_phi, cos_phi] = q; // 8.3 / 8.4
   const double xi = x - sin_phi, eta = y - 1 + cos_phi;
   double u1, theta;
   polar(xi, eta, u1, theta);
@@ -170,7 +174,7 @@ inline void tau_omega(double u, double v, double xi, double eta, double phi, dou
 }
 
 inline bool lrlr_same(const target& q, double& t, double& u, double& v) {
-  const auto [x, y, phi, sin_phi, cos_phi] = q;  // 8.7
+  const auto [x, y, phi, sin_phi, cos_phi] = q; // 8.7
   const double xi = x + sin_phi, eta = y - 1 - cos_phi;
   const double rho = 0.25 * (2 + std::hypot(xi, eta));
   if (rho > 1) return false;
@@ -180,7 +184,7 @@ inline bool lrlr_same(const target& q, double& t, double& u, double& v) {
 }
 
 inline bool lrlr_opposite(const target& q, double& t, double& u, double& v) {
-  const auto [x, y, phi, sin_phi, cos_phi] = q;  // 8.8
+  const auto [x, y, phi, sin_phi, cos_phi] = q; // 8.8
   const double xi = x + sin_phi, eta = y - 1 - cos_phi;
   const double rho = (20 - xi * xi - eta * eta) / 16;
   if (rho < 0 || rho > 1) return false;
@@ -191,7 +195,7 @@ inline bool lrlr_opposite(const target& q, double& t, double& u, double& v) {
 }
 
 inline bool lrsl(const target& q, double& t, double& u, double& v) {
-  const auto [x, y, phi, sin_phi, cos_phi] = q;  // 8.9
+  const auto [x, y, phi, sin_phi, cos_phi] = q; // 8.9
   const double xi = x - sin_phi, eta = y - 1 + cos_phi;
   double rho, theta;
   polar(xi, eta, rho, theta);
@@ -204,7 +208,7 @@ inline bool lrsl(const target& q, double& t, double& u, double& v) {
 }
 
 inline bool lrsr(const target& q, double& t, double& u, double& v) {
-  const auto [x, y, phi, sin_phi, cos_phi] = q;  // 8.10
+  const auto [x, y, phi, sin_phi, cos_phi] = q; // 8.10
   const double xi = x + sin_phi, eta = y - 1 - cos_phi;
   double rho, theta;
   polar(-eta, xi, rho, theta);
@@ -216,7 +220,7 @@ inline bool lrsr(const target& q, double& t, double& u, double& v) {
 }
 
 inline bool lrslr(const target& q, double& t, double& u, double& v) {
-  const auto [x, y, phi, sin_phi, cos_phi] = q;  // 8.11
+  const auto [x, y, phi, sin_phi, cos_phi] = q; // 8.11
   const double xi = x + sin_phi, eta = y - 1 - cos_phi;
   double rho, theta;
   polar(xi, eta, rho, theta);
@@ -228,7 +232,9 @@ inline bool lrslr(const target& q, double& t, double& u, double& v) {
   return t >= -eps && v >= -eps;
 }
 
-constexpr seg flip(seg s) { return s == L ? R : s == R ? L : s; }
+constexpr seg flip(seg s) {
+  return s == L ? R : s == R ? L : s;
+}
 
 /// Tries a base formula with its time-flip, reflection and both.
 template <class F>
@@ -237,17 +243,21 @@ void with_symmetries(best_path& best, const target& q, F formula, std::array<seg
   const std::array<seg, 5> reflected{flip(type[0]), flip(type[1]), flip(type[2]), flip(type[3]),
                                      flip(type[4])};
   const auto negated = [](std::array<double, 5> l) {
-    for (double& d : l) d = -d;
+    for (double& d : l)
+      d = -d;
     return l;
   };
   double t, u, v;
   if (formula(q, t, u, v)) best.offer(type, lengths(t, u, v));
-  if (formula({-q.x, q.y, -q.phi, -q.sin_phi, q.cos_phi}, t, u, v)) best.offer(type, negated(lengths(t, u, v)));  // time-flip
-  if (formula({q.x, -q.y, -q.phi, -q.sin_phi, q.cos_phi}, t, u, v)) best.offer(reflected, lengths(t, u, v));  // reflect
-  if (formula({-q.x, -q.y, q.phi, q.sin_phi, q.cos_phi}, t, u, v)) best.offer(reflected, negated(lengths(t, u, v)));  // both
+  if (formula({-q.x, q.y, -q.phi, -q.sin_phi, q.cos_phi}, t, u, v))
+    best.offer(type, negated(lengths(t, u, v))); // time-flip
+  if (formula({q.x, -q.y, -q.phi, -q.sin_phi, q.cos_phi}, t, u, v))
+    best.offer(reflected, lengths(t, u, v)); // reflect
+  if (formula({-q.x, -q.y, q.phi, q.sin_phi, q.cos_phi}, t, u, v))
+    best.offer(reflected, negated(lengths(t, u, v))); // both
 }
 
-}  // namespace detail::rs
+} // namespace detail::rs
 
 /// The shortest Reeds-Shepp path from `from` to `to` with turning radius `radius` > 0.
 inline reeds_shepp_path reeds_shepp_shortest(const pose2d& from, const pose2d& to, double radius) {
@@ -263,17 +273,39 @@ inline reeds_shepp_path reeds_shepp_shortest(const pose2d& from, const pose2d& t
 
   best_path best;
   using lens = std::array<double, 5>;
-  with_symmetries(best, q, lsl, {L, S, L, N, N}, [](double t, double u, double v) { return lens{t, u, v, 0, 0}; });
-  with_symmetries(best, q, lsr, {L, S, R, N, N}, [](double t, double u, double v) { return lens{t, u, v, 0, 0}; });
-  with_symmetries(best, q, lrl, {L, R, L, N, N}, [](double t, double u, double v) { return lens{t, u, v, 0, 0}; });
-  with_symmetries(best, b, lrl, {L, R, L, N, N}, [](double t, double u, double v) { return lens{v, u, t, 0, 0}; });
-  with_symmetries(best, q, lrlr_same, {L, R, L, R, N}, [](double t, double u, double v) { return lens{t, u, -u, v, 0}; });
-  with_symmetries(best, q, lrlr_opposite, {L, R, L, R, N}, [](double t, double u, double v) { return lens{t, u, u, v, 0}; });
-  with_symmetries(best, q, lrsl, {L, R, S, L, N}, [](double t, double u, double v) { return lens{t, -pi / 2, u, v, 0}; });
-  with_symmetries(best, q, lrsr, {L, R, S, R, N}, [](double t, double u, double v) { return lens{t, -pi / 2, u, v, 0}; });
-  with_symmetries(best, b, lrsl, {L, S, R, L, N}, [](double t, double u, double v) { return lens{v, u, -pi / 2, t, 0}; });
-  with_symmetries(best, b, lrsr, {R, S, R, L, N}, [](double t, double u, double v) { return lens{v, u, -pi / 2, t, 0}; });
-  with_symmetries(best, q, lrslr, {L, R, S, L, R}, [](double t, double u, double v) { return lens{t, -pi / 2, u, -pi / 2, v}; });
+  with_symmetries(best, q, lsl, {L, S, L, N, N}, [](double t, double u, double v) {
+    return lens{t, u, v, 0, 0};
+  });
+  with_symmetries(best, q, lsr, {L, S, R, N, N}, [](double t, double u, double v) {
+    return lens{t, u, v, 0, 0};
+  });
+  with_symmetries(best, q, lrl, {L, R, L, N, N}, [](double t, double u, double v) {
+    return lens{t, u, v, 0, 0};
+  });
+  with_symmetries(best, b, lrl, {L, R, L, N, N}, [](double t, double u, double v) {
+    return lens{v, u, t, 0, 0};
+  });
+  with_symmetries(best, q, lrlr_same, {L, R, L, R, N}, [](double t, double u, double v) {
+    return lens{t, u, -u, v, 0};
+  });
+  with_symmetries(best, q, lrlr_opposite, {L, R, L, R, N}, [](double t, double u, double v) {
+    return lens{t, u, u, v, 0};
+  });
+  with_symmetries(best, q, lrsl, {L, R, S, L, N}, [](double t, double u, double v) {
+    return lens{t, -pi / 2, u, v, 0};
+  });
+  with_symmetries(best, q, lrsr, {L, R, S, R, N}, [](double t, double u, double v) {
+    return lens{t, -pi / 2, u, v, 0};
+  });
+  with_symmetries(best, b, lrsl, {L, S, R, L, N}, [](double t, double u, double v) {
+    return lens{v, u, -pi / 2, t, 0};
+  });
+  with_symmetries(best, b, lrsr, {R, S, R, L, N}, [](double t, double u, double v) {
+    return lens{v, u, -pi / 2, t, 0};
+  });
+  with_symmetries(best, q, lrslr, {L, R, S, L, R}, [](double t, double u, double v) {
+    return lens{t, -pi / 2, u, -pi / 2, v};
+  });
   best.path.radius = radius;
   return best.path;
 }
@@ -282,7 +314,9 @@ inline reeds_shepp_path reeds_shepp_shortest(const pose2d& from, const pose2d& t
 struct reeds_shepp_distance {
   pose2d goal;
   double radius;
-  double operator()(const pose2d& p) const { return reeds_shepp_shortest(p, goal, radius).length(); }
+  double operator()(const pose2d& p) const {
+    return reeds_shepp_shortest(p, goal, radius).length();
+  }
 };
 
 /// Poses along the path from `start`, at most `step` metres apart, both ends included.
@@ -292,8 +326,9 @@ inline std::vector<pose2d> sample(const reeds_shepp_path& path, const pose2d& st
   std::vector<pose2d> out;
   out.reserve(n + 1);
   for (std::size_t i = 0; i <= n; ++i)
-    out.push_back(path.at(start, n == 0 ? 0.0 : total * static_cast<double>(i) / static_cast<double>(n)));
+    out.push_back(
+        path.at(start, n == 0 ? 0.0 : total * static_cast<double>(i) / static_cast<double>(n)));
   return out;
 }
 
-}  // namespace mhs
+} // namespace mhs

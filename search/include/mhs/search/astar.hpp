@@ -18,15 +18,14 @@
 namespace mhs {
 
 struct astar_options {
-  double weight = 1.0;  ///< heuristic inflation w >= 1
+  double weight = 1.0; ///< heuristic inflation w >= 1
   stop_condition stop{};
 };
 
 /// A* with memory kept between queries: the node table and open list are cleared, not freed,
 /// so repeated queries on one problem (a benchmark, a planner in a loop) allocate once.
-template <search_problem P>
-class astar_engine {
- public:
+template <search_problem P> class astar_engine {
+public:
   using state = typename P::state_type;
   using cost = typename P::cost_type;
 
@@ -61,7 +60,8 @@ class astar_engine {
     };
 
     {
-      const auto r = detail::relax<false>(table, problem.key(start), start, cost{}, no_node, eval_h);
+      const auto r =
+          detail::relax<false>(table, problem.key(start), start, cost{}, no_node, eval_h);
       open.push_or_update(r.node, key_of(table[r.node]), 0.0);
       consider_goal(r.node);
     }
@@ -87,8 +87,8 @@ class astar_engine {
       const auto g = expanded.second;
 
       problem.successors(s, [&](const state& next, cost c) {
-        const auto r = detail::offer_successor<false>(problem, table, cur, g, next, c,
-                                                      result.stats, visitor, eval_h);
+        const auto r = detail::offer_successor<false>(problem, table, cur, g, next, c, result.stats,
+                                                      visitor, eval_h);
         if (!r.improved) return;
         const auto& n = table[r.node];
         open.push_or_update(r.node, key_of(n), static_cast<double>(n.g));
@@ -100,7 +100,7 @@ class astar_engine {
     return result;
   }
 
- private:
+private:
   const P* problem_;
   node_table<P, 1> table_;
   open_list<double> open_;
@@ -108,9 +108,9 @@ class astar_engine {
 
 /// One A* query (see astar_engine to reuse memory across queries).
 template <class P, class Goal, class H, class Visitor = null_visitor>
-search_result<typename P::state_type, typename P::cost_type> astar(
-    const P& problem, const typename P::state_type& start, const Goal& is_goal, const H& h,
-    const astar_options& options = {}, Visitor&& visitor = {}) {
+search_result<typename P::state_type, typename P::cost_type>
+astar(const P& problem, const typename P::state_type& start, const Goal& is_goal, const H& h,
+      const astar_options& options = {}, Visitor&& visitor = {}) {
   MHS_CHECK_PROBLEM(P);
   MHS_CHECK_HEURISTIC(H, P);
   MHS_CHECK_GOAL(Goal, P);
@@ -122,4 +122,4 @@ search_result<typename P::state_type, typename P::cost_type> astar(
   }
 }
 
-}  // namespace mhs
+} // namespace mhs

@@ -24,35 +24,31 @@
 namespace mhs {
 
 /// What a connector returns for a successful join of a forward state to a backward state.
-template <class State, class Cost>
-struct join_result {
+template <class State, class Cost> struct join_result {
   Cost cost{};
-  std::vector<State> bridge;  ///< states strictly between the two ends, forward order
+  std::vector<State> bridge; ///< states strictly between the two ends, forward order
 };
 
 /// A connector for problem P: `for_each_near(s, f)` calls f(key) for keys of the other search
 /// worth trying, and `join(forward_state, backward_state)` returns an optional join_result.
 template <class C, class P>
-concept connector_for =
-    search_problem<P> &&
+concept connector_for = search_problem<P> &&
     requires(const C& c, const typename P::state_type& s, void (*f)(const typename P::key_type&)) {
-      c.for_each_near(s, f);
-      {
-        c.join(s, s)
-        } -> std::convertible_to<
-            std::optional<join_result<typename P::state_type, typename P::cost_type>>>;
-    };
+  c.for_each_near(s, f);
+  {
+    c.join(s, s)
+    } -> std::convertible_to<
+        std::optional<join_result<typename P::state_type, typename P::cost_type>>>;
+};
 
 /// The exact connector: two searches meet when they reach the same key.
-template <class P>
-struct same_key_connector {
+template <class P> struct same_key_connector {
   const P* problem;
-  template <class F>
-  void for_each_near(const typename P::state_type& s, F&& f) const {
+  template <class F> void for_each_near(const typename P::state_type& s, F&& f) const {
     f(problem->key(s));
   }
-  std::optional<join_result<typename P::state_type, typename P::cost_type>> join(
-      const typename P::state_type&, const typename P::state_type&) const {
+  std::optional<join_result<typename P::state_type, typename P::cost_type>>
+  join(const typename P::state_type&, const typename P::state_type&) const {
     return join_result<typename P::state_type, typename P::cost_type>{};
   }
 };
@@ -63,13 +59,14 @@ struct bidirectional_options {
 };
 
 /// Bidirectional search. `backward` must generate predecessors of the forward problem (for an
-/// undirected problem, pass the same object twice). stats.expansions_per_queue = {forward, backward}.
+/// undirected problem, pass the same object twice). stats.expansions_per_queue = {forward,
+/// backward}.
 template <class P, class B, class HF, class HB, class Connector, class Visitor = null_visitor>
-search_result<typename P::state_type, typename P::cost_type> bidirectional_search(
-    const P& forward, const B& backward, const typename P::state_type& start,
-    const typename P::state_type& goal, const HF& h_forward, const HB& h_backward,
-    const Connector& connector, const bidirectional_options& options = {},
-    Visitor&& visitor = {}) {
+search_result<typename P::state_type, typename P::cost_type>
+bidirectional_search(const P& forward, const B& backward, const typename P::state_type& start,
+                     const typename P::state_type& goal, const HF& h_forward, const HB& h_backward,
+                     const Connector& connector, const bidirectional_options& options = {},
+                     Visitor&& visitor = {}) {
   MHS_CHECK_PROBLEM(P);
   MHS_CHECK_PROBLEM(B);
   MHS_CHECK_HEURISTIC(HF, P);
@@ -123,12 +120,13 @@ search_result<typename P::state_type, typename P::cost_type> bidirectional_searc
     const node_index cur = open.pop();
     ++result.stats.iterations;
     // Plain variables, not a structured binding: the successor lambda captures them.
-    const auto expanded = detail::begin_expansion(table, cur, result.stats, is_forward ? 0 : 1, visitor);
+    const auto expanded =
+        detail::begin_expansion(table, cur, result.stats, is_forward ? 0 : 1, visitor);
     const auto& s = expanded.first;
     const auto g = expanded.second;
     problem.successors(s, [&](const state& next, cost c) {
-      const auto r = detail::offer_successor<false>(problem, table, cur, g, next, c,
-                                                    result.stats, visitor, eval_h);
+      const auto r = detail::offer_successor<false>(problem, table, cur, g, next, c, result.stats,
+                                                    visitor, eval_h);
       if (!r.improved) return;
       const auto& n = table[r.node];
       open.push_or_update(r.node, static_cast<double>(n.g) + w * static_cast<double>(n.h[0]),
@@ -153,8 +151,8 @@ search_result<typename P::state_type, typename P::cost_type> bidirectional_searc
       break;
     }
     if (fwd_open.empty() || bwd_open.empty()) {
-      result.status = mu < std::numeric_limits<double>::infinity() ? status::solved
-                                                                     : status::no_solution;
+      result.status =
+          mu < std::numeric_limits<double>::infinity() ? status::solved : status::no_solution;
       break;
     }
     if (should_stop(watch, result.stats, fwd_table.size() + bwd_table.size())) {
@@ -183,4 +181,4 @@ search_result<typename P::state_type, typename P::cost_type> bidirectional_searc
   return result;
 }
 
-}  // namespace mhs
+} // namespace mhs

@@ -15,19 +15,17 @@ template <class C>
 concept cost_type = std::is_arithmetic_v<C>;
 
 namespace detail {
-template <class P>
-struct successor_sink_archetype {
+template <class P> struct successor_sink_archetype {
   void operator()(const typename P::state_type&, typename P::cost_type) const {}
 };
-}  // namespace detail
+} // namespace detail
 
 /// The hash used for a problem's keys: P::key_hash when the problem names one, std::hash otherwise.
+template <class P> struct key_hash_of { using type = std::hash<typename P::key_type>; };
 template <class P>
-struct key_hash_of {
-  using type = std::hash<typename P::key_type>;
-};
-template <class P>
-  requires requires { typename P::key_hash; }
+requires requires {
+  typename P::key_hash;
+}
 struct key_hash_of<P> {
   using type = typename P::key_hash;
 };
@@ -35,47 +33,51 @@ struct key_hash_of<P> {
 /// A search problem: states, hashable keys (states with equal keys are one search node),
 /// and successors with non-negative edge costs.
 template <class P>
-concept search_problem =
-    requires { typename P::state_type; typename P::key_type; typename P::cost_type; } &&
-    cost_type<typename P::cost_type> && std::copyable<typename P::state_type> &&
-    std::equality_comparable<typename P::key_type> &&
-    std::is_invocable_r_v<std::size_t, typename key_hash_of<P>::type, const typename P::key_type&> &&
-    requires(const P& p, const typename P::state_type& s,
-             detail::successor_sink_archetype<P> sink) {
-      { p.key(s) } -> std::convertible_to<typename P::key_type>;
-      p.successors(s, sink);
-    };
+concept search_problem = requires {
+  typename P::state_type;
+  typename P::key_type;
+  typename P::cost_type;
+}
+&&cost_type<typename P::cost_type>&& std::copyable<typename P::state_type>&&
+    std::equality_comparable<typename P::key_type>&& std::is_invocable_r_v<
+        std::size_t, typename key_hash_of<P>::type,
+        const typename P::key_type&>&& requires(const P& p, const typename P::state_type& s,
+                                                detail::successor_sink_archetype<P> sink) {
+  { p.key(s) } -> std::convertible_to<typename P::key_type>;
+  p.successors(s, sink);
+};
 
 /// A problem whose keys are small unsigned integers below key_bound(): engines then index nodes
 /// with a flat array instead of a hash table.
 template <class P>
 concept dense_key_problem = search_problem<P> && std::unsigned_integral<typename P::key_type> &&
-                            requires(const P& p) {
-                              { p.key_bound() } -> std::convertible_to<std::size_t>;
-                            };
+    requires(const P& p) {
+  { p.key_bound() } -> std::convertible_to<std::size_t>;
+};
 
 /// A heuristic for P: any callable from a state to a value convertible to the cost type.
 template <class H, class P>
 concept heuristic_for =
     search_problem<P> && std::is_invocable_v<const H&, const typename P::state_type&> &&
-    std::convertible_to<std::invoke_result_t<const H&, const typename P::state_type&>,
-                        typename P::cost_type>;
+    std::convertible_to < std::invoke_result_t<const H&, const typename P::state_type&>,
+typename P::cost_type > ;
 
 /// A goal test for P: a predicate on states.
 template <class G, class P>
-concept goal_test_for = search_problem<P> && std::predicate<const G&, const typename P::state_type&>;
+concept goal_test_for =
+    search_problem<P> && std::predicate<const G&, const typename P::state_type&>;
 
 /// Readable diagnostics: each engine entry point static_asserts these before anything else.
-#define MHS_CHECK_PROBLEM(P)                                                                   \
-  static_assert(::mhs::search_problem<P>,                                                      \
-                "mhs: the problem type must model mhs::search_problem: it needs state_type, "  \
+#define MHS_CHECK_PROBLEM(P)                                                                       \
+  static_assert(::mhs::search_problem<P>,                                                          \
+                "mhs: the problem type must model mhs::search_problem: it needs state_type, "      \
                 "key_type, cost_type, key(state) and successors(state, sink(next, cost))")
-#define MHS_CHECK_HEURISTIC(H, P)                                                              \
-  static_assert(::mhs::heuristic_for<H, P>,                                                    \
-                "mhs: a heuristic must be callable as h(const state_type&) and return a value " \
+#define MHS_CHECK_HEURISTIC(H, P)                                                                  \
+  static_assert(::mhs::heuristic_for<H, P>,                                                        \
+                "mhs: a heuristic must be callable as h(const state_type&) and return a value "    \
                 "convertible to cost_type")
-#define MHS_CHECK_GOAL(G, P)                                                                   \
-  static_assert(::mhs::goal_test_for<G, P>,                                                    \
+#define MHS_CHECK_GOAL(G, P)                                                                       \
+  static_assert(::mhs::goal_test_for<G, P>,                                                        \
                 "mhs: the goal test must be callable as goal(const state_type&) -> bool")
 
-}  // namespace mhs
+} // namespace mhs

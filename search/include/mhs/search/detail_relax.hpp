@@ -20,7 +20,7 @@ inline constexpr std::uint8_t flag_expanded = 1u << 0;
 struct relax_outcome {
   node_index node = no_node;
   bool improved = false;
-  bool created = false;  ///< first time this key is seen
+  bool created = false; ///< first time this key is seen
 };
 
 /// Offers (state s, cost g via parent) to the table; `eval_h(state, h_array&)` fills heuristics.
@@ -72,7 +72,8 @@ relax_outcome offer_successor(const P& problem, node_table<P, NH>& table, node_i
 /// Marks node `cur` expanded by `queue`, counts it and tells the visitor. The state and g are
 /// returned by value: expanding may grow the table and move its nodes.
 template <class Table, class Stats, class Visitor>
-auto begin_expansion(Table& table, node_index cur, Stats& stats, std::size_t queue, Visitor& visitor) {
+auto begin_expansion(Table& table, node_index cur, Stats& stats, std::size_t queue,
+                     Visitor& visitor) {
   table[cur].flags |= flag_expanded;
   ++stats.expansions;
   ++stats.expansions_per_queue[queue];
@@ -82,7 +83,8 @@ auto begin_expansion(Table& table, node_index cur, Stats& stats, std::size_t que
 
 /// Fills in the path and cost (when solved), node count and time of a finished search.
 template <class Result, class Table>
-void finish(Result& result, const Table& table, node_index goal, std::size_t nodes, const stop_watch& watch) {
+void finish(Result& result, const Table& table, node_index goal, std::size_t nodes,
+            const stop_watch& watch) {
   if (result.status == status::solved) {
     result.path = table.path_to(goal);
     result.cost = table[goal].g;
@@ -91,4 +93,4 @@ void finish(Result& result, const Table& table, node_index goal, std::size_t nod
   result.stats.time_ms = watch.elapsed_ms();
 }
 
-}  // namespace mhs::detail
+} // namespace mhs::detail

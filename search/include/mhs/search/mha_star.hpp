@@ -22,8 +22,8 @@
 namespace mhs {
 
 struct mha_options {
-  double w1 = 1.0;  ///< inflation of every heuristic in its queue's key
-  double w2 = 1.0;  ///< an inadmissible queue runs while its min key <= w2 * anchor min key
+  double w1 = 1.0; ///< inflation of every heuristic in its queue's key
+  double w2 = 1.0; ///< an inadmissible queue runs while its min key <= w2 * anchor min key
   stop_condition stop{};
 };
 
@@ -50,17 +50,18 @@ constexpr void check_mha_arguments() {
                 "mhs: every inadmissible heuristic must be callable as h(const state_type&) and "
                 "return a value convertible to cost_type");
   MHS_CHECK_GOAL(Goal, P);
-  static_assert(sizeof...(Inadmissible) >= 1, "mhs: MHA* needs at least one inadmissible heuristic");
+  static_assert(sizeof...(Inadmissible) >= 1,
+                "mhs: MHA* needs at least one inadmissible heuristic");
 }
 
-}  // namespace detail
+} // namespace detail
 
 /// Shared Multi-Heuristic A*.
 template <class P, class Goal, class Anchor, class... Inadmissible, class Visitor = null_visitor>
-search_result<typename P::state_type, typename P::cost_type> smha_star(
-    const P& problem, const typename P::state_type& start, const Goal& is_goal,
-    const Anchor& anchor, const std::tuple<Inadmissible...>& inadmissible,
-    const mha_options& options = {}, Visitor&& visitor = {}) {
+search_result<typename P::state_type, typename P::cost_type>
+smha_star(const P& problem, const typename P::state_type& start, const Goal& is_goal,
+          const Anchor& anchor, const std::tuple<Inadmissible...>& inadmissible,
+          const mha_options& options = {}, Visitor&& visitor = {}) {
   detail::check_mha_arguments<P, Goal, Anchor, Inadmissible...>();
   using state = typename P::state_type;
   using cost = typename P::cost_type;
@@ -73,8 +74,8 @@ search_result<typename P::state_type, typename P::cost_type> smha_star(
   node_table<P, n_queues> table(problem);
   std::array<open_list<double>, n_queues> open;
   const double w1 = options.w1, w2 = options.w2;
-  const auto eval_h = detail::make_eval<cost>(anchor, inadmissible,
-                                              std::make_index_sequence<n_inad>{});
+  const auto eval_h =
+      detail::make_eval<cost>(anchor, inadmissible, std::make_index_sequence<n_inad>{});
   const auto key = [&](const auto& n, std::size_t q) {
     return static_cast<double>(n.g) + w1 * static_cast<double>(n.h[q]);
   };
@@ -107,15 +108,16 @@ search_result<typename P::state_type, typename P::cost_type> smha_star(
   };
 
   const auto expand = [&](node_index cur, std::size_t queue) {
-    for (auto& o : open) o.erase(cur);
+    for (auto& o : open)
+      o.erase(cur);
     table[cur].flags |= queue == 0 ? detail::flag_closed_anchor : detail::flag_closed_inad;
     // Plain variables, not a structured binding: the successor lambda captures them.
     const auto expanded = detail::begin_expansion(table, cur, result.stats, queue, visitor);
     const auto& s = expanded.first;
     const auto g = expanded.second;
     problem.successors(s, [&](const state& next, cost c) {
-      const auto r = detail::offer_successor<true>(problem, table, cur, g, next, c,
-                                                    result.stats, visitor, eval_h);
+      const auto r = detail::offer_successor<true>(problem, table, cur, g, next, c, result.stats,
+                                                   visitor, eval_h);
       if (!r.improved) return;
       consider_goal(r.node);
       enqueue(r.node);
@@ -157,10 +159,10 @@ search_result<typename P::state_type, typename P::cost_type> smha_star(
 /// Independent Multi-Heuristic A*: n + 1 searches with their own g, parents and CLOSED lists,
 /// scheduled round robin with the same w2 test against the anchor.
 template <class P, class Goal, class Anchor, class... Inadmissible, class Visitor = null_visitor>
-search_result<typename P::state_type, typename P::cost_type> imha_star(
-    const P& problem, const typename P::state_type& start, const Goal& is_goal,
-    const Anchor& anchor, const std::tuple<Inadmissible...>& inadmissible,
-    const mha_options& options = {}, Visitor&& visitor = {}) {
+search_result<typename P::state_type, typename P::cost_type>
+imha_star(const P& problem, const typename P::state_type& start, const Goal& is_goal,
+          const Anchor& anchor, const std::tuple<Inadmissible...>& inadmissible,
+          const mha_options& options = {}, Visitor&& visitor = {}) {
   detail::check_mha_arguments<P, Goal, Anchor, Inadmissible...>();
   using state = typename P::state_type;
   using cost = typename P::cost_type;
@@ -174,14 +176,16 @@ search_result<typename P::state_type, typename P::cost_type> imha_star(
   // evaluation routine serves them all.
   std::array<node_table<P, n_queues>, n_queues> tables = [&]<std::size_t... Q>(
       std::index_sequence<Q...>) {
-    return std::array<node_table<P, n_queues>, n_queues>{((void)Q, node_table<P, n_queues>(problem))...};
-  }(std::make_index_sequence<n_queues>{});
+    return std::array<node_table<P, n_queues>, n_queues>{
+        ((void)Q, node_table<P, n_queues>(problem))...};
+  }
+  (std::make_index_sequence<n_queues>{});
   std::array<open_list<double>, n_queues> open;
   std::array<node_index, n_queues> best_goal;
   best_goal.fill(no_node);
   const double w1 = options.w1, w2 = options.w2;
-  const auto eval_h = detail::make_eval<cost>(anchor, inadmissible,
-                                              std::make_index_sequence<n_inad>{});
+  const auto eval_h =
+      detail::make_eval<cost>(anchor, inadmissible, std::make_index_sequence<n_inad>{});
   const auto key = [&](const auto& n, std::size_t q) {
     return static_cast<double>(n.g) + w1 * static_cast<double>(n.h[q]);
   };
@@ -201,11 +205,13 @@ search_result<typename P::state_type, typename P::cost_type> imha_star(
     }
   };
 
-  for (std::size_t q = 0; q < n_queues; ++q) offer(q, start, cost{}, no_node);
+  for (std::size_t q = 0; q < n_queues; ++q)
+    offer(q, start, cost{}, no_node);
 
   const auto total_nodes = [&] {
     std::size_t n = 0;
-    for (const auto& t : tables) n += t.size();
+    for (const auto& t : tables)
+      n += t.size();
     return n;
   };
 
@@ -244,10 +250,12 @@ search_result<typename P::state_type, typename P::cost_type> imha_star(
       if (best_goal[q] != no_node && (winner == n_queues || goal_g(q) < goal_g(winner))) winner = q;
   }
 
-  result.status = winner < n_queues ? status::solved : stopped ? status::stopped : status::no_solution;
+  result.status = winner < n_queues ? status::solved
+                  : stopped         ? status::stopped
+                                    : status::no_solution;
   const std::size_t w = winner < n_queues ? winner : 0;
   detail::finish(result, tables[w], best_goal[w], total_nodes(), watch);
   return result;
 }
 
-}  // namespace mhs
+} // namespace mhs

@@ -19,13 +19,12 @@ using node_index = std::uint32_t;
 inline constexpr node_index no_node = std::numeric_limits<node_index>::max();
 
 /// One search node. `h` caches every heuristic value, evaluated once per state.
-template <class State, class Cost, std::size_t NumHeuristics>
-struct search_node {
+template <class State, class Cost, std::size_t NumHeuristics> struct search_node {
   State state;
   Cost g;
   std::array<Cost, NumHeuristics> h;
   node_index parent = no_node;
-  std::uint8_t flags = 0;  ///< engine-defined bits (closed in anchor, closed in inadmissible, ...)
+  std::uint8_t flags = 0; ///< engine-defined bits (closed in anchor, closed in inadmissible, ...)
 };
 
 namespace detail {
@@ -33,9 +32,8 @@ namespace detail {
 /// A growable array kept in fixed blocks of 2^BlockBits elements: growing never moves or copies
 /// what is stored, so its cost is spread evenly instead of a pause proportional to the size
 /// (which a time limit would feel) and references stay valid.
-template <class T, unsigned BlockBits = 16>
-class block_vector {
- public:
+template <class T, unsigned BlockBits = 16> class block_vector {
+public:
   T& operator[](std::size_t i) { return blocks_[i >> BlockBits][i & mask]; }
   const T& operator[](std::size_t i) const { return blocks_[i >> BlockBits][i & mask]; }
   std::size_t size() const { return size_; }
@@ -47,11 +45,12 @@ class block_vector {
   }
   /// Empties the array but keeps the blocks' memory.
   void clear() {
-    for (auto& b : blocks_) b.clear();
+    for (auto& b : blocks_)
+      b.clear();
     size_ = 0;
   }
 
- private:
+private:
   static constexpr std::size_t mask = (std::size_t{1} << BlockBits) - 1;
   std::vector<std::vector<T>> blocks_;
   std::size_t size_ = 0;
@@ -61,11 +60,9 @@ class block_vector {
 /// each slot keeps the node index and 32 bits of the key's mixed hash, so a probe compares keys
 /// only when the hashes agree, and growing re-places slots without reading a single key (the
 /// rehash is a sequential pass, which keeps a time limit from being overshot by a big table).
-template <class Key, class Hash>
-class hashed_key_index {
- public:
-  template <class Keys>
-  node_index find(const Key& k, const Keys& keys) const {
+template <class Key, class Hash> class hashed_key_index {
+public:
+  template <class Keys> node_index find(const Key& k, const Keys& keys) const {
     if (slots_.empty()) return no_node;
     const std::uint32_t tag = tag_of(k);
     for (std::size_t i = tag & mask_;; i = (i + 1) & mask_) {
@@ -76,8 +73,7 @@ class hashed_key_index {
   }
 
   /// Points k at node n (k may or may not be present already).
-  template <class Keys>
-  void assign(const Key& k, node_index n, const Keys& keys) {
+  template <class Keys> void assign(const Key& k, node_index n, const Keys& keys) {
     if ((count_ + 1) * 4 > slots_.size() * 3) grow();
     const std::uint32_t tag = tag_of(k);
     for (std::size_t i = tag & mask_;; i = (i + 1) & mask_) {
@@ -94,7 +90,7 @@ class hashed_key_index {
     }
   }
 
- private:
+private:
   struct slot {
     node_index node = no_node;
     std::uint32_t tag = 0;
@@ -113,7 +109,8 @@ class hashed_key_index {
     for (const slot& s : old) {
       if (s.node == no_node) continue;
       std::size_t i = s.tag & mask_;
-      while (slots_[i].node != no_node) i = (i + 1) & mask_;
+      while (slots_[i].node != no_node)
+        i = (i + 1) & mask_;
       slots_[i] = s;
     }
   }
@@ -123,12 +120,11 @@ class hashed_key_index {
   std::size_t count_ = 0;
 };
 
-}  // namespace detail
+} // namespace detail
 
 /// Node storage for problem P with NumHeuristics cached heuristic values per node.
-template <search_problem P, std::size_t NumHeuristics>
-class node_table {
- public:
+template <search_problem P, std::size_t NumHeuristics> class node_table {
+public:
   using state_type = typename P::state_type;
   using key_type = typename P::key_type;
   using cost_type = typename P::cost_type;
@@ -136,8 +132,9 @@ class node_table {
 
   /// Memory one node costs across the engine (node, key, hash slots at <= 3/4 load, and an
   /// open-list entry plus position per queue), for turning a memory budget into max_nodes.
-  static constexpr std::size_t bytes_per_node =
-      sizeof(node) + sizeof(key_type) + 4 * sizeof(node_index) + NumHeuristics * (24 + sizeof(std::uint32_t));
+  static constexpr std::size_t bytes_per_node = sizeof(node) + sizeof(key_type) +
+                                                4 * sizeof(node_index) +
+                                                NumHeuristics * (24 + sizeof(std::uint32_t));
 
   explicit node_table(const P& problem) {
     if constexpr (dense_key_problem<P>) dense_.assign(problem.key_bound(), no_node);
@@ -147,7 +144,8 @@ class node_table {
   /// (and faults in pages) only once. O(nodes) for dense keys.
   void clear() {
     if constexpr (dense_key_problem<P>) {
-      for (std::size_t i = 0; i < keys_.size(); ++i) dense_[static_cast<std::size_t>(keys_[i])] = no_node;
+      for (std::size_t i = 0; i < keys_.size(); ++i)
+        dense_[static_cast<std::size_t>(keys_[i])] = no_node;
     } else {
       hashed_ = {};
     }
@@ -185,15 +183,16 @@ class node_table {
   /// States from the root to node i, following parent links.
   std::vector<state_type> path_to(node_index i) const {
     std::vector<state_type> path;
-    for (; i != no_node; i = nodes_[i].parent) path.push_back(nodes_[i].state);
+    for (; i != no_node; i = nodes_[i].parent)
+      path.push_back(nodes_[i].state);
     return {path.rbegin(), path.rend()};
   }
 
- private:
+private:
   detail::block_vector<node> nodes_;
-  detail::block_vector<key_type> keys_;  // key of every node, for hashing and for clear()
+  detail::block_vector<key_type> keys_; // key of every node, for hashing and for clear()
   std::vector<node_index> dense_;
   detail::hashed_key_index<key_type, typename key_hash_of<P>::type> hashed_;
 };
 
-}  // namespace mhs
+} // namespace mhs

@@ -13,16 +13,15 @@
 
 namespace mhs {
 
-template <class Cost, std::size_t Arity = 4>
-class open_list {
+template <class Cost, std::size_t Arity = 4> class open_list {
   static_assert(Arity >= 2, "mhs::open_list: arity must be at least 2");
 
- public:
+public:
   /// 16 bytes for double keys, so a node's four children share one cache line. The tie-break
   /// is stored as float: it only orders entries of equal key, so rounding cannot break a bound.
   struct entry {
-    Cost key;  ///< priority, smaller first
-    float g;   ///< tie-break, larger first
+    Cost key; ///< priority, smaller first
+    float g;  ///< tie-break, larger first
     node_index node;
   };
 
@@ -74,11 +73,12 @@ class open_list {
   }
 
   void clear() {
-    for (const entry& e : heap_) pos_[e.node] = absent;
+    for (const entry& e : heap_)
+      pos_[e.node] = absent;
     heap_.clear();
   }
 
- private:
+private:
   static constexpr std::uint32_t absent = std::numeric_limits<std::uint32_t>::max();
 
   static bool before(const entry& a, const entry& b) {
@@ -132,4 +132,4 @@ class open_list {
   std::vector<std::uint32_t> pos_;
 };
 
-}  // namespace mhs
+} // namespace mhs

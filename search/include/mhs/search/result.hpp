@@ -18,9 +18,9 @@ enum class status { solved, no_solution, stopped };
 
 constexpr std::string_view to_string(status s) {
   switch (s) {
-    case status::solved: return "solved";
-    case status::no_solution: return "no_solution";
-    case status::stopped: return "stopped";
+  case status::solved: return "solved";
+  case status::no_solution: return "no_solution";
+  case status::stopped: return "stopped";
   }
   return "unknown";
 }
@@ -30,21 +30,21 @@ enum class stop_reason { none, time_limit, expansion_limit, node_limit, cancelle
 
 constexpr std::string_view to_string(stop_reason r) {
   switch (r) {
-    case stop_reason::time_limit: return "time_limit";
-    case stop_reason::expansion_limit: return "expansion_limit";
-    case stop_reason::node_limit: return "memory_limit";
-    case stop_reason::cancelled: return "cancelled";
-    case stop_reason::none: return "";
+  case stop_reason::time_limit: return "time_limit";
+  case stop_reason::expansion_limit: return "expansion_limit";
+  case stop_reason::node_limit: return "memory_limit";
+  case stop_reason::cancelled: return "cancelled";
+  case stop_reason::none: return "";
   }
   return "";
 }
 
 struct search_stats {
-  std::uint64_t expansions = 0;  ///< states expanded (a state expanded twice counts twice)
-  std::uint64_t generated = 0;   ///< successors produced by the problem
-  std::uint64_t iterations = 0;  ///< main-loop rounds: queue pops, including discarded ones
-  std::vector<std::uint64_t> expansions_per_queue;  ///< anchor first, then each inadmissible queue
-  std::size_t nodes = 0;  ///< search nodes allocated
+  std::uint64_t expansions = 0; ///< states expanded (a state expanded twice counts twice)
+  std::uint64_t generated = 0;  ///< successors produced by the problem
+  std::uint64_t iterations = 0; ///< main-loop rounds: queue pops, including discarded ones
+  std::vector<std::uint64_t> expansions_per_queue; ///< anchor first, then each inadmissible queue
+  std::size_t nodes = 0;                           ///< search nodes allocated
   double time_ms = 0.0;
   stop_reason stopped_by = stop_reason::none;
 };
@@ -61,7 +61,7 @@ struct stop_condition {
 
 /// Tracks elapsed time and evaluates a stop_condition.
 class stop_watch {
- public:
+public:
   using clock = std::chrono::steady_clock;
   explicit stop_watch(const stop_condition& c) : cond_(&c), begin_(clock::now()) {}
 
@@ -82,7 +82,7 @@ class stop_watch {
     return stop_reason::none;
   }
 
- private:
+private:
   const stop_condition* cond_;
   clock::time_point begin_;
   std::uint32_t tick_ = 0;
@@ -96,11 +96,10 @@ inline bool should_stop(stop_watch& watch, search_stats& stats, std::size_t node
   return true;
 }
 
-template <class State, class Cost>
-struct search_result {
+template <class State, class Cost> struct search_result {
   mhs::status status = mhs::status::no_solution;
-  std::vector<State> path;  ///< start first, goal last; empty unless solved
-  Cost cost{};              ///< sum of edge costs along path
+  std::vector<State> path; ///< start first, goal last; empty unless solved
+  Cost cost{};             ///< sum of edge costs along path
   search_stats stats;
 
   bool solved() const { return status == mhs::status::solved; }
@@ -115,18 +114,15 @@ struct search_result {
 struct null_visitor {};
 
 namespace detail {
-template <class V, class S, class C>
-void notify_generate(V& v, const S& s, C g) {
+template <class V, class S, class C> void notify_generate(V& v, const S& s, C g) {
   if constexpr (requires { v.on_generate(s, g); }) v.on_generate(s, g);
 }
-template <class V, class S, class C>
-void notify_expand(V& v, const S& s, C g, std::size_t queue) {
+template <class V, class S, class C> void notify_expand(V& v, const S& s, C g, std::size_t queue) {
   if constexpr (requires { v.on_expand(s, g, queue); }) v.on_expand(s, g, queue);
 }
-template <class V, class S, class C>
-void notify_goal(V& v, const S& s, C g) {
+template <class V, class S, class C> void notify_goal(V& v, const S& s, C g) {
   if constexpr (requires { v.on_goal(s, g); }) v.on_goal(s, g);
 }
-}  // namespace detail
+} // namespace detail
 
-}  // namespace mhs
+} // namespace mhs

@@ -16,7 +16,7 @@
 namespace mhs {
 
 class input_error : public std::runtime_error {
- public:
+public:
   using std::runtime_error::runtime_error;
 };
 
@@ -54,16 +54,20 @@ inline std::vector<std::string_view> split_lines(std::string_view text) {
 }
 
 /// Splits on any run of spaces, tabs or the given extra separators.
-inline std::vector<std::string_view> split_fields(std::string_view line, std::string_view extra = {}) {
+inline std::vector<std::string_view> split_fields(std::string_view line,
+                                                  std::string_view extra = {}) {
   std::vector<std::string_view> out;
   std::size_t i = 0;
   const auto is_sep = [&](char c) {
-    return c == ' ' || c == '\t' || c == '\r' || c == '\n' || extra.find(c) != std::string_view::npos;
+    return c == ' ' || c == '\t' || c == '\r' || c == '\n' ||
+           extra.find(c) != std::string_view::npos;
   };
   while (i < line.size()) {
-    while (i < line.size() && is_sep(line[i])) ++i;
+    while (i < line.size() && is_sep(line[i]))
+      ++i;
     const std::size_t b = i;
-    while (i < line.size() && !is_sep(line[i])) ++i;
+    while (i < line.size() && !is_sep(line[i]))
+      ++i;
     if (i > b) out.push_back(line.substr(b, i - b));
   }
   return out;
@@ -85,4 +89,4 @@ inline std::optional<long long> parse_count(std::string_view s) {
   return v;
 }
 
-}  // namespace mhs
+} // namespace mhs

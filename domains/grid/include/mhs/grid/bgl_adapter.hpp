@@ -15,9 +15,8 @@
 
 namespace mhs::grid {
 
-template <class Graph, class WeightMap>
-class bgl_problem {
- public:
+template <class Graph, class WeightMap> class bgl_problem {
+public:
   using state_type = typename boost::graph_traits<Graph>::vertex_descriptor;
   using key_type = state_type;
   using cost_type = typename boost::property_traits<WeightMap>::value_type;
@@ -25,18 +24,16 @@ class bgl_problem {
   bgl_problem(const Graph& g, WeightMap w) : g_(&g), w_(w) {}
 
   key_type key(state_type v) const { return v; }
-  std::size_t key_bound() const
-    requires std::unsigned_integral<key_type>
-  {
+  std::size_t key_bound() const requires std::unsigned_integral<key_type> {
     return num_vertices(*g_);
   }
 
-  template <class Sink>
-  void successors(state_type v, Sink&& sink) const {
-    for (auto [e, end] = out_edges(v, *g_); e != end; ++e) sink(target(*e, *g_), get(w_, *e));
+  template <class Sink> void successors(state_type v, Sink&& sink) const {
+    for (auto [e, end] = out_edges(v, *g_); e != end; ++e)
+      sink(target(*e, *g_), get(w_, *e));
   }
 
- private:
+private:
   const Graph* g_;
   WeightMap w_;
 };
@@ -56,4 +53,4 @@ boost_grid_graph to_boost_graph(const grid_problem<C>& p) {
   return g;
 }
 
-}  // namespace mhs::grid
+} // namespace mhs::grid

@@ -46,21 +46,25 @@ struct manhattan_distance : cell_target {
 
 /// Pivot tables built once per map (farthest-point pivots); `to(goal)` makes the heuristic.
 class differential_tables {
- public:
-  differential_tables(const grid_map& map, int pivots) : width_(static_cast<std::size_t>(map.width)) {
+public:
+  differential_tables(const grid_map& map, int pivots)
+      : width_(static_cast<std::size_t>(map.width)) {
     // First pivot: the free cell farthest from the first free cell; then farthest from all pivots.
     std::size_t seed = 0;
-    while (seed < map.passable.size() && !map.passable[seed]) ++seed;
+    while (seed < map.passable.size() && !map.passable[seed])
+      ++seed;
     if (seed == map.passable.size()) return;
     std::vector<double> nearest(map.passable.size(), std::numeric_limits<double>::infinity());
     std::size_t next = farthest(grid_dijkstra(map.width, map.height, map.passable,
                                               static_cast<int>(seed % map.width),
-                                              static_cast<int>(seed / map.width)).table());
+                                              static_cast<int>(seed / map.width))
+                                    .table());
     for (int p = 0; p < pivots; ++p) {
       tables_.emplace_back(map.width, map.height, map.passable, static_cast<int>(next % map.width),
                            static_cast<int>(next / map.width));
       const auto& d = tables_.back().table();
-      for (std::size_t i = 0; i < d.size(); ++i) nearest[i] = std::min(nearest[i], d[i]);
+      for (std::size_t i = 0; i < d.size(); ++i)
+        nearest[i] = std::min(nearest[i], d[i]);
       next = farthest(nearest);
     }
   }
@@ -71,7 +75,7 @@ class differential_tables {
   struct heuristic {
     const differential_tables* t;
     cell_layout layout;
-    std::size_t goal;  // row-major index in the map
+    std::size_t goal; // row-major index in the map
     double operator()(std::uint32_t s) const {
       const auto i = static_cast<std::size_t>(layout.y_of(s)) * t->width_ + layout.x_of(s);
       double best = 0.0;
@@ -86,7 +90,7 @@ class differential_tables {
     return {this, layout, static_cast<std::size_t>(gy) * width_ + gx};
   }
 
- private:
+private:
   static std::size_t farthest(const std::vector<double>& d) {
     std::size_t best = 0;
     double bd = -1;
@@ -98,4 +102,4 @@ class differential_tables {
   std::vector<grid_dijkstra> tables_;
 };
 
-}  // namespace mhs::grid
+} // namespace mhs::grid

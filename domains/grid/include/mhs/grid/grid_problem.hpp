@@ -25,19 +25,20 @@ struct cell_layout {
   int y_of(std::uint32_t s) const { return static_cast<int>(s >> shift) - 1; }
 };
 
-template <connectivity C = connectivity::eight>
-class grid_problem {
- public:
+template <connectivity C = connectivity::eight> class grid_problem {
+public:
   using state_type = std::uint32_t;
   using key_type = std::uint32_t;
   using cost_type = double;
 
   explicit grid_problem(const grid_map& map) : map_(&map) {
-    while ((1 << layout_.shift) < map.width + 2) ++layout_.shift;
+    while ((1 << layout_.shift) < map.width + 2)
+      ++layout_.shift;
     stride_ = 1u << layout_.shift;
     free_.assign(static_cast<std::size_t>(map.height + 2) << layout_.shift, 0);
     for (int y = 0; y < map.height; ++y)
-      for (int x = 0; x < map.width; ++x) free_[layout_.cell(x, y)] = map.free(x, y) ? 1 : 0;
+      for (int x = 0; x < map.width; ++x)
+        free_[layout_.cell(x, y)] = map.free(x, y) ? 1 : 0;
   }
 
   key_type key(state_type s) const { return s; }
@@ -47,8 +48,7 @@ class grid_problem {
   state_type cell(int x, int y) const { return layout_.cell(x, y); }
   bool free(state_type s) const { return free_[s] != 0; }
 
-  template <class Sink>
-  void successors(state_type s, Sink&& sink) const {
+  template <class Sink> void successors(state_type s, Sink&& sink) const {
     const bool e = free_[s + 1], w = free_[s - 1];
     const bool n = free_[s - stride_], so = free_[s + stride_];
     if (e) sink(s + 1, 1.0);
@@ -64,11 +64,11 @@ class grid_problem {
     }
   }
 
- private:
+private:
   const grid_map* map_;
   cell_layout layout_;
   std::uint32_t stride_ = 0;
   std::vector<std::uint8_t> free_;
 };
 
-}  // namespace mhs::grid
+} // namespace mhs::grid

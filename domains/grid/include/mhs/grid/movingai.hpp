@@ -13,7 +13,7 @@ namespace mhs::grid {
 struct grid_map {
   int width = 0;
   int height = 0;
-  std::vector<std::uint8_t> passable;  ///< row-major, 1 = free
+  std::vector<std::uint8_t> passable; ///< row-major, 1 = free
 
   bool in_bounds(int x, int y) const { return x >= 0 && y >= 0 && x < width && y < height; }
   bool free(int x, int y) const {
@@ -24,11 +24,11 @@ struct grid_map {
 /// One scenario line.
 struct scenario {
   int bucket = 0;
-  std::string map;  ///< basename of the map file
+  std::string map; ///< basename of the map file
   int map_width = 0, map_height = 0;
   int start_x = 0, start_y = 0, goal_x = 0, goal_y = 0;
   double optimal = 0.0;
-  std::size_t line = 0;  ///< 1-based line in the .scen file
+  std::size_t line = 0; ///< 1-based line in the .scen file
 };
 
 /// Parses a .map text; `name` is used in error messages. '.', 'G' and 'S' are passable;
@@ -42,4 +42,4 @@ std::vector<scenario> parse_movingai_scen(const std::string& text, const std::st
                                           const grid_map* map = nullptr);
 std::vector<scenario> load_movingai_scen(const std::string& path, const grid_map* map = nullptr);
 
-}  // namespace mhs::grid
+} // namespace mhs::grid

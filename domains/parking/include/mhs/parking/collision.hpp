@@ -26,7 +26,7 @@ struct collision_stats {
 };
 
 class collision_checker {
- public:
+public:
   /// disks: how many disks cover the car (>= 1); 0 picks ceil(length / width) + 1.
   /// safety_margin grows the rectangle for the planner's checks (not for first_hit), so that poses
   /// between two checked samples keep their distance too.
@@ -46,22 +46,22 @@ class collision_checker {
   double disk_radius() const { return radius_; }
   const collision_stats& stats() const { return stats_; }
 
- private:
+private:
   bool exact_free(const pose2d& p) const;
 
   const vehicle* vehicle_;
   const scenario* scenario_;
   const occupancy_grid* grid_;
-  std::vector<double> offsets_;  // disk centres along the car axis, from the rear axle
+  std::vector<double> offsets_; // disk centres along the car axis, from the rear axle
   double radius_ = 0, inner_ = 0, margin_ = 0;
-  std::vector<std::array<double, 4>> boxes_;  // obstacle bounding boxes
+  std::vector<std::array<double, 4>> boxes_; // obstacle bounding boxes
   // Obstacles by 2 m buckets of their bounding boxes, so the narrow phase looks only at the
   // polygons near the footprint (100,000 obstacles stay fast).
   double bucket_size_ = 2.0;
   int buckets_x_ = 0, buckets_y_ = 0;
   point bucket_origin_;
   std::vector<std::vector<std::uint32_t>> buckets_;
-  mutable collision_stats stats_;             // counters only; no effect on results
+  mutable collision_stats stats_; // counters only; no effect on results
 };
 
-}  // namespace mhs::parking
+} // namespace mhs::parking

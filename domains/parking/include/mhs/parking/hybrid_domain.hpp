@@ -21,19 +21,19 @@ namespace mhs::parking {
 /// A car state and the motion that reached it (replayable from the parent).
 struct car_state {
   double x = 0, y = 0, theta = 0;
-  std::int8_t dir = 0;      ///< +1 forward, -1 reverse, 0 at the root
-  std::int8_t steer = 0;    ///< steering index into the domain's steering set
-  bool analytic = false;    ///< reached by the Reeds-Shepp shot (then it is the exact goal)
-  float length = 0;         ///< arc length of the motion in metres
+  std::int8_t dir = 0;   ///< +1 forward, -1 reverse, 0 at the root
+  std::int8_t steer = 0; ///< steering index into the domain's steering set
+  bool analytic = false; ///< reached by the Reeds-Shepp shot (then it is the exact goal)
+  float length = 0;      ///< arc length of the motion in metres
   pose2d pose() const { return {x, y, theta}; }
 };
 
 struct domain_options {
-  double xy_resolution = 0.3;  ///< lattice cell, metres
-  int heading_bins = 72;       ///< lattice heading bins
-  int steering_angles = 3;     ///< odd, >= 3: max left ... straight ... max right
-  double min_step = 0.3;       ///< shortest primitive, metres
-  double max_step = 3.0;       ///< longest primitive, in free space
+  double xy_resolution = 0.3; ///< lattice cell, metres
+  int heading_bins = 72;      ///< lattice heading bins
+  int steering_angles = 3;    ///< odd, >= 3: max left ... straight ... max right
+  double min_step = 0.3;      ///< shortest primitive, metres
+  double max_step = 3.0;      ///< longest primitive, in free space
   /// In tight spots — where the room beyond the covering disks is below `tight_room` — the
   /// lattice and the shortest step become fine, so that a car in a slot with centimetres to
   /// spare can still wiggle out. Off by default; the planner turns it on (at room 0, where the
@@ -56,7 +56,7 @@ struct domain_options {
 };
 
 class hybrid_domain {
- public:
+public:
   using state_type = car_state;
   using key_type = std::uint64_t;
   using cost_type = double;
@@ -68,8 +68,7 @@ class hybrid_domain {
 
   key_type key(const car_state& s) const;
 
-  template <class Sink>
-  void successors(const car_state& s, Sink&& sink) const {
+  template <class Sink> void successors(const car_state& s, Sink&& sink) const {
     const double step = adaptive_step(s);
     for (std::int8_t dir : {std::int8_t{1}, std::int8_t{-1}})
       for (std::size_t k = 0; k < curvatures_.size(); ++k) {
@@ -125,7 +124,7 @@ class hybrid_domain {
   double turning_radius() const { return radius_; }
   const domain_options& options() const { return options_; }
 
- private:
+private:
   /// Output samples along a primitive of stored (float) length: equal parts no longer than
   /// `step`. The float is a little off the driven length, so 10 um of slack keeps every part,
   /// the last one to the exact end included, within `step`. drive() checks at twice this count.
@@ -135,8 +134,11 @@ class hybrid_domain {
   int samples_along(float length) const { return samples_along(length, sample_step_); }
 
   double adaptive_step(const car_state& s) const;
-  double room(const car_state& s) const { return checker_->clearance(s.pose()) - checker_->disk_radius(); }
-  bool drive(const car_state& s, std::int8_t dir, std::int8_t steer, double length, car_state& out) const;
+  double room(const car_state& s) const {
+    return checker_->clearance(s.pose()) - checker_->disk_radius();
+  }
+  bool drive(const car_state& s, std::int8_t dir, std::int8_t steer, double length,
+             car_state& out) const;
   bool shoot(const car_state& s, car_state& out, double& cost) const;
   pose2d arc_pose(const pose2d& p, int dir, double curvature, double d) const;
 
@@ -150,4 +152,4 @@ class hybrid_domain {
   std::vector<double> curvatures_;
 };
 
-}  // namespace mhs::parking
+} // namespace mhs::parking

@@ -21,18 +21,19 @@ std::string to_string(lot_use u);
 
 struct lot_options {
   lot_layout layout = lot_layout::parallel;
-  int slots = 28;     ///< numbered 1..slots, in rows of ceil(slots / 4)
-  double aisle = 0;   ///< lane width, metres; 0 picks 6 m (parallel) or 7 m (perpendicular)
+  int slots = 28;   ///< numbered 1..slots, in rows of ceil(slots / 4)
+  double aisle = 0; ///< lane width, metres; 0 picks 6 m (parallel) or 7 m (perpendicular)
 };
 
 /// One generated case, in the lot's own coordinates (what a TPCAP file holds).
 struct lot_case {
-  std::string name;  ///< e.g. "parallel_enter_27"
+  std::string name; ///< e.g. "parallel_enter_27"
   lot_layout layout{};
   lot_use use{};
   int slot = 0;
-  char row = 'A';            ///< A (south wall), B (island, south side), C (island, north side), D (north wall)
-  bool around_island = false;  ///< the slot lies on the far lane
+  char row =
+      'A'; ///< A (south wall), B (island, south side), C (island, north side), D (north wall)
+  bool around_island = false; ///< the slot lies on the far lane
   pose2d start, goal;
   std::vector<polygon> obstacles;
 };
@@ -44,4 +45,4 @@ std::vector<lot_case> generate_lot(const lot_options& o, const vehicle& v);
 /// The case as TPCAP CSV text (one line, CRLF-free), readable by parse_tpcap.
 std::string tpcap_csv(const lot_case& c);
 
-}  // namespace mhs::parking
+} // namespace mhs::parking

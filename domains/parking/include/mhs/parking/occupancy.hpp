@@ -13,7 +13,7 @@
 namespace mhs::parking {
 
 class occupancy_grid {
- public:
+public:
   /// Throws mhs::input_error when the region would exceed max_cells.
   occupancy_grid(const scenario& s, double resolution, double margin, std::size_t max_cells);
 
@@ -28,7 +28,9 @@ class occupancy_grid {
   int cell_x(double x) const { return static_cast<int>(std::floor((x - origin_.x) / res_)); }
   int cell_y(double y) const { return static_cast<int>(std::floor((y - origin_.y) / res_)); }
   bool in_bounds(int cx, int cy) const { return cx >= 0 && cy >= 0 && cx < width_ && cy < height_; }
-  point center(int cx, int cy) const { return {origin_.x + (cx + 0.5) * res_, origin_.y + (cy + 0.5) * res_}; }
+  point center(int cx, int cy) const {
+    return {origin_.x + (cx + 0.5) * res_, origin_.y + (cy + 0.5) * res_};
+  }
 
   /// Distance from the centre of cell (cx, cy) to the nearest occupied cell centre; 0 outside.
   double distance(int cx, int cy) const {
@@ -37,13 +39,15 @@ class occupancy_grid {
   /// Lower and upper bounds on the true clearance of point p to every obstacle.
   double clearance_lower(point p) const { return distance(cell_x(p.x), cell_y(p.y)) - slack(); }
   /// (An occupied cell holds an obstacle point within half a diagonal of its centre.)
-  double clearance_upper(point p) const { return distance(cell_x(p.x), cell_y(p.y)) + 2 * 0.7072 * res_; }
+  double clearance_upper(point p) const {
+    return distance(cell_x(p.x), cell_y(p.y)) + 2 * 0.7072 * res_;
+  }
   /// The error of the raster for a lower bound: the point is up to half a cell diagonal from its
   /// cell's centre, the nearest obstacle point up to half a diagonal plus half the edge-sampling
   /// step from the centre of an occupied cell.
   double slack() const { return res_ * (2 * 0.7072 + 0.125); }
 
- private:
+private:
   void rasterise(const polygon& p);
   void distance_transform();
 
@@ -51,7 +55,7 @@ class occupancy_grid {
   int width_ = 0, height_ = 0;
   point origin_;
   std::vector<std::uint8_t> occ_;
-  std::unique_ptr<float[]> dist_;  // metres; float halves the memory (and page faults) of a plan
+  std::unique_ptr<float[]> dist_; // metres; float halves the memory (and page faults) of a plan
 };
 
-}  // namespace mhs::parking
+} // namespace mhs::parking

@@ -1,7 +1,7 @@
 // The parking planners: Hybrid A* (one queue, max(h_rs, h_2d)), SMHA* and IMHA* (anchor h_rs,
-// which is consistent; inadmissible queues h_2d and max(h_rs, h_2d)), each optionally bidirectional as in the paper's
-// Algorithm 1. One call does all the work after the case is read: grids, distance transform,
-// heuristic tables, search and path sampling; `time_ms` covers all of it.
+// which is consistent; inadmissible queues h_2d and max(h_rs, h_2d)), each optionally bidirectional
+// as in the paper's Algorithm 1. One call does all the work after the case is read: grids, distance
+// transform, heuristic tables, search and path sampling; `time_ms` covers all of it.
 #pragma once
 
 #include <limits>
@@ -21,26 +21,26 @@ std::string to_string(planner_kind k);
 struct plan_options {
   planner_kind planner = planner_kind::smha;
   bool bidirectional = false;
-  double w1 = 2.0, w2 = 5.0;       ///< SMHA*/IMHA* weights (cost bound w1 * w2)
-  double hybrid_weight = 1.0;      ///< Hybrid A*'s weight (w1*w2 for the equal-bound comparison)
+  double w1 = 2.0, w2 = 5.0;  ///< SMHA*/IMHA* weights (cost bound w1 * w2)
+  double hybrid_weight = 1.0; ///< Hybrid A*'s weight (w1*w2 for the equal-bound comparison)
   double time_limit_s = 10.0;
   std::uint64_t max_expansions = 2'000'000;
-  double max_memory_bytes = 4.0 * (1u << 30);  ///< search nodes are counted against this
+  double max_memory_bytes = 4.0 * (1u << 30); ///< search nodes are counted against this
   domain_options domain{};
-  double collision_resolution = 0.1;  ///< distance-map cell, metres
-  double heuristic_resolution = 0.3;  ///< 2D Dijkstra cell, metres
-  double margin = 5.0;                ///< planning region: bounding box plus this, metres
+  double collision_resolution = 0.1; ///< distance-map cell, metres
+  double heuristic_resolution = 0.3; ///< 2D Dijkstra cell, metres
+  double margin = 5.0;               ///< planning region: bounding box plus this, metres
   std::size_t max_cells = 50'000'000;
-  double sample_step = 0.1;           ///< output and collision sampling, metres
-  double d_fw1 = 8.0;  ///< bidirectional: the forward leg stops within this of the goal
+  double sample_step = 0.1; ///< output and collision sampling, metres
+  double d_fw1 = 8.0;       ///< bidirectional: the forward leg stops within this of the goal
   /// bidirectional: the backward leg tries joins from states within this of the forward end
   /// (infinite by default: every backward state tries, and the first good join ends the leg)
   double d_fw2 = std::numeric_limits<double>::infinity();
-  bool record_expansions = false;     ///< keep expanded poses (for pictures)
+  bool record_expansions = false; ///< keep expanded poses (for pictures)
   /// Bidirectional: when the backward leg cannot leave the goal's pocket on the coarse lattice,
   /// it is retried with the fine lattice wherever the room beyond the disks is below this.
   double tight_room = 0.0;
-  std::uint64_t tight_expansions = 200'000;  ///< expansion budget of that fine retry
+  std::uint64_t tight_expansions = 200'000; ///< expansion budget of that fine retry
 };
 
 struct plan_kpis {
@@ -51,14 +51,14 @@ struct plan_kpis {
 };
 
 struct plan_result {
-  std::string status;  ///< solved | no_solution | stopped | invalid_input
-  std::string error;   ///< for invalid_input
-  std::string stopped_by;  ///< for stopped: time_limit | expansion_limit | memory_limit
-  std::vector<std::pair<pose2d, int>> path;  ///< file coordinates, with direction into each pose
+  std::string status;     ///< solved | no_solution | stopped | invalid_input
+  std::string error;      ///< for invalid_input
+  std::string stopped_by; ///< for stopped: time_limit | expansion_limit | memory_limit
+  std::vector<std::pair<pose2d, int>> path; ///< file coordinates, with direction into each pose
   plan_kpis kpis;
-  std::vector<pose2d> expanded;  ///< file coordinates, when record_expansions
+  std::vector<pose2d> expanded; ///< file coordinates, when record_expansions
 };
 
 plan_result plan(const scenario& s, const vehicle& v, const plan_options& o);
 
-}  // namespace mhs::parking
+} // namespace mhs::parking

@@ -11,8 +11,8 @@
 
 namespace mhs::parking {
 
-std::string plan_json(const plan_result& r, const std::string& planner, const std::string& case_name,
-                      const vehicle& v);
+std::string plan_json(const plan_result& r, const std::string& planner,
+                      const std::string& case_name, const vehicle& v);
 std::string plan_svg(const plan_result& r, const scenario& s, const vehicle& v, bool show_expanded);
 
-}  // namespace mhs::parking
+} // namespace mhs::parking

@@ -18,8 +18,8 @@ using polygon = std::vector<point>;
 struct scenario {
   std::string name;
   pose2d start, goal;             ///< in the local frame (origin at the start position)
-  std::vector<polygon> obstacles;  ///< in the local frame
-  point origin;                    ///< the local frame's origin in the file's coordinates
+  std::vector<polygon> obstacles; ///< in the local frame
+  point origin;                   ///< the local frame's origin in the file's coordinates
 
   pose2d to_file(const pose2d& p) const { return {p.x + origin.x, p.y + origin.y, p.theta}; }
 };
@@ -28,4 +28,4 @@ struct scenario {
 scenario parse_tpcap(const std::string& text, const std::string& name);
 scenario load_tpcap(const std::string& path);
 
-}  // namespace mhs::parking
+} // namespace mhs::parking

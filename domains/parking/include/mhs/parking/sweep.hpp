@@ -15,7 +15,7 @@
 namespace mhs::parking {
 
 struct sweep_planner {
-  std::string name;  ///< as reported, e.g. "smha" or "weighted-hybrid-astar"
+  std::string name; ///< as reported, e.g. "smha" or "weighted-hybrid-astar"
   plan_options options;
 };
 
@@ -24,7 +24,8 @@ struct sweep_planner {
 sweep_planner make_sweep_planner(const std::string& name, const plan_options& base);
 
 /// Called once per finished run, serialised: runs done so far, total, case index, planner index.
-using sweep_progress = std::function<void(std::size_t, std::size_t, std::size_t, std::size_t, const plan_result&)>;
+using sweep_progress =
+    std::function<void(std::size_t, std::size_t, std::size_t, std::size_t, const plan_result&)>;
 
 /// results[c * planners.size() + p] is case c planned by planner p.
 std::vector<plan_result> run_sweep(const std::vector<scenario>& cases, const vehicle& v,
@@ -33,8 +34,10 @@ std::vector<plan_result> run_sweep(const std::vector<scenario>& cases, const veh
 
 struct sweep_table {
   std::vector<std::string> cases, planners;
-  std::vector<plan_result> results;  ///< as run_sweep returns them
-  const plan_result& at(std::size_t c, std::size_t p) const { return results[c * planners.size() + p]; }
+  std::vector<plan_result> results; ///< as run_sweep returns them
+  const plan_result& at(std::size_t c, std::size_t p) const {
+    return results[c * planners.size() + p];
+  }
 };
 
 /// One row per run: case,planner,status,stopped_by,expanded_states,iterations,time_ms,
@@ -49,7 +52,7 @@ std::string sweep_markdown(const sweep_table& t);
 /// 1 - mean(planner) / mean(baseline) (positive: the planner's value is lower).
 struct improvement {
   std::string planner, baseline;
-  std::size_t cases = 0;  ///< solved by both
+  std::size_t cases = 0; ///< solved by both
   std::vector<std::pair<std::string, double>> by_kpi;
 };
 /// Every non-Hybrid-A* planner against every Hybrid A* variant in the table.
@@ -57,4 +60,4 @@ std::vector<improvement> sweep_improvements(const sweep_table& t);
 std::string improvements_markdown(const std::vector<improvement>& imp);
 std::string improvements_svg(const std::vector<improvement>& imp, const std::string& title);
 
-}  // namespace mhs::parking
+} // namespace mhs::parking

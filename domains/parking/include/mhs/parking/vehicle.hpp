@@ -13,7 +13,7 @@ struct vehicle {
   double front_overhang = 0.96;
   double rear_overhang = 0.929;
   double width = 1.942;
-  double max_steer = 0.75;  ///< radians
+  double max_steer = 0.75; ///< radians
 
   double length() const { return wheelbase + front_overhang + rear_overhang; }
   double min_turning_radius() const { return wheelbase / std::tan(max_steer); }
@@ -38,4 +38,4 @@ vehicle load_vehicle(const std::string& name_or_path);
 /// Parses the JSON text of a vehicle file; `name` is used in error messages.
 vehicle parse_vehicle_json(const std::string& text, const std::string& name);
 
-}  // namespace mhs::parking
+} // namespace mhs::parking

@@ -12,9 +12,9 @@ namespace mhs::puzzle {
 
 struct puzzle_instance {
   int id = 0;
-  int optimal = -1;           ///< -1 when the file does not give it
-  long long ida_nodes = -1;   ///< Korf's IDA* node count, -1 when absent
-  int n = 0;                  ///< side length
+  int optimal = -1;         ///< -1 when the file does not give it
+  long long ida_nodes = -1; ///< Korf's IDA* node count, -1 when absent
+  int n = 0;                ///< side length
   std::vector<int> tiles;
   std::size_t line = 0;
 };
@@ -22,4 +22,4 @@ struct puzzle_instance {
 std::vector<puzzle_instance> parse_instances(const std::string& text, const std::string& name);
 std::vector<puzzle_instance> load_instances(const std::string& path);
 
-}  // namespace mhs::puzzle
+} // namespace mhs::puzzle

@@ -12,8 +12,7 @@
 namespace mhs::puzzle {
 
 struct manhattan {
-  template <int N>
-  int operator()(const puzzle_state<N>& s) const {
+  template <int N> int operator()(const puzzle_state<N>& s) const {
     int h = 0;
     for (int i = 0; i < N * N; ++i) {
       const int t = s.tiles[i];
@@ -24,10 +23,10 @@ struct manhattan {
 };
 
 struct misplaced_tiles {
-  template <int N>
-  int operator()(const puzzle_state<N>& s) const {
+  template <int N> int operator()(const puzzle_state<N>& s) const {
     int h = 0;
-    for (int i = 0; i < N * N; ++i) h += s.tiles[i] != 0 && s.tiles[i] != i;
+    for (int i = 0; i < N * N; ++i)
+      h += s.tiles[i] != 0 && s.tiles[i] != i;
     return h;
   }
 };
@@ -35,11 +34,11 @@ struct misplaced_tiles {
 struct linear_conflict {
   /// Fewest tiles to lift out of one line so that the rest are in goal order.
   /// `goal_pos[k]` is the position along the line that tile k must reach, or -1.
-  template <int N>
-  static int line_removals(const int (&goal_pos)[N]) {
+  template <int N> static int line_removals(const int (&goal_pos)[N]) {
     int pos[N];
     int count = 0;
-    for (int k = 0; k < N; ++k) pos[k] = goal_pos[k];
+    for (int k = 0; k < N; ++k)
+      pos[k] = goal_pos[k];
     for (;;) {
       int worst = -1, worst_conflicts = 0;
       for (int a = 0; a < N; ++a) {
@@ -55,15 +54,14 @@ struct linear_conflict {
     }
   }
 
-  template <int N>
-  int operator()(const puzzle_state<N>& s) const {
+  template <int N> int operator()(const puzzle_state<N>& s) const {
     int extra = 0;
     for (int line = 0; line < N; ++line) {
       int row_goal[N], col_goal[N];
       for (int k = 0; k < N; ++k) {
-        const int tr = s.tiles[line * N + k];  // k-th cell of row `line`
+        const int tr = s.tiles[line * N + k]; // k-th cell of row `line`
         row_goal[k] = (tr != 0 && tr / N == line) ? tr % N : -1;
-        const int tc = s.tiles[k * N + line];  // k-th cell of column `line`
+        const int tc = s.tiles[k * N + line]; // k-th cell of column `line`
         col_goal[k] = (tc != 0 && tc % N == line) ? tc / N : -1;
       }
       extra += line_removals<N>(row_goal) + line_removals<N>(col_goal);
@@ -73,10 +71,9 @@ struct linear_conflict {
 };
 
 struct manhattan_plus_misplaced {
-  template <int N>
-  int operator()(const puzzle_state<N>& s) const {
+  template <int N> int operator()(const puzzle_state<N>& s) const {
     return manhattan{}(s) + misplaced_tiles{}(s);
   }
 };
 
-}  // namespace mhs::puzzle
+} // namespace mhs::puzzle

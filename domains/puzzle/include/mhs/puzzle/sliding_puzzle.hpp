@@ -12,17 +12,19 @@
 
 namespace mhs::puzzle {
 
-template <int N>
-struct puzzle_state {
+template <int N> struct puzzle_state {
   static constexpr int size = N * N;
   std::array<std::uint8_t, size> tiles{};
   std::uint8_t blank = 0;
 
-  friend bool operator==(const puzzle_state& a, const puzzle_state& b) { return a.tiles == b.tiles; }
+  friend bool operator==(const puzzle_state& a, const puzzle_state& b) {
+    return a.tiles == b.tiles;
+  }
 
   static puzzle_state goal() {
     puzzle_state s;
-    for (int i = 0; i < size; ++i) s.tiles[i] = static_cast<std::uint8_t>(i);
+    for (int i = 0; i < size; ++i)
+      s.tiles[i] = static_cast<std::uint8_t>(i);
     return s;
   }
   /// tiles must be a permutation of 0 .. N*N-1 (see parse_tiles).
@@ -36,10 +38,9 @@ struct puzzle_state {
   }
 };
 
-template <int N>
-struct puzzle_state_hash {
+template <int N> struct puzzle_state_hash {
   std::size_t operator()(const puzzle_state<N>& s) const {
-    std::uint64_t h = 1469598103934665603ull;  // FNV-1a over 8-byte words
+    std::uint64_t h = 1469598103934665603ull; // FNV-1a over 8-byte words
     constexpr std::size_t n = puzzle_state<N>::size;
     for (std::size_t i = 0; i < n; i += 8) {
       std::uint64_t word = 0;
@@ -51,9 +52,8 @@ struct puzzle_state_hash {
   }
 };
 
-template <int N>
-class sliding_puzzle {
- public:
+template <int N> class sliding_puzzle {
+public:
   using state_type = puzzle_state<N>;
   using key_type = puzzle_state<N>;
   using key_hash = puzzle_state_hash<N>;
@@ -61,8 +61,7 @@ class sliding_puzzle {
 
   const key_type& key(const state_type& s) const { return s; }
 
-  template <class Sink>
-  void successors(const state_type& s, Sink&& sink) const {
+  template <class Sink> void successors(const state_type& s, Sink&& sink) const {
     const int b = s.blank, r = b / N, c = b % N;
     const auto move = [&](int to) {
       state_type t = s;
@@ -80,18 +79,17 @@ class sliding_puzzle {
 
 /// True when `s` can reach the goal: the permutation's parity equals the parity of the blank's
 /// Manhattan distance to index 0 (every move is a transposition and moves the blank by one).
-template <int N>
-bool solvable(const puzzle_state<N>& s) {
+template <int N> bool solvable(const puzzle_state<N>& s) {
   int inversions = 0;
   for (int i = 0; i < N * N; ++i)
-    for (int j = i + 1; j < N * N; ++j) inversions += s.tiles[i] > s.tiles[j];
+    for (int j = i + 1; j < N * N; ++j)
+      inversions += s.tiles[i] > s.tiles[j];
   const int blank_distance = s.blank / N + s.blank % N;
   return (inversions % 2) == (blank_distance % 2);
 }
 
 /// The blank's moves along a path: U = row above (index - N), D, L = column to the left, R.
-template <int N>
-std::string moves_of(const std::vector<puzzle_state<N>>& path) {
+template <int N> std::string moves_of(const std::vector<puzzle_state<N>>& path) {
   std::string m;
   for (std::size_t i = 1; i < path.size(); ++i) {
     const int d = path[i].blank - path[i - 1].blank;
@@ -101,8 +99,7 @@ std::string moves_of(const std::vector<puzzle_state<N>>& path) {
 }
 
 /// Replays a move string; returns false on an illegal move.
-template <int N>
-bool replay(puzzle_state<N>& s, const std::string& moves) {
+template <int N> bool replay(puzzle_state<N>& s, const std::string& moves) {
   for (char m : moves) {
     const int b = s.blank, r = b / N, c = b % N;
     int to = -1;
@@ -118,4 +115,4 @@ bool replay(puzzle_state<N>& s, const std::string& moves) {
   return true;
 }
 
-}  // namespace mhs::puzzle
+} // namespace mhs::puzzle
