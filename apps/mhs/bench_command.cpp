@@ -191,20 +191,10 @@ command add_bench_command(CLI::App& app) {
   cmd->add_option("--planners", a->planners,
                   "comma-separated: hybrid-astar, weighted-hybrid-astar (weight w1*w2), smha, imha")
       ->delimiter(',');
-  cmd->add_flag("--bidirectional", a->options.bidirectional, "every planner runs Algorithm 1");
   cmd->add_option("--jobs", a->jobs, "parallel runs (default 1)")->check(CLI::Range(1, 256));
   cmd->add_option("--out", a->out_dir, "output directory (default sweep)");
   cmd->add_option("--vehicle", a->vehicle, "tpcap | leon | FILE.json");
-  add_number(*cmd, "--w1", a->options.w1, 1.0, 1e6, "SMHA*/IMHA* inflation, >= 1 (default 2)");
-  add_number(*cmd, "--w2", a->options.w2, 1.0, 1e6, "SMHA*/IMHA* anchor factor, >= 1 (default 5)");
-  add_number(*cmd, "--time-limit", a->options.time_limit_s, 0.001, 1e6,
-             "seconds per run (default 10)");
-  add_number(*cmd, "--reverse-factor", a->options.domain.reverse_factor, 1.0, 100.0,
-             "cost factor for reverse motion, >= 1");
-  add_number(*cmd, "--switch-penalty", a->options.domain.switch_penalty, 0.0, 1000.0,
-             "cost of a direction change, metres");
-  cmd->add_option("--max-expansions", a->options.max_expansions, "expansion limit per run")
-      ->check(CLI::Range(1.0, 1e12));
+  add_plan_options(*cmd, a->options);
   cmd->add_option("--pictures", a->pictures,
                   "comma-separated case names to draw (default: slot 27, else the first case)")
       ->delimiter(',');

@@ -9,6 +9,10 @@
 #include <limits>
 #include <string>
 
+namespace mhs::parking {
+struct plan_options;
+}
+
 namespace mhs::app {
 
 using command = std::function<int()>;
@@ -18,6 +22,10 @@ command add_puzzle_command(CLI::App& app);
 command add_plan_command(CLI::App& app);
 command add_lot_command(CLI::App& app);
 command add_bench_command(CLI::App& app);
+
+/// The tuning options of a parking plan (weights, limits, lattice, costs, --bidirectional),
+/// shared by `mhs plan` and `mhs bench sweep`.
+void add_plan_options(CLI::App& cmd, parking::plan_options& o);
 
 /// Planner names shared by the grid and puzzle commands.
 enum class planner { astar, wastar, smha, imha, bidirectional };

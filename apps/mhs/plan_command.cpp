@@ -72,44 +72,48 @@ int run_plan(plan_args& a) {
 
 } // namespace
 
+/// The options every parking plan is tuned by, shared by `mhs plan` and `mhs bench sweep`.
+void add_plan_options(CLI::App& cmd, parking::plan_options& o) {
+  cmd.add_flag("--bidirectional", o.bidirectional,
+               "forward, backward, then a Reeds-Shepp join (Algorithm 1)");
+  add_number(cmd, "--w1", o.w1, 1.0, 1e6, "SMHA*/IMHA* inflation, >= 1 (default 2)");
+  add_number(cmd, "--w2", o.w2, 1.0, 1e6, "SMHA*/IMHA* anchor factor, >= 1 (default 5)");
+  add_number(cmd, "--hybrid-weight", o.hybrid_weight, 1.0, 1e6, "Hybrid A* weight, >= 1");
+  add_number(cmd, "--time-limit", o.time_limit_s, 0.001, 1e6, "seconds (default 10)");
+  cmd.add_option("--max-expansions", o.max_expansions, "expansion limit")
+      ->check(CLI::Range(1.0, 1e12));
+  cmd.add_option_function<double>(
+         "--max-memory", [&o](double gib) { o.max_memory_bytes = gib * (1u << 30); },
+         "memory for search nodes, GiB (default 4)")
+      ->check(CLI::Range(0.0001, 1024.0));
+  cmd.add_option("--margin", o.margin, "planning region margin around everything, metres")
+      ->check(CLI::Range(0.0, 1000.0));
+  cmd.add_option("--reverse-factor", o.domain.reverse_factor,
+                 "cost factor for reverse motion, >= 1")
+      ->check(CLI::Range(1.0, 100.0));
+  cmd.add_option("--switch-penalty", o.domain.switch_penalty, "cost of a direction change, metres")
+      ->check(CLI::Range(0.0, 1000.0));
+  cmd.add_option("--xy-resolution", o.domain.xy_resolution, "lattice cell, metres")
+      ->check(CLI::Range(0.02, 10.0));
+  cmd.add_option("--heading-bins", o.domain.heading_bins, "lattice heading bins")
+      ->check(CLI::Range(8, 3600));
+  cmd.add_option("--steering-angles", o.domain.steering_angles,
+                 "odd number of steering angles per direction, >= 3")
+      ->check(CLI::Range(3, 15));
+  cmd.add_option("--min-step", o.domain.min_step, "shortest primitive, metres")
+      ->check(CLI::Range(0.02, 10.0));
+  cmd.add_option("--max-step", o.domain.max_step, "longest primitive, metres")
+      ->check(CLI::Range(0.02, 50.0));
+}
+
 command add_plan_command(CLI::App& app) {
   auto a = std::make_shared<plan_args>();
   CLI::App* cmd = app.add_subcommand("plan", "plan a TPCAP parking case (Hybrid A*, SMHA*, IMHA*)");
   cmd->add_option("CASE", a->case_path, "TPCAP case CSV")->required();
   cmd->add_option("--planner", a->planner, "smha | imha | hybrid-astar")
       ->check(CLI::IsMember({"smha", "imha", "hybrid-astar"}));
-  cmd->add_flag("--bidirectional", a->options.bidirectional,
-                "forward, backward, then a Reeds-Shepp join (Algorithm 1)");
   cmd->add_option("--vehicle", a->vehicle, "tpcap | leon | FILE.json");
-  add_number(*cmd, "--w1", a->options.w1, 1.0, 1e6, "SMHA*/IMHA* inflation, >= 1 (default 2)");
-  add_number(*cmd, "--w2", a->options.w2, 1.0, 1e6, "SMHA*/IMHA* anchor factor, >= 1 (default 5)");
-  add_number(*cmd, "--hybrid-weight", a->options.hybrid_weight, 1.0, 1e6, "Hybrid A* weight, >= 1");
-  add_number(*cmd, "--time-limit", a->options.time_limit_s, 0.001, 1e6, "seconds (default 10)");
-  cmd->add_option("--max-expansions", a->options.max_expansions, "expansion limit")
-      ->check(CLI::Range(1.0, 1e12));
-  cmd->add_option_function<double>(
-         "--max-memory", [a](double gib) { a->options.max_memory_bytes = gib * (1u << 30); },
-         "memory for search nodes, GiB (default 4)")
-      ->check(CLI::Range(0.0001, 1024.0));
-  cmd->add_option("--margin", a->options.margin, "planning region margin around everything, metres")
-      ->check(CLI::Range(0.0, 1000.0));
-  cmd->add_option("--reverse-factor", a->options.domain.reverse_factor,
-                  "cost factor for reverse motion, >= 1")
-      ->check(CLI::Range(1.0, 100.0));
-  cmd->add_option("--switch-penalty", a->options.domain.switch_penalty,
-                  "cost of a direction change, metres")
-      ->check(CLI::Range(0.0, 1000.0));
-  cmd->add_option("--xy-resolution", a->options.domain.xy_resolution, "lattice cell, metres")
-      ->check(CLI::Range(0.02, 10.0));
-  cmd->add_option("--heading-bins", a->options.domain.heading_bins, "lattice heading bins")
-      ->check(CLI::Range(8, 3600));
-  cmd->add_option("--steering-angles", a->options.domain.steering_angles,
-                  "odd number of steering angles per direction, >= 3")
-      ->check(CLI::Range(3, 15));
-  cmd->add_option("--min-step", a->options.domain.min_step, "shortest primitive, metres")
-      ->check(CLI::Range(0.02, 10.0));
-  cmd->add_option("--max-step", a->options.domain.max_step, "longest primitive, metres")
-      ->check(CLI::Range(0.02, 50.0));
+  add_plan_options(*cmd, a->options);
   cmd->add_option("--json", a->json_path, "write the plan JSON here");
   cmd->add_option("--svg", a->svg_path, "write an SVG picture here");
   cmd->add_flag("--show-expanded", a->show_expanded, "draw expanded states in the SVG");

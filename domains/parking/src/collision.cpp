@@ -134,18 +134,13 @@ bool collision_checker::free(const pose2d& p, double c, double s) const {
   return exact_free(p);
 }
 
-bool collision_checker::exact_free(const pose2d& p) const {
-  // As first_hit, but any hit will do: no allocation, no sorting, and the first overlap ends it.
-  // A polygon spanning several buckets is tested once (a short list of those already tested).
-  const auto r = footprint(*vehicle_, p, margin_);
+template <class F> bool collision_checker::visit_near(const std::array<point, 4>& r, F&& f) const {
   double x0 = r[0].x, y0 = r[0].y, x1 = r[0].x, y1 = r[0].y;
   for (const auto& q : r)
     x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
   const auto bucket = [&](double v, double o, int n) {
     return std::clamp(static_cast<int>(std::floor((v - o) / bucket_size_)), 0, n - 1);
   };
-  std::array<std::uint32_t, 32> tested{};
-  std::size_t n_tested = 0;
   for (int by = bucket(y0, bucket_origin_.y, buckets_y_);
        by <= bucket(y1, bucket_origin_.y, buckets_y_); ++by)
     for (int bx = bucket(x0, bucket_origin_.x, buckets_x_);
@@ -153,37 +148,37 @@ bool collision_checker::exact_free(const pose2d& p) const {
       for (const std::uint32_t i : buckets_[static_cast<std::size_t>(by) * buckets_x_ + bx]) {
         const auto& b = boxes_[i];
         if (b[0] > x1 || b[2] < x0 || b[1] > y1 || b[3] < y0) continue;
-        if (std::find(tested.begin(), tested.begin() + n_tested, i) != tested.begin() + n_tested)
-          continue;
-        if (rectangle_overlaps(r, scenario_->obstacles[i])) return false;
-        if (n_tested < tested.size()) tested[n_tested++] = i; // a full list only repeats tests
+        if (f(i)) return true;
       }
-  return true;
+  return false;
+}
+
+bool collision_checker::exact_free(const pose2d& p) const {
+  // As first_hit, but any hit will do: no allocation, no sorting, and the first overlap ends it.
+  // A polygon spanning several buckets is tested once (a short list of those already tested).
+  const auto r = footprint(*vehicle_, p, margin_);
+  std::array<std::uint32_t, 32> tested{};
+  std::size_t n_tested = 0;
+  return !visit_near(r, [&](std::uint32_t i) {
+    if (std::find(tested.begin(), tested.begin() + n_tested, i) != tested.begin() + n_tested)
+      return false;
+    if (rectangle_overlaps(r, scenario_->obstacles[i])) return true;
+    if (n_tested < tested.size()) tested[n_tested++] = i; // a full list only repeats tests
+    return false;
+  });
 }
 
 int collision_checker::first_hit(const pose2d& p, double inflate) const {
   const auto r = footprint(*vehicle_, p, inflate);
-  double x0 = r[0].x, y0 = r[0].y, x1 = r[0].x, y1 = r[0].y;
-  for (const auto& q : r)
-    x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
-  const auto bucket = [&](double v, double o, int n) {
-    return std::clamp(static_cast<int>(std::floor((v - o) / bucket_size_)), 0, n - 1);
-  };
   std::vector<std::uint32_t> near;
-  for (int by = bucket(y0, bucket_origin_.y, buckets_y_);
-       by <= bucket(y1, bucket_origin_.y, buckets_y_); ++by)
-    for (int bx = bucket(x0, bucket_origin_.x, buckets_x_);
-         bx <= bucket(x1, bucket_origin_.x, buckets_x_); ++bx) {
-      const auto& b = buckets_[static_cast<std::size_t>(by) * buckets_x_ + bx];
-      near.insert(near.end(), b.begin(), b.end());
-    }
+  visit_near(r, [&](std::uint32_t i) {
+    near.push_back(i);
+    return false;
+  });
   std::sort(near.begin(), near.end()); // file order: the first hit is the lowest index
   near.erase(std::unique(near.begin(), near.end()), near.end());
-  for (const std::uint32_t i : near) {
-    const auto& b = boxes_[i];
-    if (b[0] > x1 || b[2] < x0 || b[1] > y1 || b[3] < y0) continue;
+  for (const std::uint32_t i : near)
     if (rectangle_overlaps(r, scenario_->obstacles[i])) return static_cast<int>(i);
-  }
   return -1;
 }
 

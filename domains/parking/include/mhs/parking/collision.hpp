@@ -48,6 +48,9 @@ public:
 
 private:
   bool exact_free(const pose2d& p) const;
+  /// Calls f(obstacle index) for each obstacle whose bounding box meets the rectangle's, bucket by
+  /// bucket (one spanning several buckets comes once per bucket); true as soon as f returns true.
+  template <class F> bool visit_near(const std::array<point, 4>& r, F&& f) const;
 
   const vehicle* vehicle_;
   const scenario* scenario_;
