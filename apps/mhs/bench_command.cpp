@@ -86,11 +86,6 @@ std::vector<std::string> case_files(const std::vector<std::string>& inputs) {
   return files;
 }
 
-void write_file(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out || !(out << text)) throw make_input_error(path.string(), 0, "cannot write output file");
-}
-
 int run_sweep_command(const sweep_args& a) {
   const auto v = parking::load_vehicle(a.vehicle);
   std::vector<parking::sweep_planner> planners;
@@ -138,18 +133,18 @@ int run_sweep_command(const sweep_args& a) {
   const fs::path out(a.out_dir);
   for (std::size_t c = 0; c < cases.size(); ++c)
     for (std::size_t p = 0; p < planners.size(); ++p)
-      write_file(out / "plans" / (table.cases[c] + "." + table.planners[p] + ".json"),
+      write_file((out / "plans" / (table.cases[c] + "." + table.planners[p] + ".json")).string(),
                  parking::plan_json(table.at(c, p), table.planners[p], table.cases[c], v));
-  write_file(out / "kpis.csv", parking::sweep_csv(table));
+  write_file((out / "kpis.csv").string(), parking::sweep_csv(table));
   const auto improvements = parking::sweep_improvements(table);
   const fs::path sweep_name =
       out.filename().empty() ? out.parent_path().filename() : out.filename();
   const std::string title = sweep_name.string() + ", " + std::to_string(cases.size()) +
                             " cases: mean improvement per KPI";
-  write_file(out / "improvements.svg", parking::improvements_svg(improvements, title));
-  write_file(out / "table.md", "## Mean improvements\n\n" +
-                                   parking::improvements_markdown(improvements) +
-                                   "\n## Per-case KPIs\n\n" + parking::sweep_markdown(table));
+  write_file((out / "improvements.svg").string(), parking::improvements_svg(improvements, title));
+  write_file((out / "table.md").string(),
+             "## Mean improvements\n\n" + parking::improvements_markdown(improvements) +
+                 "\n## Per-case KPIs\n\n" + parking::sweep_markdown(table));
 
   // Pictures, with the expanded states: the chosen cases, or slot 27, or the first case. They
   // are planned again with expansion recording on, so the sweep's timings stay clean.
@@ -166,7 +161,7 @@ int run_sweep_command(const sweep_args& a) {
       o.record_expansions = true;
       parking::scenario titled = cases[c]; // titled by the case's name, not its path
       titled.name = table.cases[c] + " (" + p.name + ")";
-      write_file(out / "pictures" / (table.cases[c] + "." + p.name + ".svg"),
+      write_file((out / "pictures" / (table.cases[c] + "." + p.name + ".svg")).string(),
                  parking::plan_svg(parking::plan(cases[c], v, o), titled, v, true));
     }
   std::size_t solved = 0;

@@ -41,6 +41,9 @@ struct planner_options {
 };
 void add_planner_options(CLI::App& cmd, planner_options& o, bool with_bidirectional);
 
+/// Writes a whole output file; throws mhs::input_error ("PATH: cannot write output file").
+void write_file(const std::string& path, const std::string& text);
+
 /// A number option within [lo, hi]: "not a number" and "out of range" are told apart.
 CLI::Option* add_number(CLI::App& cmd, const std::string& name, double& value, double lo, double hi,
                         const std::string& help);

@@ -31,18 +31,14 @@ int run_lot(lot_args& a) {
   const auto path = [&](const std::string& file) {
     return (std::filesystem::path(a.out_dir) / file).string();
   };
-  const auto write = [&](const std::string& file, const std::string& text) {
-    std::ofstream out(path(file), std::ios::binary);
-    if (!out || !(out << text)) throw make_input_error(path(file), 0, "cannot write output file");
-  };
   // The manifest: one row per case, in slot order.
   std::string manifest = "file,layout,use,slot,row,around_island\n";
   for (const auto& c : cases) {
-    write(c.name + ".csv", parking::tpcap_csv(c));
+    write_file(path(c.name + ".csv"), parking::tpcap_csv(c));
     manifest += c.name + ".csv," + to_string(c.layout) + "," + to_string(c.use) + "," +
                 std::to_string(c.slot) + "," + c.row + "," + (c.around_island ? "1" : "0") + "\n";
   }
-  write("manifest.csv", manifest);
+  write_file(path("manifest.csv"), manifest);
   std::cerr << "mhs lot: " << cases.size() << " cases (" << a.options.slots
             << " slots, enter and exit) in " << a.out_dir << "\n";
   return 0;

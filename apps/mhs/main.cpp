@@ -1,5 +1,6 @@
 // mhs: multi-heuristic search from the command line. `mhs --help` lists the subcommands.
 #include <exception>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <vector>
@@ -31,6 +32,11 @@ void add_planner_options(CLI::App& cmd, planner_options& o, bool with_bidirectio
       ->check(CLI::PositiveNumber);
   add_number(cmd, "--max-memory", o.max_memory_gib, 1e-4, 1024,
              "memory for search nodes, GiB (default 4)");
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out || !(out << text)) throw make_input_error(path, 0, "cannot write output file");
 }
 
 CLI::Option* add_number(CLI::App& cmd, const std::string& name, double& value, double lo, double hi,

@@ -23,11 +23,6 @@ struct plan_args {
   parking::plan_options options;
 };
 
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out || !(out << text)) throw make_input_error(path, 0, "cannot write output file");
-}
-
 int run_plan(plan_args& a) {
   static const std::map<std::string, parking::planner_kind> kinds{
       {"smha", parking::planner_kind::smha},
