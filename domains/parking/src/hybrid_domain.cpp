@@ -46,13 +46,16 @@ double hybrid_domain::adaptive_step(const car_state& s) const {
                     options_.max_step);
 }
 
-pose2d hybrid_domain::arc_pose(const pose2d& p, int dir, double k, double d) const {
+hybrid_domain::arc_point hybrid_domain::arc_pose(const pose2d& p, double sin0, double cos0, int dir,
+                                                 double k, double d) {
   const double sd = dir * d;
-  if (std::abs(k) < 1e-12)
-    return {p.x + sd * std::cos(p.theta), p.y + sd * std::sin(p.theta), p.theta};
-  const double th = p.theta + k * sd;
-  return {p.x + (std::sin(th) - std::sin(p.theta)) / k,
-          p.y - (std::cos(th) - std::cos(p.theta)) / k, th};
+  if (std::abs(k) < 1e-12) return {{p.x + sd * cos0, p.y + sd * sin0, p.theta}, sin0, cos0};
+  const double th = p.theta + k * sd, st = std::sin(th), ct = std::cos(th);
+  return {{p.x + (st - sin0) / k, p.y - (ct - cos0) / k, th}, st, ct};
+}
+
+pose2d hybrid_domain::arc_pose(const pose2d& p, int dir, double k, double d) const {
+  return arc_pose(p, std::sin(p.theta), std::cos(p.theta), dir, k, d).pose;
 }
 
 bool hybrid_domain::drive(const car_state& s, std::int8_t dir, std::int8_t steer, double length,
@@ -67,15 +70,8 @@ bool hybrid_domain::drive(const car_state& s, std::int8_t dir, std::int8_t steer
     const int n = 2 * samples_along(static_cast<float>(len));
     reached = 0;
     for (int i = 1; i <= n; ++i) {
-      const double sd = dir * (len * i / n);
-      bool ok;
-      if (std::abs(k) < 1e-12) {
-        ok = checker_->free({s.x + sd * c0, s.y + sd * s0, s.theta}, c0, s0);
-      } else {
-        const double th = s.theta + k * sd, st = std::sin(th), ct = std::cos(th);
-        ok = checker_->free({s.x + (st - s0) / k, s.y - (ct - c0) / k, th}, ct, st);
-      }
-      if (!ok) return false;
+      const arc_point a = arc_pose(s.pose(), s0, c0, dir, k, len * i / n);
+      if (!checker_->free(a.pose, a.cos_theta, a.sin_theta)) return false;
       reached = len * i / n;
     }
     return true;

@@ -114,6 +114,7 @@ search_result<car_state, double> run_leg(const hybrid_domain& d, const car_state
       static_cast<std::size_t>(o.max_memory_bytes / static_cast<double>(table::bytes_per_node));
   stop.check_every = 16;
   recorder rec{expanded};
+  const auto inadmissible = std::tuple{std::cref(h2d), max_of(hrs, std::cref(h2d))};
   switch (o.planner) {
   case planner_kind::hybrid_astar:
     return astar(d, start, goal_test, max_of(hrs, std::cref(h2d)),
@@ -121,13 +122,11 @@ search_result<car_state, double> run_leg(const hybrid_domain& d, const car_state
   // SMHA*/IMHA*: the consistent anchor h_rs; inadmissible queues h_2d (sees obstacles, blind to
   // heading) and max(h_rs, h_2d) (Hybrid A*'s own guidance, which h_2d lacks near the goal).
   case planner_kind::smha:
-    return smha_star(d, start, goal_test, hrs,
-                     std::tuple{std::cref(h2d), max_of(hrs, std::cref(h2d))},
-                     {.w1 = o.w1, .w2 = o.w2, .stop = stop}, rec);
+    return smha_star(d, start, goal_test, hrs, inadmissible, {.w1 = o.w1, .w2 = o.w2, .stop = stop},
+                     rec);
   case planner_kind::imha:
-    return imha_star(d, start, goal_test, hrs,
-                     std::tuple{std::cref(h2d), max_of(hrs, std::cref(h2d))},
-                     {.w1 = o.w1, .w2 = o.w2, .stop = stop}, rec);
+    return imha_star(d, start, goal_test, hrs, inadmissible, {.w1 = o.w1, .w2 = o.w2, .stop = stop},
+                     rec);
   }
   return {};
 }

@@ -141,6 +141,13 @@ private:
              car_state& out) const;
   bool shoot(const car_state& s, car_state& out, double& cost) const;
   pose2d arc_pose(const pose2d& p, int dir, double curvature, double d) const;
+  /// The pose `d` metres along the arc from p, given p's sine and cosine, with its own.
+  struct arc_point {
+    pose2d pose;
+    double sin_theta, cos_theta;
+  };
+  static arc_point arc_pose(const pose2d& p, double sin0, double cos0, int dir, double curvature,
+                            double d);
 
   const vehicle* vehicle_;
   const collision_checker* checker_;
