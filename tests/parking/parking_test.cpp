@@ -240,20 +240,12 @@ struct planner_case {
   bool bidirectional;
 };
 
-class TpcapPlanning : public ::testing::TestWithParam<planner_case> {
-protected:
-  static bool solves_case_7() {
-    return GetParam().bidirectional && GetParam().kind == planner_kind::hybrid_astar;
-  }
-};
+class TpcapPlanning : public ::testing::TestWithParam<planner_case> {};
 
 TEST_P(TpcapPlanning, EveryPathPassesTheExactVerifier) {
   const vehicle v = tpcap_vehicle();
   int solved = 0;
   for (int i = 1; i <= 20; ++i) {
-    // Case 7's slot leaves centimetres: only bidirectional Hybrid A*, whose backward leg retries
-    // the goal pocket on the fine lattice, gets out of it within the limit (docs/parking.md).
-    if (i == 7 && !solves_case_7()) continue;
     const auto s = load_tpcap(case_path(i));
     plan_options o;
     o.planner = GetParam().kind;
@@ -266,7 +258,7 @@ TEST_P(TpcapPlanning, EveryPathPassesTheExactVerifier) {
     EXPECT_GT(r.kpis.expanded_states, 0u);
     ++solved;
   }
-  EXPECT_EQ(solved, solves_case_7() ? 20 : 19);
+  EXPECT_EQ(solved, 20);
 }
 
 INSTANTIATE_TEST_SUITE_P(Planners, TpcapPlanning,

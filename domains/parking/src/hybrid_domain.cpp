@@ -40,10 +40,10 @@ hybrid_domain::key_type hybrid_domain::key(const car_state& s) const {
          static_cast<std::uint64_t>(it);
 }
 
-double hybrid_domain::adaptive_step(const car_state& s) const {
+hybrid_domain::motion_limits hybrid_domain::limits(const car_state& s) const {
   const double r = room(s);
-  return std::clamp(r, r < options_.tight_room ? options_.tight_min_step : options_.min_step,
-                    options_.max_step);
+  if (r < options_.tight_room) return {options_.tight_step, options_.tight_min_step};
+  return {std::clamp(r, options_.min_step, options_.max_step), options_.min_step / 4};
 }
 
 hybrid_domain::arc_point hybrid_domain::arc_pose(const pose2d& p, double sin0, double cos0, int dir,
@@ -58,31 +58,41 @@ pose2d hybrid_domain::arc_pose(const pose2d& p, int dir, double k, double d) con
   return arc_pose(p, std::sin(p.theta), std::cos(p.theta), dir, k, d).pose;
 }
 
-bool hybrid_domain::drive(const car_state& s, std::int8_t dir, std::int8_t steer, double length,
-                          car_state& out) const {
+bool hybrid_domain::drive(const car_state& s, std::int8_t dir, std::int8_t steer,
+                          const motion_limits& lim, car_state& out) const {
   const double k = curvatures_[static_cast<std::size_t>(steer)];
   // Checked twice as densely as the output samples (sample_motion), at the same points: every
   // output sample and every midpoint between two of them is a checked pose.
   // The start's sine and cosine are shared by every sample, and each sample's own go on to the
   // collision check: one sincos per checked pose.
   const double s0 = std::sin(s.theta), c0 = std::cos(s.theta);
-  const auto free_along = [&](double len, double& reached) {
+  const auto free_at = [&](double d) {
+    const arc_point a = arc_pose(s.pose(), s0, c0, dir, k, d);
+    return checker_->free(a.pose, a.cos_theta, a.sin_theta);
+  };
+  const auto free_along = [&](double len, double& reached, double& blocked) {
     const int n = 2 * samples_along(static_cast<float>(len));
     reached = 0;
     for (int i = 1; i <= n; ++i) {
-      const arc_point a = arc_pose(s.pose(), s0, c0, dir, k, len * i / n);
-      if (!checker_->free(a.pose, a.cos_theta, a.sin_theta)) return false;
-      reached = len * i / n;
+      blocked = len * i / n;
+      if (!free_at(blocked)) return false;
+      reached = blocked;
     }
     return true;
   };
-  double reached = 0;
-  if (!free_along(length, reached)) {
-    // Blocked: drive as far as the obstacle allows (the shortest motions use all the room there
-    // is in a tight slot), provided that is still a real move.
-    const double shorter = std::floor(reached / (sample_step_ / 2)) * (sample_step_ / 2);
-    if (shorter < options_.min_step / 4 || !free_along(shorter, reached)) return false;
-    length = shorter;
+  double length = lim.step, reached = 0, blocked = 0;
+  if (!free_along(length, reached, blocked)) {
+    // Blocked: drive as far as the obstacle allows (in a tight slot the car needs all the room
+    // there is), provided that is still a real move. The contact lies between the last free
+    // check and the first blocked one; bisection finds it to within the tolerance, and the
+    // shorter motion is then checked again in full, at its own sample points.
+    double lo = reached, hi = blocked;
+    while (hi - lo > options_.contact_tolerance) {
+      const double mid = 0.5 * (lo + hi);
+      (free_at(mid) ? lo : hi) = mid;
+    }
+    if (lo < lim.min_move || !free_along(lo, reached, blocked)) return false;
+    length = lo;
   }
   const pose2d p = arc_pose(s.pose(), dir, k, length);
   out = {p.x, p.y, wrap_angle(p.theta), dir, steer, false, static_cast<float>(length)};

@@ -261,7 +261,37 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
     return out;
   };
 
+  // A backward leg searches time-reversed from `root` toward `target`; a join within d_fw2 of
+  // the target (an analytic shot, aimed at it) ends it.
+  domain_options back_opts = o.domain;
+  back_opts.time_reversed = true;
+  back_opts.analytic_radius = o.d_fw2;
+  const car_state goal_state{s.goal.x, s.goal.y, s.goal.theta, 0, 0, false, 0};
+  // Appends the samples of a backward leg, driven in forward time: reversed, directions flipped.
+  const auto append_reversed = [&](const leg& back) {
+    const auto b = sample_states(*back.domain, back.result.path, o.sample_step);
+    for (std::size_t i = b.size(); i-- > 1;)
+      result.path.emplace_back(b[i - 1].first, -b[i].second);
+  };
+
   if (!o.bidirectional) {
+    // A goal in a pocket that the coarse lattice cannot leave (a slot with centimetres to
+    // spare) is reached only by a long wiggle, which a forward search finds only by exhausting
+    // the open lot first. A short backward probe on the coarse lattice tells: in such a pocket
+    // it runs dry within a few expansions. The one search then runs from the goal to the start,
+    // time-reversed, the way a car leaves such a slot, and its path is driven back.
+    const hybrid_domain probe_domain(v, checker, s.goal, s.start, o.sample_step, back_opts);
+    const auto probe = run_leg(probe_domain, goal_state, is_goal, h_goal, o, deadline,
+                               std::min(expansions_left(), o.pocket_probe_expansions), nullptr);
+    add_stats(result.kpis, probe.stats);
+    if (probe.status == status::no_solution) {
+      const holonomic_heuristic h_start(grid, v, o.heuristic_resolution, s.start);
+      const leg back = solve_leg(back_opts, s.goal, s.start, goal_state, is_goal, h_start);
+      if (!back.result.solved()) return fail(back.result);
+      result.path.emplace_back(s.start, 0);
+      append_reversed(back);
+      return finish("solved");
+    }
     const leg only = solve_leg(o.domain, s.start, s.goal, start, is_goal, h_goal);
     if (!only.result.solved()) return fail(only.result);
     result.path = sample_states(*only.domain, only.result.path, o.sample_step);
@@ -283,11 +313,7 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
   // ... then backward from the goal toward the forward end. Within d_fw2 of it, every expansion
   // tries to join the two with a collision-free Reeds-Shepp curve (the backward domain's analytic
   // shot, aimed at the forward end); a failed join is retried from the next state expanded.
-  domain_options back_opts = o.domain;
-  back_opts.time_reversed = true;
-  back_opts.analytic_radius = o.d_fw2;
   const holonomic_heuristic h_fwd_end(grid, v, o.heuristic_resolution, fwd_end.pose());
-  const car_state goal_state{s.goal.x, s.goal.y, s.goal.theta, 0, 0, false, 0};
   const leg back = solve_leg(back_opts, s.goal, fwd_end.pose(), goal_state, is_goal, h_fwd_end);
   if (back.result.status == status::no_solution || back.cut) {
     // The goal's neighbourhood cannot be left backwards at all: finish forwards from the
@@ -300,11 +326,8 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
     return finish("solved");
   }
   if (!back.result.solved()) return fail(back.result);
-  // The backward samples driven in forward time: reversed, directions flipped.
-  const auto back_samples = sample_states(*back.domain, back.result.path, o.sample_step);
   result.path = std::move(fwd_samples);
-  for (std::size_t i = back_samples.size(); i-- > 1;)
-    result.path.emplace_back(back_samples[i - 1].first, -back_samples[i].second);
+  append_reversed(back);
   return finish("solved");
 }
 

@@ -14,7 +14,7 @@ namespace mhs::parking {
 sweep_planner make_sweep_planner(const std::string& name, const plan_options& base) {
   sweep_planner p{name, base};
   if (name == "hybrid-astar") {
-    p.options.planner = planner_kind::hybrid_astar;  // at --hybrid-weight (default 1)
+    p.options.planner = planner_kind::hybrid_astar; // at --hybrid-weight (default 1)
   } else if (name == "weighted-hybrid-astar") {
     p.options.planner = planner_kind::hybrid_astar;
     p.options.hybrid_weight = base.w1 * base.w2;

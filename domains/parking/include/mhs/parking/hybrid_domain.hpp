@@ -41,7 +41,12 @@ struct domain_options {
   double tight_room = -std::numeric_limits<double>::infinity();
   double tight_xy_resolution = 0.02;
   int tight_heading_bins = 3600;
-  double tight_min_step = 0.02;
+  /// In tight spots every primitive drives on until contact, but at most this far: the wiggle
+  /// out of a tight slot is a sequence of such moves at full lock.
+  double tight_step = 1.0;
+  double tight_min_step = 0.02; ///< the shortest move in tight spots
+  /// A blocked motion stops this close to the contact (bisected between two checked poses).
+  double contact_tolerance = 0.01;
   /// Shifts the lattice by this fraction of a cell in x and y (a retry on a shifted lattice
   /// keeps other states apart than the first try did).
   double lattice_shift = 0.0;
@@ -69,12 +74,12 @@ public:
   key_type key(const car_state& s) const;
 
   template <class Sink> void successors(const car_state& s, Sink&& sink) const {
-    const double step = adaptive_step(s);
+    const motion_limits lim = limits(s);
     for (std::int8_t dir : {std::int8_t{1}, std::int8_t{-1}})
       for (std::size_t k = 0; k < curvatures_.size(); ++k) {
         car_state next;
-        if (!drive(s, dir, static_cast<std::int8_t>(k), step, next)) continue;
-        sink(next, motion_cost(s.dir, dir, step));
+        if (!drive(s, dir, static_cast<std::int8_t>(k), lim, next)) continue;
+        sink(next, motion_cost(s.dir, dir, next.length));
       }
     if (options_.analytic_expansion &&
         std::hypot(s.x - goal_.x, s.y - goal_.y) <= options_.analytic_radius) {
@@ -133,11 +138,16 @@ private:
   }
   int samples_along(float length) const { return samples_along(length, sample_step_); }
 
-  double adaptive_step(const car_state& s) const;
+  /// How far the primitives from s drive (they stop short at a contact), and the shortest
+  /// motion that still counts as a move.
+  struct motion_limits {
+    double step, min_move;
+  };
+  motion_limits limits(const car_state& s) const;
   double room(const car_state& s) const {
     return checker_->clearance(s.pose()) - checker_->disk_radius();
   }
-  bool drive(const car_state& s, std::int8_t dir, std::int8_t steer, double length,
+  bool drive(const car_state& s, std::int8_t dir, std::int8_t steer, const motion_limits& lim,
              car_state& out) const;
   bool shoot(const car_state& s, car_state& out, double& cost) const;
   pose2d arc_pose(const pose2d& p, int dir, double curvature, double d) const;

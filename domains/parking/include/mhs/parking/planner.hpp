@@ -41,6 +41,9 @@ struct plan_options {
   /// it is retried with the fine lattice wherever the room beyond the disks is below this.
   double tight_room = 0.0;
   std::uint64_t tight_expansions = 200'000; ///< expansion budget of that fine retry
+  /// Unidirectional: the coarse backward probe that tells a goal in a tight pocket (it runs dry
+  /// within this many expansions there); then the search runs from the goal, time-reversed.
+  std::uint64_t pocket_probe_expansions = 64;
 };
 
 struct plan_kpis {
