@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <optional>
 
 #include "mhs/heuristics/combinators.hpp"
@@ -56,6 +57,24 @@ public:
     const double d = (*table_)(cell(s.x, origin_.x), cell(s.y, origin_.y));
     return std::isfinite(d) ? d : unreachable;
   }
+  /// Direction of steepest descent of the table at (x, y) (toward the target along the 2D
+  /// route), or NaN where no neighbour is lower.
+  double descent(double x, double y) const {
+    const int cx = cell(x, origin_.x), cy = cell(y, origin_.y);
+    const double d = (*table_)(cx, cy);
+    double best = 0, angle = std::nan("");
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (dx == 0 && dy == 0) continue;
+        const double n = (*table_)(cx + dx, cy + dy);
+        const double slope = (d - n) * (dx != 0 && dy != 0 ? std::numbers::sqrt2 / 2 : 1.0);
+        if (std::isfinite(n) && slope > best) {
+          best = slope;
+          angle = std::atan2(dy, dx);
+        }
+      }
+    return angle;
+  }
   bool reachable(const pose2d& p) const {
     return std::isfinite((*table_)(cell(p.x, origin_.x), cell(p.y, origin_.y)));
   }
@@ -67,6 +86,23 @@ private:
   point origin_;
   int width_ = 0, height_ = 0;
   std::optional<grid_dijkstra> table_;
+};
+
+/// The 2D cost-to-go, told which way the car faces: a car whose cheap direction of travel (ahead,
+/// or behind when the leg is time-reversed) points against the 2D route must reverse along it or
+/// turn round, so the extra min((reverse_factor - 1) * h, turn) is added in proportion.
+struct directed_heuristic {
+  const holonomic_heuristic* table;
+  double reverse_factor, turn;
+  bool time_reversed;
+  double operator()(const car_state& s) const {
+    const double h = (*table)(s);
+    if (h >= holonomic_heuristic::unreachable) return h;
+    const double a = table->descent(s.x, s.y);
+    if (std::isnan(a)) return h;
+    const double c = std::cos(s.theta - a) * (time_reversed ? -1.0 : 1.0);
+    return c >= 0 ? h : h - c * std::min((reverse_factor - 1) * h, turn);
+  }
 };
 
 /// Reeds-Shepp length to the goal. SMHA*'s anchor and its max(h_rs, h_2d) queue ask about the
@@ -114,13 +150,17 @@ search_result<car_state, double> run_leg(const hybrid_domain& d, const car_state
       static_cast<std::size_t>(o.max_memory_bytes / static_cast<double>(table::bytes_per_node));
   stop.check_every = 16;
   recorder rec{expanded};
-  const auto inadmissible = std::tuple{std::cref(h2d), max_of(hrs, std::cref(h2d))};
+  // A U-turn costs about half a circle at full lock.
+  const directed_heuristic hdir{&h2d, d.options().reverse_factor,
+                                std::numbers::pi * d.turning_radius(), d.options().time_reversed};
+  const auto inadmissible = std::tuple{hdir, max_of(hrs, hdir)};
   switch (o.planner) {
   case planner_kind::hybrid_astar:
     return astar(d, start, goal_test, max_of(hrs, std::cref(h2d)),
                  {.weight = o.hybrid_weight, .stop = stop}, rec);
-  // SMHA*/IMHA*: the consistent anchor h_rs; inadmissible queues h_2d (sees obstacles, blind to
-  // heading) and max(h_rs, h_2d) (Hybrid A*'s own guidance, which h_2d lacks near the goal).
+  // SMHA*/IMHA*: the consistent anchor h_rs; inadmissible queues h_dir (the 2D cost-to-go, which
+  // sees obstacles, told which way the car faces) and max(h_rs, h_dir) (with the heading at the
+  // goal, which h_dir lacks near it).
   case planner_kind::smha:
     return smha_star(d, start, goal_test, hrs, inadmissible, {.w1 = o.w1, .w2 = o.w2, .stop = stop},
                      rec);
@@ -298,9 +338,11 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
     return finish("solved");
   }
 
-  // Algorithm 1: forward to within d_fw1 of the goal (or straight onto it) ...
+  // Algorithm 1: forward to within d_fw1 of the goal, and within d_fw1_route of it along the 2D
+  // route (or straight onto it) ...
   const auto near_goal = [&](const car_state& c) {
-    return c.analytic || std::hypot(c.x - s.goal.x, c.y - s.goal.y) <= o.d_fw1;
+    return c.analytic ||
+           (std::hypot(c.x - s.goal.x, c.y - s.goal.y) <= o.d_fw1 && h_goal(c) <= o.d_fw1_route);
   };
   const leg fwd = solve_leg(o.domain, s.start, s.goal, start, near_goal, h_goal);
   if (!fwd.result.solved()) return fail(fwd.result);

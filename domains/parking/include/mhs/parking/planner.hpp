@@ -33,6 +33,10 @@ struct plan_options {
   std::size_t max_cells = 50'000'000;
   double sample_step = 0.1; ///< output and collision sampling, metres
   double d_fw1 = 8.0;       ///< bidirectional: the forward leg stops within this of the goal
+  /// ... and within this of it along the 2D route: a state 8 m from the goal across a wall is
+  /// not near it (the backward leg would then drive the whole detour, guided by an anchor that
+  /// sees only the 8 m).
+  double d_fw1_route = 16.0;
   /// bidirectional: the backward leg tries joins from states within this of the forward end
   /// (infinite by default: every backward state tries, and the first good join ends the leg)
   double d_fw2 = std::numeric_limits<double>::infinity();
