@@ -2,6 +2,8 @@
 // sampled path ending on the target pose; grid_dijkstra against the MovingAI optimal lengths.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -54,6 +56,40 @@ TEST(ReedsShepp, MatchesOmplOnEveryReferenceRow) {
   }
   // Words may differ only where several words tie; that is rare.
   EXPECT_GT(same_word, rows.size() * 95 / 100);
+}
+
+TEST(ReedsShepp, CheapestWordMinimisesItsCostAndEndsOnTarget) {
+  // Reverse at three times the price, plus 2 per change of direction: the cheapest word never
+  // costs more than the shortest one, is never shorter, and still reaches the target.
+  const auto cost = [](const auto&, const std::array<double, 5>& l) {
+    double c = 0;
+    int prev = 0;
+    for (const double d : l) {
+      if (std::abs(d) < 1e-12) continue;
+      const int dir = d > 0 ? 1 : -1;
+      c += std::abs(d) * (dir < 0 ? 3.0 : 1.0) + (prev != 0 && prev != dir ? 2.0 : 0.0);
+      prev = dir;
+    }
+    return c;
+  };
+  const auto rows = ompl_rows();
+  std::size_t cheaper = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& r = rows[i];
+    const auto shortest = mhs::reeds_shepp_shortest(r.from, r.to, r.radius);
+    const auto cheapest = mhs::reeds_shepp_cheapest(r.from, r.to, r.radius, cost);
+    const double c_short = cost(shortest.type, shortest.lengths);
+    const double c_cheap = cost(cheapest.type, cheapest.lengths);
+    ASSERT_LE(c_cheap, c_short + 1e-9) << "row " << i + 2;
+    ASSERT_GE(cheapest.length(), shortest.length() - 1e-9) << "row " << i + 2;
+    const auto end = cheapest.at(r.from, cheapest.length());
+    ASSERT_NEAR(end.x, r.to.x, 1e-6) << "row " << i + 2;
+    ASSERT_NEAR(end.y, r.to.y, 1e-6) << "row " << i + 2;
+    ASSERT_NEAR(mhs::wrap_angle(end.theta - r.to.theta), 0.0, 1e-6) << "row " << i + 2;
+    cheaper += c_cheap < c_short - 1e-9;
+  }
+  // The pricing changes the choice on a good share of the rows.
+  EXPECT_GT(cheaper, rows.size() / 20);
 }
 
 TEST(ReedsShepp, SamplesAreDenseAndEndOnTarget) {

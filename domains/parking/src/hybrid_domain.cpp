@@ -99,10 +99,10 @@ bool hybrid_domain::drive(const car_state& s, std::int8_t dir, std::int8_t steer
   return true;
 }
 
-double hybrid_domain::path_cost(int prev, const reeds_shepp_path& p) const {
+double hybrid_domain::path_cost(int prev, const std::array<double, 5>& lengths) const {
   double c = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const double l = p.lengths[i] * p.radius;
+  for (const double unit : lengths) {
+    const double l = unit * radius_;
     if (std::abs(l) < 1e-9) continue;
     const int dir = l > 0 ? 1 : -1;
     c += motion_cost(prev, dir, std::abs(l));
@@ -111,8 +111,15 @@ double hybrid_domain::path_cost(int prev, const reeds_shepp_path& p) const {
   return c;
 }
 
+reeds_shepp_path hybrid_domain::cheapest_shot(const car_state& from) const {
+  return reeds_shepp_cheapest(from.pose(), goal_, radius_,
+                              [&](const auto&, const std::array<double, 5>& lengths) {
+                                return path_cost(from.dir, lengths);
+                              });
+}
+
 bool hybrid_domain::shoot(const car_state& s, car_state& out, double& cost) const {
-  const auto path = reeds_shepp_shortest(s.pose(), goal_, radius_);
+  const auto path = cheapest_shot(s);
   const double total = path.length();
   if (!for_each_rs_sample(s.pose(), path, sample_step_, 2,
                           [&](const pose2d& p, int) { return checker_->free(p); }))
@@ -127,7 +134,7 @@ bool hybrid_domain::shoot(const car_state& s, car_state& out, double& cost) cons
          0,
          true,
          static_cast<float>(total)};
-  cost = path_cost(s.dir, path);
+  cost = path_cost(s.dir, path.lengths);
   return true;
 }
 
@@ -141,7 +148,7 @@ void hybrid_domain::sample_motion(const car_state& from, const car_state& to, do
     out.emplace_back(to.pose(), to.dir); // the stored end, exactly
     return;
   }
-  const auto path = reeds_shepp_shortest(from.pose(), goal_, radius_);
+  const auto path = cheapest_shot(from);
   for_each_rs_sample(from.pose(), path, step, 1, [&](const pose2d& p, int dir) {
     out.emplace_back(p, dir);
     return true;

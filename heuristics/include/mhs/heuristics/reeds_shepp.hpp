@@ -112,16 +112,25 @@ struct target {
   double x, y, phi, sin_phi, cos_phi;
 };
 
-/// Keeps the shortest candidate.
-struct best_path {
+/// Total length of a candidate, in units of the radius.
+struct word_length {
+  double operator()(const std::array<seg, 5>&, const std::array<double, 5>& l) const {
+    double sum = 0;
+    for (double d : l)
+      sum += std::abs(d);
+    return sum;
+  }
+};
+
+/// Keeps the candidate of least cost.
+template <class Cost> struct best_path {
+  const Cost& cost;
   reeds_shepp_path path;
   double total = std::numeric_limits<double>::infinity();
   void offer(std::array<seg, 5> type, std::array<double, 5> l) {
-    double sum = 0;
-    for (std::size_t i = 0; i < 5; ++i)
-      sum += std::abs(l[i]);
-    if (sum < total - 1e-12) {
-      total = sum;
+    const double c = cost(type, l);
+    if (c < total - 1e-12) {
+      total = c;
       path.type = type;
       path.lengths = l;
     }
@@ -237,8 +246,8 @@ constexpr seg flip(seg s) {
 }
 
 /// Tries a base formula with its time-flip, reflection and both.
-template <class F>
-void with_symmetries(best_path& best, const target& q, F formula, std::array<seg, 5> type,
+template <class Best, class F>
+void with_symmetries(Best& best, const target& q, F formula, std::array<seg, 5> type,
                      std::array<double, 5> (*lengths)(double, double, double)) {
   const std::array<seg, 5> reflected{flip(type[0]), flip(type[1]), flip(type[2]), flip(type[3]),
                                      flip(type[4])};
@@ -259,8 +268,12 @@ void with_symmetries(best_path& best, const target& q, F formula, std::array<seg
 
 } // namespace detail::rs
 
-/// The shortest Reeds-Shepp path from `from` to `to` with turning radius `radius` > 0.
-inline reeds_shepp_path reeds_shepp_shortest(const pose2d& from, const pose2d& to, double radius) {
+/// The Reeds-Shepp path from `from` to `to` with turning radius `radius` > 0 that costs least,
+/// by `cost(type, lengths)` (lengths in units of the radius, negative in reverse), over the 48
+/// candidate words.
+template <class Cost>
+reeds_shepp_path reeds_shepp_cheapest(const pose2d& from, const pose2d& to, double radius,
+                                      const Cost& cost) {
   using namespace detail::rs;
   const double dx = to.x - from.x, dy = to.y - from.y;
   const double c = std::cos(from.theta), s = std::sin(from.theta);
@@ -271,7 +284,7 @@ inline reeds_shepp_path reeds_shepp_shortest(const pose2d& from, const pose2d& t
   // Backwards symmetry: the same words driven from the goal, segment order reversed.
   const target b{x * cos_phi + y * sin_phi, x * sin_phi - y * cos_phi, phi, sin_phi, cos_phi};
 
-  best_path best;
+  best_path<Cost> best{cost, {}};
   using lens = std::array<double, 5>;
   with_symmetries(best, q, lsl, {L, S, L, N, N}, [](double t, double u, double v) {
     return lens{t, u, v, 0, 0};
@@ -308,6 +321,11 @@ inline reeds_shepp_path reeds_shepp_shortest(const pose2d& from, const pose2d& t
   });
   best.path.radius = radius;
   return best.path;
+}
+
+/// The shortest Reeds-Shepp path from `from` to `to` with turning radius `radius` > 0.
+inline reeds_shepp_path reeds_shepp_shortest(const pose2d& from, const pose2d& to, double radius) {
+  return reeds_shepp_cheapest(from, to, radius, detail::rs::word_length{});
 }
 
 /// Reeds-Shepp length from a state to a fixed goal: the non-holonomic, obstacle-blind heuristic.

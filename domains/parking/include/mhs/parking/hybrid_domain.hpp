@@ -7,6 +7,7 @@
 // `switch_penalty` at every change of direction; the same rules price the analytic shot.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -95,8 +96,12 @@ public:
     return length * (real_reverse ? options_.reverse_factor : 1.0) +
            (prev != 0 && prev != dir ? options_.switch_penalty : 0.0);
   }
-  /// Cost of a Reeds-Shepp path entered after a motion in direction prev.
-  double path_cost(int prev, const reeds_shepp_path& p) const;
+  /// Cost of a Reeds-Shepp path (segment lengths in units of the turning radius) entered after
+  /// a motion in direction prev.
+  double path_cost(int prev, const std::array<double, 5>& lengths) const;
+  /// The analytic shot from `from` to the goal: the Reeds-Shepp word of least cost by the
+  /// domain's own rule (reverse factor, switch penalty), not merely the shortest.
+  reeds_shepp_path cheapest_shot(const car_state& from) const;
 
   /// Samples of the motion from `from` into `to` (excluding `from`), at most `step` apart, each
   /// with the direction of travel into it; cusps are samples.
