@@ -57,23 +57,27 @@ public:
     const double d = (*table_)(cell(s.x, origin_.x), cell(s.y, origin_.y));
     return std::isfinite(d) ? d : unreachable;
   }
-  /// Direction of steepest descent of the table at (x, y) (toward the target along the 2D
-  /// route), or NaN where no neighbour is lower.
-  double descent(double x, double y) const {
+  /// Alignment of heading theta with the table's steepest descent at (x, y), the direction of
+  /// the 2D route toward the target: the cosine between the two, or 1 where no neighbour is
+  /// lower (at the target).
+  double alignment(double x, double y, double theta) const {
     const int cx = cell(x, origin_.x), cy = cell(y, origin_.y);
     const double d = (*table_)(cx, cy);
-    double best = 0, angle = std::nan("");
+    double best = 0;
+    int bx = 0, by = 0;
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
-        if (dx == 0 && dy == 0) continue;
         const double n = (*table_)(cx + dx, cy + dy);
         const double slope = (d - n) * (dx != 0 && dy != 0 ? std::numbers::sqrt2 / 2 : 1.0);
-        if (std::isfinite(n) && slope > best) {
+        if (slope > best) { // false for the cell itself and for unreachable neighbours
           best = slope;
-          angle = std::atan2(dy, dx);
+          bx = dx;
+          by = dy;
         }
       }
-    return angle;
+    if (bx == 0 && by == 0) return 1.0;
+    const double norm = bx != 0 && by != 0 ? std::numbers::sqrt2 / 2 : 1.0;
+    return (std::cos(theta) * bx + std::sin(theta) * by) * norm;
   }
   bool reachable(const pose2d& p) const {
     return std::isfinite((*table_)(cell(p.x, origin_.x), cell(p.y, origin_.y)));
@@ -98,9 +102,7 @@ struct directed_heuristic {
   double operator()(const car_state& s) const {
     const double h = (*table)(s);
     if (h >= holonomic_heuristic::unreachable) return h;
-    const double a = table->descent(s.x, s.y);
-    if (std::isnan(a)) return h;
-    const double c = std::cos(s.theta - a) * (time_reversed ? -1.0 : 1.0);
+    const double c = table->alignment(s.x, s.y, s.theta) * (time_reversed ? -1.0 : 1.0);
     return c >= 0 ? h : h - c * std::min((reverse_factor - 1) * h, turn);
   }
 };
