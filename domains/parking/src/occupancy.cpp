@@ -143,10 +143,9 @@ void occupancy_grid::distance_transform() {
     dt1d(f, d, v, z);
     for (std::size_t x = 0; x < w; ++x) {
       const double dist = d[x] >= unreached / 2 ? far : std::sqrt(d[x]) * res_;
-      // Stored as float, rounded down so the clearance bounds stay conservative.
-      float stored = static_cast<float>(dist);
-      if (stored > dist) stored = std::nextafter(stored, 0.0f);
-      row[x] = stored;
+      // Stored as float, rounded down so the clearance bounds stay conservative: 1e-7 below dist
+      // is more than the half float ulp (6e-8 relative) that rounding to nearest can add.
+      row[x] = static_cast<float>(dist * (1.0 - 1e-7));
     }
   }
 }
