@@ -121,9 +121,14 @@ reeds_shepp_path hybrid_domain::cheapest_shot(const car_state& from) const {
 bool hybrid_domain::shoot(const car_state& s, car_state& out, double& cost) const {
   const auto path = cheapest_shot(s);
   const double total = path.length();
-  if (!for_each_rs_sample(s.pose(), path, sample_step_, 2,
-                          [&](const pose2d& p, int) { return checker_->free(p); }))
-    return false;
+  // Coarse to fine: every 16th sample first, then those halfway between, and so on. A shot that
+  // is blocked (most are, and often far along) is found out after a few checks; a free one still
+  // has every sample checked.
+  const rs_samples samples(s.pose(), path, sample_step_, 2);
+  for (int stride = 16; stride >= 1; stride /= 2)
+    for (int k = stride; k <= samples.size(); k += stride)
+      if ((stride == 16 || k % (2 * stride) != 0) && !checker_->free(samples[k].first))
+        return false;
   int last_dir = s.dir;
   for (std::size_t i = 0; i < path.size(); ++i)
     if (std::abs(path.lengths[i]) > 1e-9) last_dir = path.lengths[i] > 0 ? 1 : -1;
@@ -148,12 +153,33 @@ void hybrid_domain::sample_motion(const car_state& from, const car_state& to, do
     out.emplace_back(to.pose(), to.dir); // the stored end, exactly
     return;
   }
-  const auto path = cheapest_shot(from);
-  for_each_rs_sample(from.pose(), path, step, 1, [&](const pose2d& p, int dir) {
-    out.emplace_back(p, dir);
-    return true;
-  });
+  const rs_samples samples(from.pose(), cheapest_shot(from), step, 1);
+  for (int k = 1; k <= samples.size(); ++k)
+    out.push_back(samples[k]);
   if (!out.empty()) out.back().first = goal_; // end exactly on the goal
+}
+
+hybrid_domain::rs_samples::rs_samples(const pose2d& from, const reeds_shepp_path& path, double step,
+                                      int sub)
+    : radius_(path.radius) {
+  pose2d p = from;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const double l = path.lengths[i], len = std::abs(l) * path.radius;
+    if (len < 1e-9) continue;
+    const int n = sub * std::max(1, static_cast<int>(std::ceil(len / step)));
+    segments_[static_cast<std::size_t>(count_++)] = {p, path.type[i], l, n};
+    total_ += n;
+    p = reeds_shepp_path::advance(p, path.type[i], l * n / n, path.radius);
+  }
+}
+
+std::pair<pose2d, int> hybrid_domain::rs_samples::operator[](int k) const {
+  std::size_t i = 0;
+  while (k > segments_[i].parts)
+    k -= segments_[i++].parts;
+  const segment& g = segments_[i];
+  return {reeds_shepp_path::advance(g.start, g.type, g.length * k / g.parts, radius_),
+          g.length > 0 ? 1 : -1};
 }
 
 } // namespace mhs::parking

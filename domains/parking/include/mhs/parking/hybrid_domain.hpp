@@ -108,26 +108,28 @@ public:
   void sample_motion(const car_state& from, const car_state& to, double step,
                      std::vector<std::pair<pose2d, int>>& out) const;
 
-  /// Calls f(pose, dir) along a Reeds-Shepp path from `from`: every segment split into
-  /// `sub` * ceil(length / step) equal parts, so a cusp is always a sample and the samples at
-  /// sub = 1 are a subset of those at sub = 2. Stops early when f returns false.
-  template <class F>
-  static bool for_each_rs_sample(const pose2d& from, const reeds_shepp_path& path, double step,
-                                 int sub, F&& f) {
-    pose2d p = from;
-    for (std::size_t i = 0; i < path.size(); ++i) {
-      const double l = path.lengths[i], len = std::abs(l) * path.radius;
-      if (len < 1e-9) continue;
-      const int n = sub * std::max(1, static_cast<int>(std::ceil(len / step)));
-      pose2d q = p;
-      for (int j = 1; j <= n; ++j) {
-        q = reeds_shepp_path::advance(p, path.type[i], l * j / n, path.radius);
-        if (!f(q, l > 0 ? 1 : -1)) return false;
-      }
-      p = q;
-    }
-    return true;
-  }
+  /// The samples of a Reeds-Shepp path from `from`, numbered 1..size(): every segment split
+  /// into `sub` * ceil(length / step) equal parts, so a cusp is always a sample and the samples
+  /// at sub = 1 are a subset of those at sub = 2. Any sample is computed on its own, so they can
+  /// be visited in any order.
+  class rs_samples {
+  public:
+    rs_samples(const pose2d& from, const reeds_shepp_path& path, double step, int sub);
+    int size() const { return total_; }
+    /// Sample k (1 <= k <= size()) and the direction of travel into it.
+    std::pair<pose2d, int> operator[](int k) const;
+
+  private:
+    struct segment {
+      pose2d start;
+      rs_segment type;
+      double length; ///< in units of the radius, negative in reverse
+      int parts;
+    };
+    std::array<segment, 5> segments_{};
+    int count_ = 0, total_ = 0;
+    double radius_;
+  };
 
   const pose2d& goal() const { return goal_; }
   const vehicle& car() const { return *vehicle_; }
