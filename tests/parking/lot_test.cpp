@@ -5,6 +5,7 @@
 #include <cmath>
 #include <set>
 #include <stdexcept>
+#include <string>
 
 #include "mhs/parking/collision.hpp"
 #include "mhs/parking/lot.hpp"
@@ -89,6 +90,25 @@ TEST(Lot, FarSlotIsReachedOnlyAroundTheIsland) {
     EXPECT_TRUE(errors.empty()) << name << ": " << errors.front();
     EXPECT_GE(r.kpis.path_length_m, lo) << name;
     EXPECT_LE(r.kpis.path_length_m, hi) << name;
+  }
+}
+
+// A car in a far-lane slot faces away from the exit. The 2D cost-to-go alone would lead SMHA*'s
+// queues to reverse all the way to the entry (50 to 90 m); told which way the car faces, they
+// turn round instead, and the plan reverses no more than a slot's manoeuvre.
+TEST(Lot, LeavingAFarParallelSlotTurnsRoundInsteadOfReversingOut) {
+  const vehicle v = tpcap_vehicle();
+  const auto cases = generate_lot({}, v);
+  plan_options o;
+  o.planner = planner_kind::smha;
+  o.bidirectional = true;
+  for (int slot = 15; slot <= 28; ++slot) {
+    const std::string name = "parallel_exit_" + std::to_string(slot);
+    const scenario s = as_scenario(find_case(cases, name));
+    const auto r = plan(s, v, o);
+    ASSERT_EQ(r.status, "solved") << name;
+    EXPECT_GT(r.kpis.path_length_m, 40.0) << name; // the way round the island
+    EXPECT_LT(r.kpis.reverse_length_m, 10.0) << name;
   }
 }
 
