@@ -44,7 +44,11 @@ void add_planner_options(CLI::App& cmd, planner_options& o, bool with_bidirectio
 /// Writes a whole output file; throws mhs::input_error ("PATH: cannot write output file").
 void write_file(const std::string& path, const std::string& text);
 
-/// A number option within [lo, hi]: "not a number" and "out of range" are told apart.
+/// A number option within [lo, hi] (finite, the whole text a number), handed to `set`: "not a
+/// number" and "out of range" are told apart.
+CLI::Option* add_number(CLI::App& cmd, const std::string& name, std::function<void(double)> set,
+                        double lo, double hi, const std::string& help);
+/// The same, stored in `value`.
 CLI::Option* add_number(CLI::App& cmd, const std::string& name, double& value, double lo, double hi,
                         const std::string& help);
 

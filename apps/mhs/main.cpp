@@ -39,22 +39,28 @@ void write_file(const std::string& path, const std::string& text) {
   if (!out || !(out << text)) throw make_input_error(path, 0, "cannot write output file");
 }
 
-CLI::Option* add_number(CLI::App& cmd, const std::string& name, double& value, double lo, double hi,
-                        const std::string& help) {
+CLI::Option* add_number(CLI::App& cmd, const std::string& name, std::function<void(double)> set,
+                        double lo, double hi, const std::string& help) {
   return cmd
       .add_option_function<std::string>(
           name,
-          [&value, name, lo, hi](const std::string& text) {
+          [set = std::move(set), name, lo, hi](const std::string& text) {
             const auto v = parse_double(text);
             if (!v) throw CLI::ValidationError(name, "'" + text + "' is not a number");
             if (*v < lo || *v > hi)
               throw CLI::ValidationError(name, text + " is out of range [" +
                                                    CLI::detail::to_string(lo) + ", " +
                                                    CLI::detail::to_string(hi) + "]");
-            value = *v;
+            set(*v);
           },
           help)
       ->type_name("NUMBER");
+}
+
+CLI::Option* add_number(CLI::App& cmd, const std::string& name, double& value, double lo, double hi,
+                        const std::string& help) {
+  return add_number(
+      cmd, name, [&value](double v) { value = v; }, lo, hi, help);
 }
 
 } // namespace mhs::app

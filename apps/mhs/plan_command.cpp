@@ -77,28 +77,23 @@ void add_plan_options(CLI::App& cmd, parking::plan_options& o) {
   add_number(cmd, "--time-limit", o.time_limit_s, 0.001, 1e6, "seconds (default 10)");
   cmd.add_option("--max-expansions", o.max_expansions, "expansion limit")
       ->check(CLI::Range(1.0, 1e12));
-  cmd.add_option_function<double>(
-         "--max-memory", [&o](double gib) { o.max_memory_bytes = gib * (1u << 30); },
-         "memory for search nodes, GiB (default 4)")
-      ->check(CLI::Range(0.0001, 1024.0));
-  cmd.add_option("--margin", o.margin, "planning region margin around everything, metres")
-      ->check(CLI::Range(0.0, 1000.0));
-  cmd.add_option("--reverse-factor", o.domain.reverse_factor,
-                 "cost factor for reverse motion, >= 1")
-      ->check(CLI::Range(1.0, 100.0));
-  cmd.add_option("--switch-penalty", o.domain.switch_penalty, "cost of a direction change, metres")
-      ->check(CLI::Range(0.0, 1000.0));
-  cmd.add_option("--xy-resolution", o.domain.xy_resolution, "lattice cell, metres")
-      ->check(CLI::Range(0.02, 10.0));
+  add_number(
+      cmd, "--max-memory", [&o](double gib) { o.max_memory_bytes = gib * (1u << 30); }, 0.0001,
+      1024.0, "memory for search nodes, GiB (default 4)");
+  add_number(cmd, "--margin", o.margin, 0.0, 1000.0,
+             "planning region margin around everything, metres");
+  add_number(cmd, "--reverse-factor", o.domain.reverse_factor, 1.0, 100.0,
+             "cost factor for reverse motion, >= 1");
+  add_number(cmd, "--switch-penalty", o.domain.switch_penalty, 0.0, 1000.0,
+             "cost of a direction change, metres");
+  add_number(cmd, "--xy-resolution", o.domain.xy_resolution, 0.02, 10.0, "lattice cell, metres");
   cmd.add_option("--heading-bins", o.domain.heading_bins, "lattice heading bins")
       ->check(CLI::Range(8, 3600));
   cmd.add_option("--steering-angles", o.domain.steering_angles,
                  "odd number of steering angles per direction, >= 3")
       ->check(CLI::Range(3, 15));
-  cmd.add_option("--min-step", o.domain.min_step, "shortest primitive, metres")
-      ->check(CLI::Range(0.02, 10.0));
-  cmd.add_option("--max-step", o.domain.max_step, "longest primitive, metres")
-      ->check(CLI::Range(0.02, 50.0));
+  add_number(cmd, "--min-step", o.domain.min_step, 0.02, 10.0, "shortest primitive, metres");
+  add_number(cmd, "--max-step", o.domain.max_step, 0.02, 50.0, "longest primitive, metres");
 }
 
 command add_plan_command(CLI::App& app) {

@@ -38,6 +38,9 @@ expect 2 "car.json: missing field 'front_overhang'" -- "$mhs" plan "$case" --veh
 expect 2 "cannot open output file" -- "$mhs" plan "$case" --json /nonexistent/dir/p.json
 expect 2 "w1" -- "$mhs" plan "$case" --w1 0.5
 expect 2 "planner" -- "$mhs" plan "$case" --planner rrt
+expect 2 "reverse-factor: 'nan' is not a number" -- "$mhs" plan "$case" --reverse-factor nan
+expect 2 "max-memory: 'nan' is not a number" -- "$mhs" plan "$case" --max-memory nan
+expect 2 "margin: -1 is out of range" -- "$mhs" plan "$case" --margin -1
 "$mhs" plan "$case" --json "$tmp/ok.json" --svg "$tmp/ok.svg" 2>/dev/null || { echo "FAIL: plan Case1"; fail=1; }
 grep -q '"status": "solved"' "$tmp/ok.json" && grep -q '<svg' "$tmp/ok.svg" || { echo "FAIL: plan outputs"; fail=1; }
 "$mhs" plan --help >/dev/null || { echo "FAIL: plan --help"; fail=1; }
