@@ -163,11 +163,12 @@ hybrid_domain::rs_samples::rs_samples(const pose2d& from, const reeds_shepp_path
                                       int sub)
     : radius_(path.radius) {
   pose2d p = from;
+  std::size_t used = 0;
   for (std::size_t i = 0; i < path.size(); ++i) {
     const double l = path.lengths[i], len = std::abs(l) * path.radius;
     if (len < 1e-9) continue;
     const int n = sub * std::max(1, static_cast<int>(std::ceil(len / step)));
-    segments_[static_cast<std::size_t>(count_++)] = {p, path.type[i], l, n};
+    segments_[used++] = {p, path.type[i], l, n};
     total_ += n;
     p = reeds_shepp_path::advance(p, path.type[i], l * n / n, path.radius);
   }

@@ -321,7 +321,9 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
     // spare) is reached only by a long wiggle, which a forward search finds only by exhausting
     // the open lot first. A short backward probe on the coarse lattice tells: in such a pocket
     // it runs dry within a few expansions. The one search then runs from the goal to the start,
-    // time-reversed, the way a car leaves such a slot, and its path is driven back.
+    // time-reversed, the way a car leaves such a slot, and its path is driven back. The probe
+    // borrows the goal's 2D table (a table from the start would cost a Dijkstra on every plan):
+    // it only orders a search whose question is whether it runs dry.
     const hybrid_domain probe_domain(v, checker, s.goal, s.start, o.sample_step, back_opts);
     const auto probe = run_leg(probe_domain, goal_state, is_goal, h_goal, o, deadline,
                                std::min(expansions_left(), o.pocket_probe_expansions), nullptr);

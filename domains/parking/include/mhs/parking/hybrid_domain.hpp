@@ -127,7 +127,7 @@ public:
       int parts;
     };
     std::array<segment, 5> segments_{};
-    int count_ = 0, total_ = 0;
+    int total_ = 0;
     double radius_;
   };
 
