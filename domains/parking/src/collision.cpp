@@ -86,14 +86,7 @@ collision_checker::collision_checker(const vehicle& v, const scenario& s,
   buckets_.resize(static_cast<std::size_t>(buckets_x_) * buckets_y_);
   for (std::size_t i = 0; i < boxes_.size(); ++i) {
     const auto& b = boxes_[i];
-    const int x0 = std::clamp(
-        static_cast<int>(std::floor((b[0] - bucket_origin_.x) / bucket_size_)), 0, buckets_x_ - 1);
-    const int x1 = std::clamp(
-        static_cast<int>(std::floor((b[2] - bucket_origin_.x) / bucket_size_)), 0, buckets_x_ - 1);
-    const int y0 = std::clamp(
-        static_cast<int>(std::floor((b[1] - bucket_origin_.y) / bucket_size_)), 0, buckets_y_ - 1);
-    const int y1 = std::clamp(
-        static_cast<int>(std::floor((b[3] - bucket_origin_.y) / bucket_size_)), 0, buckets_y_ - 1);
+    const int x0 = bucket_x(b[0]), x1 = bucket_x(b[2]), y0 = bucket_y(b[1]), y1 = bucket_y(b[3]);
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x)
         buckets_[static_cast<std::size_t>(y) * buckets_x_ + x].push_back(
@@ -138,13 +131,8 @@ template <class F> bool collision_checker::visit_near(const std::array<point, 4>
   double x0 = r[0].x, y0 = r[0].y, x1 = r[0].x, y1 = r[0].y;
   for (const auto& q : r)
     x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
-  const auto bucket = [&](double v, double o, int n) {
-    return std::clamp(static_cast<int>(std::floor((v - o) / bucket_size_)), 0, n - 1);
-  };
-  for (int by = bucket(y0, bucket_origin_.y, buckets_y_);
-       by <= bucket(y1, bucket_origin_.y, buckets_y_); ++by)
-    for (int bx = bucket(x0, bucket_origin_.x, buckets_x_);
-         bx <= bucket(x1, bucket_origin_.x, buckets_x_); ++bx)
+  for (int by = bucket_y(y0); by <= bucket_y(y1); ++by)
+    for (int bx = bucket_x(x0); bx <= bucket_x(x1); ++bx)
       for (const std::uint32_t i : buckets_[static_cast<std::size_t>(by) * buckets_x_ + bx]) {
         const auto& b = boxes_[i];
         if (b[0] > x1 || b[2] < x0 || b[1] > y1 || b[3] < y0) continue;

@@ -6,7 +6,9 @@
 // never calls a pose free whose rectangle overlaps an obstacle (touching counts as overlap).
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "mhs/parking/occupancy.hpp"
@@ -64,6 +66,12 @@ private:
   int buckets_x_ = 0, buckets_y_ = 0;
   point bucket_origin_;
   std::vector<std::vector<std::uint32_t>> buckets_;
+  /// The bucket column (row) of coordinate x (y), clamped to the grid of buckets.
+  int bucket_x(double x) const { return bucket_of(x, bucket_origin_.x, buckets_x_); }
+  int bucket_y(double y) const { return bucket_of(y, bucket_origin_.y, buckets_y_); }
+  int bucket_of(double v, double origin, int n) const {
+    return std::clamp(static_cast<int>(std::floor((v - origin) / bucket_size_)), 0, n - 1);
+  }
   mutable collision_stats stats_; // counters only; no effect on results
 };
 
