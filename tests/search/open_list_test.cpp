@@ -11,7 +11,7 @@ namespace {
 
 TEST(OpenList, MatchesReferenceUnderRandomOperations) {
   std::mt19937 rng(7);
-  mhs::open_list<double> heap;
+  mhs::open_list<> heap;
   std::map<mhs::node_index, std::pair<double, double>> ref; // node -> (key, g)
   const auto best = [&] {
     auto it = ref.begin();
@@ -25,7 +25,9 @@ TEST(OpenList, MatchesReferenceUnderRandomOperations) {
     const int op = static_cast<int>(rng() % 4);
     const auto n = static_cast<mhs::node_index>(rng() % 300);
     if (op <= 1) {
-      const double k = static_cast<double>(rng() % 50), g = static_cast<double>(rng() % 7);
+      // Negative and fractional values too: the heap orders by the keys' bit patterns.
+      const double k = (static_cast<double>(rng() % 50) - 25.0) * 0.75;
+      const double g = (static_cast<double>(rng() % 7) - 2.0) * 0.5;
       heap.push_or_update(n, k, g);
       ref[n] = {k, g};
     } else if (op == 2) {
@@ -35,8 +37,8 @@ TEST(OpenList, MatchesReferenceUnderRandomOperations) {
       const auto it = best();
       ASSERT_EQ(heap.min_key(), it->second.first);
       const auto top = heap.top();
-      ASSERT_EQ(top.key, it->second.first);
-      ASSERT_EQ(top.g, it->second.second); // ties broken the same way
+      ASSERT_EQ(top.key(), it->second.first);
+      ASSERT_EQ(top.g(), it->second.second); // ties broken the same way
       ref.erase(heap.pop());
     }
     ASSERT_EQ(heap.size(), ref.size());
@@ -45,10 +47,8 @@ TEST(OpenList, MatchesReferenceUnderRandomOperations) {
 }
 
 TEST(OpenList, EmptyMinKeyIsInfinite) {
-  mhs::open_list<double> heap;
+  mhs::open_list<> heap;
   EXPECT_TRUE(std::isinf(heap.min_key()));
-  mhs::open_list<int> iheap;
-  EXPECT_EQ(iheap.min_key(), std::numeric_limits<int>::max());
 }
 
 } // namespace

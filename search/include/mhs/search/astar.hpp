@@ -103,7 +103,7 @@ public:
 private:
   const P* problem_;
   node_table<P, 1> table_;
-  open_list<double> open_;
+  open_list<> open_;
 };
 
 /// One A* query (see astar_engine to reuse memory across queries).

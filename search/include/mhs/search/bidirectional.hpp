@@ -85,7 +85,7 @@ bidirectional_search(const P& forward, const B& backward, const typename P::stat
   stop_watch watch(options.stop);
   node_table<P, 1> fwd_table(forward);
   node_table<B, 1> bwd_table(backward);
-  open_list<double> fwd_open, bwd_open;
+  open_list<> fwd_open, bwd_open;
   const double w = options.weight;
 
   double mu = std::numeric_limits<double>::infinity();

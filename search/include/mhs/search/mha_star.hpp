@@ -72,7 +72,7 @@ smha_star(const P& problem, const typename P::state_type& start, const Goal& is_
   result.stats.expansions_per_queue.assign(n_queues, 0);
   stop_watch watch(options.stop);
   node_table<P, n_queues> table(problem);
-  std::array<open_list<double>, n_queues> open;
+  std::array<open_list<>, n_queues> open;
   const double w1 = options.w1, w2 = options.w2;
   const auto eval_h =
       detail::make_eval<cost>(anchor, inadmissible, std::make_index_sequence<n_inad>{});
@@ -180,7 +180,7 @@ imha_star(const P& problem, const typename P::state_type& start, const Goal& is_
         ((void)Q, node_table<P, n_queues>(problem))...};
   }
   (std::make_index_sequence<n_queues>{});
-  std::array<open_list<double>, n_queues> open;
+  std::array<open_list<>, n_queues> open;
   std::array<node_index, n_queues> best_goal;
   best_goal.fill(no_node);
   const double w1 = options.w1, w2 = options.w2;

@@ -1,65 +1,65 @@
 // An indexed d-ary min-heap of node indices with decrease-key (any key change, in fact).
-// push / update / pop are O(d log_d n); contains and min_key are O(1). Ties on the primary key
-// go to the entry with the larger g (deeper first), which cuts expansions on grids and tiles.
+// push / update / pop are O(d log_d n); contains and min_key are O(1). Ties on the key go to the
+// entry with the larger g (deeper first), which cuts expansions on grids and tiles.
+// Each entry's priority is kept as two unsigned integers whose order is the (key, -g) order, so
+// comparing two entries is two integer compares combined without a branch: choosing the least of
+// a node's children then costs no mispredicted jumps, which is most of a pop's time otherwise.
 #pragma once
 
+#include <algorithm>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
-#include <utility>
 #include <vector>
 
 #include "mhs/search/node_table.hpp"
 
 namespace mhs {
 
-template <class Cost, std::size_t Arity = 4> class open_list {
+template <std::size_t Arity = 4> class open_list {
   static_assert(Arity >= 2, "mhs::open_list: arity must be at least 2");
 
 public:
-  /// 16 bytes for double keys, so a node's four children share one cache line. The tie-break
-  /// is stored as float: it only orders entries of equal key, so rounding cannot break a bound.
+  /// 16 bytes, so a node's four children share one cache line. The tie-break is the g value
+  /// as a float: it only orders entries of equal key, so rounding cannot break a bound.
   struct entry {
-    Cost key; ///< priority, smaller first
-    float g;  ///< tie-break, larger first
+    std::uint64_t rank; ///< the key's bits, mapped so that unsigned order is the key's order
+    std::uint32_t tie;  ///< g's float bits, mapped so that unsigned order is descending g
     node_index node;
+
+    double key() const { return from_rank(rank); }
+    float g() const {
+      const std::uint32_t b = ~tie;
+      return std::bit_cast<float>(b & 0x80000000u ? b ^ 0x80000000u : ~b);
+    }
   };
 
   bool empty() const { return heap_.empty(); }
   std::size_t size() const { return heap_.size(); }
   const entry& top() const { return heap_.front(); }
 
-  /// Smallest key, or +infinity (max for integers) when empty.
-  Cost min_key() const {
-    if (heap_.empty()) {
-      if constexpr (std::numeric_limits<Cost>::has_infinity)
-        return std::numeric_limits<Cost>::infinity();
-      else
-        return std::numeric_limits<Cost>::max();
-    }
-    return heap_.front().key;
+  /// Smallest key, or +infinity when empty.
+  double min_key() const {
+    return heap_.empty() ? std::numeric_limits<double>::infinity() : heap_.front().key();
   }
 
   bool contains(node_index n) const { return n < pos_.size() && pos_[n] != absent; }
 
   /// Inserts n, or moves it to its new key if already present.
-  void push_or_update(node_index n, Cost key, double g_value) {
-    const auto g = static_cast<float>(g_value);
+  void push_or_update(node_index n, double key, double g) {
+    const entry e{to_rank(key), tie_of(static_cast<float>(g)), n};
     if (n >= pos_.size()) pos_.resize(std::max<std::size_t>(n + 1, pos_.size() * 2), absent);
     if (pos_[n] == absent) {
-      pos_[n] = static_cast<std::uint32_t>(heap_.size());
-      heap_.push_back(entry{key, g, n});
-      sift_up(heap_.size() - 1);
+      heap_.push_back(e);
+      sift_up(heap_.size() - 1, e);
       return;
     }
     const std::size_t i = pos_[n];
-    const entry old = heap_[i];
-    heap_[i].key = key;
-    heap_[i].g = g;
-    if (before(heap_[i], old))
-      sift_up(i);
+    if (before(e, heap_[i]))
+      sift_up(i, e);
     else
-      sift_down(i);
+      sift_down(i, e);
   }
 
   node_index pop() {
@@ -81,8 +81,22 @@ public:
 private:
   static constexpr std::uint32_t absent = std::numeric_limits<std::uint32_t>::max();
 
+  /// Order-preserving maps from IEEE bits to unsigned integers: negative values have every bit
+  /// flipped, non-negative ones only the sign bit.
+  static std::uint64_t to_rank(double key) {
+    const auto b = std::bit_cast<std::uint64_t>(key + 0.0); // -0 ranks as +0
+    return b & 0x8000000000000000ull ? ~b : b ^ 0x8000000000000000ull;
+  }
+  static double from_rank(std::uint64_t r) {
+    return std::bit_cast<double>(r & 0x8000000000000000ull ? r ^ 0x8000000000000000ull : ~r);
+  }
+  static std::uint32_t tie_of(float g) {
+    const auto b = std::bit_cast<std::uint32_t>(g + 0.0f);
+    return ~(b & 0x80000000u ? ~b : b ^ 0x80000000u);
+  }
+
   static bool before(const entry& a, const entry& b) {
-    return a.key < b.key || (a.key == b.key && a.g > b.g);
+    return (a.rank < b.rank) | ((a.rank == b.rank) & (a.tie < b.tie));
   }
 
   void place(std::size_t i, const entry& e) {
@@ -95,13 +109,14 @@ private:
     const entry last = heap_.back();
     heap_.pop_back();
     if (i == heap_.size()) return;
-    place(i, last);
-    sift_up(i);
-    sift_down(pos_[last.node]);
+    if (i > 0 && before(last, heap_[(i - 1) / Arity]))
+      sift_up(i, last);
+    else
+      sift_down(i, last);
   }
 
-  void sift_up(std::size_t i) {
-    const entry e = heap_[i];
+  /// Places e at slot i or above it.
+  void sift_up(std::size_t i, const entry& e) {
     while (i > 0) {
       const std::size_t parent = (i - 1) / Arity;
       if (!before(e, heap_[parent])) break;
@@ -111,21 +126,27 @@ private:
     place(i, e);
   }
 
-  void sift_down(std::size_t i) {
-    const entry e = heap_[i];
+  /// Places e at slot i or below it.
+  void sift_down(std::size_t i, const entry& e) {
     const std::size_t n = heap_.size();
     for (;;) {
       const std::size_t first = i * Arity + 1;
       if (first >= n) break;
-      std::size_t best = first;
       const std::size_t last = std::min(first + Arity, n);
+      std::size_t best = first;
       for (std::size_t c = first + 1; c < last; ++c)
-        if (before(heap_[c], heap_[best])) best = c;
+        best = select(before(heap_[c], heap_[best]), c, best);
       if (!before(heap_[best], e)) break;
       place(i, heap_[best]);
       i = best;
     }
     place(i, e);
+  }
+
+  /// `take ? a : b` by masking, which the compiler cannot turn back into a jump.
+  static std::size_t select(bool take, std::size_t a, std::size_t b) {
+    const std::size_t mask = std::size_t{0} - static_cast<std::size_t>(take);
+    return (a & mask) | (b & ~mask);
   }
 
   std::vector<entry> heap_;
