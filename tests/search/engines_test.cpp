@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <concepts>
 #include <functional>
 #include <limits>
 #include <queue>
@@ -73,6 +74,18 @@ struct random_graph {
   }
 };
 
+/// The same graph with dense keys: the engines that never reopen then keep each node at its
+/// vertex's index (direct_node_table) instead of in a keyed table.
+struct dense_random_graph : random_graph {
+  std::size_t key_bound() const { return out.size(); }
+};
+static_assert(std::same_as<mhs::node_table<dense_random_graph, 1>,
+                           mhs::direct_node_table<dense_random_graph, 1>>);
+static_assert(std::same_as<mhs::node_table<dense_random_graph, 1, /*Reopens=*/true>,
+                           mhs::keyed_node_table<dense_random_graph, 1>>);
+static_assert(
+    std::same_as<mhs::node_table<random_graph, 1>, mhs::keyed_node_table<random_graph, 1>>);
+
 std::vector<double> dijkstra(const random_graph& g, std::uint32_t src) {
   std::vector<double> d(g.out.size(), std::numeric_limits<double>::infinity());
   using item = std::pair<double, std::uint32_t>;
@@ -102,48 +115,61 @@ struct zero {
   double operator()(std::uint32_t) const { return 0.0; }
 };
 
-// The engines under test, each with its suboptimality bound for (w1, w2).
-struct astar_engine {
+// The engines under test, each with its suboptimality bound for (w1, w2), on graph type G.
+template <class G> struct astar_engine {
+  using graph = G;
   static double bound(double w1, double w2) { return w1 * w2; }
-  static auto run(const random_graph& g, std::uint32_t s, std::uint32_t t, double w1, double w2,
+  static auto run(const G& g, std::uint32_t s, std::uint32_t t, double w1, double w2,
                   mhs::stop_condition stop = {}) {
     return mhs::astar(g, s, [t](std::uint32_t x) { return x == t; }, to_node{&g, t},
                       {.weight = w1 * w2, .stop = stop});
   }
 };
-struct smha_engine {
+template <class G> struct smha_engine {
+  using graph = G;
   static double bound(double w1, double w2) { return w1 * w2; }
-  static auto run(const random_graph& g, std::uint32_t s, std::uint32_t t, double w1, double w2,
+  static auto run(const G& g, std::uint32_t s, std::uint32_t t, double w1, double w2,
                   mhs::stop_condition stop = {}) {
     return mhs::smha_star(g, s, [t](std::uint32_t x) { return x == t; }, to_node{&g, t},
                           std::tuple{scaled{{&g, t}}, zero{}}, {.w1 = w1, .w2 = w2, .stop = stop});
   }
 };
-struct imha_engine {
+template <class G> struct imha_engine {
+  using graph = G;
   static double bound(double w1, double w2) { return w1 * w2; }
-  static auto run(const random_graph& g, std::uint32_t s, std::uint32_t t, double w1, double w2,
+  static auto run(const G& g, std::uint32_t s, std::uint32_t t, double w1, double w2,
                   mhs::stop_condition stop = {}) {
     return mhs::imha_star(g, s, [t](std::uint32_t x) { return x == t; }, to_node{&g, t},
                           std::tuple{scaled{{&g, t}}, zero{}}, {.w1 = w1, .w2 = w2, .stop = stop});
   }
 };
-struct bidirectional_engine {
+template <class G> struct bidirectional_engine {
+  using graph = G;
   static double bound(double w1, double w2) { return w1 * w2; }
-  static auto run(const random_graph& g, std::uint32_t s, std::uint32_t t, double w1, double w2,
+  static auto run(const G& g, std::uint32_t s, std::uint32_t t, double w1, double w2,
                   mhs::stop_condition stop = {}) {
-    const random_graph back = g.reversed();
+    const G back{g.reversed()};
     return mhs::bidirectional_search(g, back, s, t, to_node{&g, t}, to_node{&g, s},
-                                     mhs::same_key_connector<random_graph>{&g},
+                                     mhs::same_key_connector<G>{&g},
                                      {.weight = w1 * w2, .stop = stop});
   }
 };
 
+/// A random graph of type E::graph.
+template <class E> typename E::graph make_graph(std::uint32_t n, int degree, unsigned seed) {
+  return typename E::graph{random_graph::make(n, degree, seed)};
+}
+
 template <class E> class EngineInvariants : public ::testing::Test {};
-using engines = ::testing::Types<astar_engine, smha_engine, imha_engine, bidirectional_engine>;
+using engines =
+    ::testing::Types<astar_engine<random_graph>, smha_engine<random_graph>,
+                     imha_engine<random_graph>, bidirectional_engine<random_graph>,
+                     astar_engine<dense_random_graph>, smha_engine<dense_random_graph>,
+                     imha_engine<dense_random_graph>, bidirectional_engine<dense_random_graph>>;
 TYPED_TEST_SUITE(EngineInvariants, engines);
 
 TYPED_TEST(EngineInvariants, CostWithinBoundAndPathIsReal) {
-  const random_graph g = random_graph::make(400, 4, 11);
+  const auto g = make_graph<TypeParam>(400, 4, 11);
   const std::pair<double, double> weights[] = {{1, 1}, {1.5, 1.5}, {2, 2}, {3, 1.5}};
   std::mt19937 rng(3);
   int checked = 0;
@@ -176,7 +202,7 @@ TYPED_TEST(EngineInvariants, CostWithinBoundAndPathIsReal) {
 }
 
 TYPED_TEST(EngineInvariants, ExpansionLimitStops) {
-  const random_graph g = random_graph::make(2000, 3, 5);
+  const auto g = make_graph<TypeParam>(2000, 3, 5);
   // Find a far, reachable pair.
   const auto d = dijkstra(g, 0);
   std::uint32_t far = 0;
@@ -189,7 +215,7 @@ TYPED_TEST(EngineInvariants, ExpansionLimitStops) {
 }
 
 TYPED_TEST(EngineInvariants, CancelStops) {
-  const random_graph g = random_graph::make(2000, 3, 5);
+  const auto g = make_graph<TypeParam>(2000, 3, 5);
   std::atomic<bool> cancel{true};
   const auto r = TypeParam::run(g, 0, 1999, 1, 1, {.cancel = &cancel, .check_every = 1});
   EXPECT_EQ(r.status, mhs::status::stopped);
@@ -197,7 +223,7 @@ TYPED_TEST(EngineInvariants, CancelStops) {
 }
 
 TYPED_TEST(EngineInvariants, StartIsGoal) {
-  const random_graph g = random_graph::make(50, 3, 2);
+  const auto g = make_graph<TypeParam>(50, 3, 2);
   const auto r = TypeParam::run(g, 7, 7, 2, 2);
   ASSERT_TRUE(r.solved());
   EXPECT_EQ(r.cost, 0.0);

@@ -25,12 +25,13 @@ struct relax_outcome {
 
 /// Offers (state s, cost g via parent) to the table; `eval_h(state, h_array&)` fills heuristics.
 /// With Reopen false, an expanded node is left alone whatever g is offered.
-template <bool Reopen, class P, std::size_t NH, class EvalH>
-relax_outcome relax(node_table<P, NH>& table, const typename P::key_type& k,
-                    const typename P::state_type& s, typename P::cost_type g, node_index parent,
-                    const EvalH& eval_h) {
-  using table_t = node_table<P, NH>;
-  using node = typename table_t::node;
+template <bool Reopen, class Table, class EvalH>
+[[gnu::always_inline]] inline relax_outcome
+relax(Table& table, const typename Table::key_type& k, const typename Table::state_type& s,
+      typename Table::cost_type g, node_index parent, const EvalH& eval_h) {
+  static_assert(!Reopen || Table::reassigns_keys,
+                "mhs: reopening needs node storage that can give a key to a fresh node");
+  using node = typename Table::node;
   const node_index existing = table.find(k);
   if (existing == no_node) {
     node n{s, g, {}, parent, 0};
@@ -39,7 +40,7 @@ relax_outcome relax(node_table<P, NH>& table, const typename P::key_type& k,
   }
   node& old = table[existing];
   if (!(g < old.g)) return {existing, false, false};
-  constexpr bool same_state = std::same_as<typename P::state_type, typename P::key_type>;
+  constexpr bool same_state = std::same_as<typename Table::state_type, typename Table::key_type>;
   if (old.flags & flag_expanded) {
     if constexpr (!Reopen) return {existing, false, false};
     node n{s, g, old.h, parent, old.flags};
@@ -58,11 +59,11 @@ relax_outcome relax(node_table<P, NH>& table, const typename P::key_type& k,
 
 /// Counts and reports a successor `next` reached from `parent` (at g_parent) by an edge of cost c,
 /// then relaxes it.
-template <bool Reopen, class P, std::size_t NH, class Stats, class Visitor, class EvalH>
-relax_outcome offer_successor(const P& problem, node_table<P, NH>& table, node_index parent,
-                              typename P::cost_type g_parent, const typename P::state_type& next,
-                              typename P::cost_type c, Stats& stats, Visitor& visitor,
-                              const EvalH& eval_h) {
+template <bool Reopen, class P, class Table, class Stats, class Visitor, class EvalH>
+[[gnu::always_inline]] inline relax_outcome
+offer_successor(const P& problem, Table& table, node_index parent, typename P::cost_type g_parent,
+                const typename P::state_type& next, typename P::cost_type c, Stats& stats,
+                Visitor& visitor, const EvalH& eval_h) {
   ++stats.generated;
   const auto g = static_cast<typename P::cost_type>(g_parent + c);
   notify_generate(visitor, next, g);

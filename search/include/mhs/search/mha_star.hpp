@@ -71,7 +71,7 @@ smha_star(const P& problem, const typename P::state_type& start, const Goal& is_
   search_result<state, cost> result;
   result.stats.expansions_per_queue.assign(n_queues, 0);
   stop_watch watch(options.stop);
-  node_table<P, n_queues> table(problem);
+  node_table<P, n_queues, /*Reopens=*/true> table(problem);
   std::array<open_list<>, n_queues> open;
   const double w1 = options.w1, w2 = options.w2;
   const auto eval_h =

@@ -1,13 +1,24 @@
-// Dense node storage plus a key -> node index map, shared by every engine.
-// Nodes live in one vector (indices stay valid as it grows). Keys map to the node that currently
-// owns them: through a flat array for dense_key_problem, otherwise an open-addressing hash table
-// with linear probing. find/insert are O(1) expected; nothing is ever erased.
+// Node storage shared by every engine, in two forms behind one interface (find, add, [], size,
+// clear, path_to):
+// - keyed_node_table: nodes in the order they are made, plus a key -> node map (a flat array for
+//   dense_key_problem, otherwise an open-addressing hash table with linear probing). A key can
+//   pass to a fresh node, which engines that reopen expanded states need.
+// - direct_node_table: a node's index is its key, for problems whose states are their own dense
+//   keys (grid cells, graph vertices) and engines that never reopen. One array access finds a
+//   node, neighbouring states are neighbours in memory, and clearing is O(1).
+// node_table<P, NH, Reopens> picks the form. find/add are O(1) (expected, when hashed).
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <concepts>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
+#include <memory>
+#include <new>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -122,9 +133,11 @@ private:
 
 } // namespace detail
 
-/// Node storage for problem P with NumHeuristics cached heuristic values per node.
-template <search_problem P, std::size_t NumHeuristics> class node_table {
+/// Node storage for problem P with NumHeuristics cached heuristic values per node, in the order
+/// the nodes are made.
+template <search_problem P, std::size_t NumHeuristics> class keyed_node_table {
 public:
+  static constexpr bool reassigns_keys = true;
   using state_type = typename P::state_type;
   using key_type = typename P::key_type;
   using cost_type = typename P::cost_type;
@@ -136,7 +149,7 @@ public:
                                                 4 * sizeof(node_index) +
                                                 NumHeuristics * (24 + sizeof(std::uint32_t));
 
-  explicit node_table(const P& problem) {
+  explicit keyed_node_table(const P& problem) {
     if constexpr (dense_key_problem<P>) dense_.assign(problem.key_bound(), no_node);
   }
 
@@ -194,5 +207,101 @@ private:
   std::vector<node_index> dense_;
   detail::hashed_key_index<key_type, typename key_hash_of<P>::type> hashed_;
 };
+
+/// A problem whose states are their own dense keys, so a node can live at its key's index.
+template <class P>
+concept self_keyed_dense_problem =
+    dense_key_problem<P> && std::same_as<typename P::state_type, typename P::key_type>;
+
+/// Node storage indexed by key (see the header comment). Memory for key_bound() nodes is
+/// reserved up front but only the pages of states reached are ever touched. A key never passes to
+/// a fresh node, so only engines that never reopen an expanded state can use it.
+template <self_keyed_dense_problem P, std::size_t NumHeuristics> class direct_node_table {
+public:
+  static constexpr bool reassigns_keys = false;
+  using state_type = typename P::state_type;
+  using key_type = typename P::key_type;
+  using cost_type = typename P::cost_type;
+  using node = search_node<state_type, cost_type, NumHeuristics>;
+  static_assert(std::is_trivially_destructible_v<node>);
+
+  /// Memory one reached node costs (node, stamp, and an open-list entry plus position per
+  /// queue), for turning a memory budget into max_nodes.
+  static constexpr std::size_t bytes_per_node =
+      sizeof(node) + sizeof(std::uint32_t) + NumHeuristics * (24 + sizeof(std::uint32_t));
+
+  explicit direct_node_table(const P& problem)
+      : bound_(problem.key_bound()), nodes_(std::allocator<node>{}.allocate(bound_)),
+        // calloc: a large zeroed block comes from fresh pages, faulted in only when used.
+        stamps_(static_cast<std::uint32_t*>(std::calloc(bound_, sizeof(std::uint32_t)))) {
+    if (!stamps_) throw std::bad_alloc();
+  }
+  direct_node_table(const direct_node_table&) = delete;
+  direct_node_table& operator=(const direct_node_table&) = delete;
+  direct_node_table(direct_node_table&& o) noexcept
+      : bound_(o.bound_), nodes_(std::exchange(o.nodes_, nullptr)), stamps_(std::move(o.stamps_)),
+        stamp_(o.stamp_), size_(o.size_) {}
+  direct_node_table& operator=(direct_node_table&&) = delete;
+  ~direct_node_table() {
+    if (nodes_) std::allocator<node>{}.deallocate(nodes_, bound_);
+  }
+
+  /// Forgets every node in O(1): a node exists only while its stamp is the current one.
+  void clear() {
+    size_ = 0;
+    if (++stamp_ != 0) return;
+    std::fill(stamps_.get(), stamps_.get() + bound_, 0u); // once every 2^32 - 1 clears
+    stamp_ = 1;
+  }
+
+  node_index find(const key_type& k) const {
+    return k < bound_ && stamps_.get()[k] == stamp_ ? static_cast<node_index>(k) : no_node;
+  }
+
+  /// Makes the node for key k, which must not exist yet.
+  node_index add(const key_type& k, node n) {
+    std::construct_at(nodes_ + k, std::move(n));
+    stamps_.get()[k] = stamp_;
+    ++size_;
+    return static_cast<node_index>(k);
+  }
+
+  node& operator[](node_index i) { return nodes_[i]; }
+  const node& operator[](node_index i) const { return nodes_[i]; }
+  std::size_t size() const { return size_; }
+
+  std::vector<state_type> path_to(node_index i) const {
+    std::vector<state_type> path;
+    for (; i != no_node; i = nodes_[i].parent)
+      path.push_back(nodes_[i].state);
+    return {path.rbegin(), path.rend()};
+  }
+
+private:
+  struct free_deleter {
+    void operator()(std::uint32_t* p) const { std::free(p); }
+  };
+  std::size_t bound_;
+  node* nodes_;
+  std::unique_ptr<std::uint32_t, free_deleter> stamps_;
+  std::uint32_t stamp_ = 1;
+  std::size_t size_ = 0;
+};
+
+namespace detail {
+template <class P, std::size_t NH, bool Direct> struct node_table_choice {
+  using type = keyed_node_table<P, NH>;
+};
+template <class P, std::size_t NH> struct node_table_choice<P, NH, true> {
+  using type = direct_node_table<P, NH>;
+};
+} // namespace detail
+
+/// The node storage for an engine on P: direct when P's states are their own dense keys and the
+/// engine never reopens an expanded state (Reopens false), keyed otherwise.
+template <search_problem P, std::size_t NumHeuristics, bool Reopens = false>
+using node_table =
+    typename detail::node_table_choice<P, NumHeuristics,
+                                       self_keyed_dense_problem<P> && !Reopens>::type;
 
 } // namespace mhs
