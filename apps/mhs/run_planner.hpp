@@ -26,7 +26,8 @@ inline stop_condition stop_for(const planner_options& o, std::size_t bytes_per_n
 template <class P, class Goal, class Anchor, class... Inad>
 auto run_planner(const planner_options& o, const P& problem, const typename P::state_type& start,
                  const Goal& goal, const Anchor& anchor, const std::tuple<Inad...>& inadmissible) {
-  const std::size_t node_bytes = node_table<P, 1 + sizeof...(Inad)>::bytes_per_node;
+  // The keyed table's figure: it is the larger of the two forms, and the one SMHA* always uses.
+  const std::size_t node_bytes = keyed_node_table<P, 1 + sizeof...(Inad)>::bytes_per_node;
   if constexpr (sizeof...(Inad) > 0) {
     if (o.which == planner::smha)
       return smha_star(problem, start, goal, anchor, inadmissible,

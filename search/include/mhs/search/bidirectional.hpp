@@ -166,9 +166,9 @@ bidirectional_search(const P& forward, const B& backward, const typename P::stat
   }
 
   if (result.status == status::solved) {
-    result.path = fwd_table.path_to(meet_fwd);
+    result.path = path_to(fwd_table, meet_fwd);
     result.path.insert(result.path.end(), meet_join.bridge.begin(), meet_join.bridge.end());
-    std::vector<state> back = bwd_table.path_to(meet_bwd);
+    std::vector<state> back = path_to(bwd_table, meet_bwd);
     // With an exact join the meeting state is on both halves: keep it once.
     if (meet_join.bridge.empty() && !back.empty() && !result.path.empty() &&
         forward.key(back.back()) == forward.key(result.path.back()))

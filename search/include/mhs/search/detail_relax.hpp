@@ -87,7 +87,7 @@ template <class Result, class Table>
 void finish(Result& result, const Table& table, node_index goal, std::size_t nodes,
             const stop_watch& watch) {
   if (result.status == status::solved) {
-    result.path = table.path_to(goal);
+    result.path = path_to(table, goal);
     result.cost = table[goal].g;
   }
   result.stats.nodes = nodes;

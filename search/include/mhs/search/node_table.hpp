@@ -1,5 +1,5 @@
 // Node storage shared by every engine, in two forms behind one interface (find, add, [], size,
-// clear, path_to):
+// clear; path_to reads either):
 // - keyed_node_table: nodes in the order they are made, plus a key -> node map (a flat array for
 //   dense_key_problem, otherwise an open-addressing hash table with linear probing). A key can
 //   pass to a fresh node, which engines that reopen expanded states need.
@@ -131,17 +131,24 @@ private:
   std::size_t count_ = 0;
 };
 
-} // namespace detail
-
-/// Node storage for problem P with NumHeuristics cached heuristic values per node, in the order
-/// the nodes are made.
-template <search_problem P, std::size_t NumHeuristics> class keyed_node_table {
-public:
-  static constexpr bool reassigns_keys = true;
+/// The types both node tables name.
+template <class P, std::size_t NumHeuristics> struct node_types {
   using state_type = typename P::state_type;
   using key_type = typename P::key_type;
   using cost_type = typename P::cost_type;
   using node = search_node<state_type, cost_type, NumHeuristics>;
+};
+
+} // namespace detail
+
+/// Node storage for problem P with NumHeuristics cached heuristic values per node, in the order
+/// the nodes are made.
+template <search_problem P, std::size_t NumHeuristics>
+class keyed_node_table : public detail::node_types<P, NumHeuristics> {
+public:
+  using typename detail::node_types<P, NumHeuristics>::key_type;
+  using typename detail::node_types<P, NumHeuristics>::node;
+  static constexpr bool reassigns_keys = true;
 
   /// Memory one node costs across the engine (node, key, hash slots at <= 3/4 load, and an
   /// open-list entry plus position per queue), for turning a memory budget into max_nodes.
@@ -193,14 +200,6 @@ public:
   const node& operator[](node_index i) const { return nodes_[i]; }
   std::size_t size() const { return nodes_.size(); }
 
-  /// States from the root to node i, following parent links.
-  std::vector<state_type> path_to(node_index i) const {
-    std::vector<state_type> path;
-    for (; i != no_node; i = nodes_[i].parent)
-      path.push_back(nodes_[i].state);
-    return {path.rbegin(), path.rend()};
-  }
-
 private:
   detail::block_vector<node> nodes_;
   detail::block_vector<key_type> keys_; // key of every node, for hashing and for clear()
@@ -216,13 +215,12 @@ concept self_keyed_dense_problem =
 /// Node storage indexed by key (see the header comment). Memory for key_bound() nodes is
 /// reserved up front but only the pages of states reached are ever touched. A key never passes to
 /// a fresh node, so only engines that never reopen an expanded state can use it.
-template <self_keyed_dense_problem P, std::size_t NumHeuristics> class direct_node_table {
+template <self_keyed_dense_problem P, std::size_t NumHeuristics>
+class direct_node_table : public detail::node_types<P, NumHeuristics> {
 public:
+  using typename detail::node_types<P, NumHeuristics>::key_type;
+  using typename detail::node_types<P, NumHeuristics>::node;
   static constexpr bool reassigns_keys = false;
-  using state_type = typename P::state_type;
-  using key_type = typename P::key_type;
-  using cost_type = typename P::cost_type;
-  using node = search_node<state_type, cost_type, NumHeuristics>;
   static_assert(std::is_trivially_destructible_v<node>);
 
   /// Memory one reached node costs (node, stamp, and an open-list entry plus position per
@@ -270,13 +268,6 @@ public:
   const node& operator[](node_index i) const { return nodes_[i]; }
   std::size_t size() const { return size_; }
 
-  std::vector<state_type> path_to(node_index i) const {
-    std::vector<state_type> path;
-    for (; i != no_node; i = nodes_[i].parent)
-      path.push_back(nodes_[i].state);
-    return {path.rbegin(), path.rend()};
-  }
-
 private:
   struct free_deleter {
     void operator()(std::uint32_t* p) const { std::free(p); }
@@ -287,6 +278,15 @@ private:
   std::uint32_t stamp_ = 1;
   std::size_t size_ = 0;
 };
+
+/// States from the root to node i of either table, following parent links.
+template <class Table>
+std::vector<typename Table::state_type> path_to(const Table& table, node_index i) {
+  std::vector<typename Table::state_type> path;
+  for (; i != no_node; i = table[i].parent)
+    path.push_back(table[i].state);
+  return {path.rbegin(), path.rend()};
+}
 
 namespace detail {
 template <class P, std::size_t NH, bool Direct> struct node_table_choice {
