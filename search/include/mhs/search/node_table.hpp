@@ -232,7 +232,10 @@ public:
       : bound_(problem.key_bound()), nodes_(std::allocator<node>{}.allocate(bound_)),
         // calloc: a large zeroed block comes from fresh pages, faulted in only when used.
         stamps_(static_cast<std::uint32_t*>(std::calloc(bound_, sizeof(std::uint32_t)))) {
-    if (!stamps_) throw std::bad_alloc();
+    if (!stamps_) {
+      std::allocator<node>{}.deallocate(nodes_, bound_);
+      throw std::bad_alloc();
+    }
   }
   direct_node_table(const direct_node_table&) = delete;
   direct_node_table& operator=(const direct_node_table&) = delete;
