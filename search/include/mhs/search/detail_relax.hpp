@@ -25,6 +25,8 @@ struct relax_outcome {
 
 /// Offers (state s, cost g via parent) to the table; `eval_h(state, h_array&)` fills heuristics.
 /// With Reopen false, an expanded node is left alone whatever g is offered.
+/// It and offer_successor run once per successor and are forced inline: in the bench and the CLI
+/// g++ otherwise keeps them out of line (a quarter of the grid A* profile, call overhead included).
 template <bool Reopen, class Table, class EvalH>
 [[gnu::always_inline]] inline relax_outcome
 relax(Table& table, const typename Table::key_type& k, const typename Table::state_type& s,
