@@ -27,6 +27,23 @@ const lot_case& find_case(const std::vector<lot_case>& cases, const std::string&
   throw std::runtime_error("no case " + name);
 }
 
+/// Plans lot case `name` for the TPCAP car, bidirectionally, with `planner`; a solved plan must
+/// pass the exact verifier.
+plan_result plan_checked(const std::vector<lot_case>& cases, const std::string& name,
+                         planner_kind planner) {
+  const vehicle v = tpcap_vehicle();
+  plan_options o;
+  o.planner = planner;
+  o.bidirectional = true;
+  const scenario s = as_scenario(find_case(cases, name));
+  auto r = plan(s, v, o);
+  if (r.status == "solved") {
+    const auto errors = verify::check_plan(s, v, r);
+    EXPECT_TRUE(errors.empty()) << name << ": " << errors.front();
+  }
+  return r;
+}
+
 TEST(Lot, DefaultLotHasTwentyEightSlotsEachEnteredAndLeft) {
   const auto cases = generate_lot({}, tpcap_vehicle());
   ASSERT_EQ(cases.size(), 56u);
@@ -76,18 +93,11 @@ INSTANTIATE_TEST_SUITE_P(Layouts, LotGeometry,
                          [](const auto& info) { return to_string(info.param); });
 
 TEST(Lot, FarSlotIsReachedOnlyAroundTheIsland) {
-  const vehicle v = tpcap_vehicle();
-  const auto cases = generate_lot({}, v);
-  plan_options o;
-  o.planner = planner_kind::hybrid_astar;
-  o.bidirectional = true;
+  const auto cases = generate_lot({}, tpcap_vehicle());
   for (const auto& [name, lo, hi] :
        {std::tuple{"parallel_enter_27", 80.0, 110.0}, std::tuple{"parallel_enter_2", 5.0, 25.0}}) {
-    const scenario s = as_scenario(find_case(cases, name));
-    const auto r = plan(s, v, o);
+    const auto r = plan_checked(cases, name, planner_kind::hybrid_astar);
     ASSERT_EQ(r.status, "solved") << name;
-    const auto errors = verify::check_plan(s, v, r);
-    EXPECT_TRUE(errors.empty()) << name << ": " << errors.front();
     EXPECT_GE(r.kpis.path_length_m, lo) << name;
     EXPECT_LE(r.kpis.path_length_m, hi) << name;
   }
@@ -97,15 +107,10 @@ TEST(Lot, FarSlotIsReachedOnlyAroundTheIsland) {
 // queues to reverse all the way to the entry (50 to 90 m); told which way the car faces, they
 // turn round instead, and the plan reverses no more than a slot's manoeuvre.
 TEST(Lot, LeavingAFarParallelSlotTurnsRoundInsteadOfReversingOut) {
-  const vehicle v = tpcap_vehicle();
-  const auto cases = generate_lot({}, v);
-  plan_options o;
-  o.planner = planner_kind::smha;
-  o.bidirectional = true;
+  const auto cases = generate_lot({}, tpcap_vehicle());
   for (int slot = 15; slot <= 28; ++slot) {
     const std::string name = "parallel_exit_" + std::to_string(slot);
-    const scenario s = as_scenario(find_case(cases, name));
-    const auto r = plan(s, v, o);
+    const auto r = plan_checked(cases, name, planner_kind::smha);
     ASSERT_EQ(r.status, "solved") << name;
     EXPECT_GT(r.kpis.path_length_m, 40.0) << name; // the way round the island
     EXPECT_LT(r.kpis.reverse_length_m, 10.0) << name;
