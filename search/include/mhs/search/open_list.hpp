@@ -28,11 +28,8 @@ public:
     std::uint32_t tie;  ///< g's float bits, mapped so that unsigned order is descending g
     node_index node;
 
-    double key() const { return from_rank(rank); }
-    float g() const {
-      const std::uint32_t b = ~tie;
-      return std::bit_cast<float>(b & 0x80000000u ? b ^ 0x80000000u : ~b);
-    }
+    double key() const { return std::bit_cast<double>(from_ordered(rank)); }
+    float g() const { return std::bit_cast<float>(from_ordered(~tie)); }
   };
 
   bool empty() const { return heap_.empty(); }
@@ -81,18 +78,22 @@ public:
 private:
   static constexpr std::uint32_t absent = std::numeric_limits<std::uint32_t>::max();
 
-  /// Order-preserving maps from IEEE bits to unsigned integers: negative values have every bit
-  /// flipped, non-negative ones only the sign bit.
-  static std::uint64_t to_rank(double key) {
-    const auto b = std::bit_cast<std::uint64_t>(key + 0.0); // -0 ranks as +0
-    return b & 0x8000000000000000ull ? ~b : b ^ 0x8000000000000000ull;
+  /// The order-preserving map from IEEE bits to an unsigned integer, and its inverse: negative
+  /// values have every bit flipped, non-negative ones only the sign bit.
+  template <class U> static U to_ordered(U bits) {
+    constexpr U sign = U{1} << (8 * sizeof(U) - 1);
+    return bits & sign ? ~bits : bits ^ sign;
   }
-  static double from_rank(std::uint64_t r) {
-    return std::bit_cast<double>(r & 0x8000000000000000ull ? r ^ 0x8000000000000000ull : ~r);
+  template <class U> static U from_ordered(U r) {
+    constexpr U sign = U{1} << (8 * sizeof(U) - 1);
+    return r & sign ? r ^ sign : ~r;
+  }
+  // Adding zero makes -0 rank as +0.
+  static std::uint64_t to_rank(double key) {
+    return to_ordered(std::bit_cast<std::uint64_t>(key + 0.0));
   }
   static std::uint32_t tie_of(float g) {
-    const auto b = std::bit_cast<std::uint32_t>(g + 0.0f);
-    return ~(b & 0x80000000u ? ~b : b ^ 0x80000000u);
+    return ~to_ordered(std::bit_cast<std::uint32_t>(g + 0.0f));
   }
 
   static bool before(const entry& a, const entry& b) {
