@@ -5,62 +5,68 @@
 
 namespace mhs::parking {
 
-std::array<point, 4> footprint(const vehicle& v, const pose2d& p, double inflate) {
-  const double c = std::cos(p.theta), s = std::sin(p.theta);
-  const auto at = [&](double dx, double dy) {
-    return point{p.x + c * dx - s * dy, p.y + s * dx + c * dy};
-  };
-  const double hw = v.half_width() + inflate, front = v.front() + inflate,
-               rear = v.rear() - inflate;
-  return {at(rear, -hw), at(front, -hw), at(front, hw), at(rear, hw)};
-}
-
 namespace {
 
-double cross(point o, point a, point b) {
-  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
-}
-
-/// Closed segments intersect (touching included).
-bool segments_meet(point a, point b, point c, point d) {
-  const double d1 = cross(c, d, a), d2 = cross(c, d, b), d3 = cross(a, b, c), d4 = cross(a, b, d);
-  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
-    return true;
-  const auto on = [](point p, point q, point r) { // r on segment pq, given collinear
-    return std::min(p.x, q.x) <= r.x && r.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= r.y &&
-           r.y <= std::max(p.y, q.y);
-  };
-  return (d1 == 0 && on(c, d, a)) || (d2 == 0 && on(c, d, b)) || (d3 == 0 && on(a, b, c)) ||
-         (d4 == 0 && on(a, b, d));
-}
-
-/// Point in simple polygon by winding number (any orientation).
-bool inside_polygon(point p, const polygon& poly) {
-  int wn = 0;
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const point a = poly[i], b = poly[(i + 1) % poly.size()];
-    if (a.y <= p.y) {
-      if (b.y > p.y && cross(a, b, p) > 0) ++wn;
-    } else if (b.y <= p.y && cross(a, b, p) < 0) {
-      --wn;
-    }
+/// The footprint at a pose in the car's own frame: a box centred at `centre` metres ahead of the
+/// rear axle, with half-extents hx along the axis and hy across it.
+struct car_box {
+  pose2d pose;
+  double c, s; ///< cos and sin of the heading
+  double centre, hx, hy;
+  /// World coordinates of the car-frame point (dx, dy) from the rear axle.
+  point world(double dx, double dy) const {
+    return {pose.x + c * dx - s * dy, pose.y + s * dx + c * dy};
   }
-  return wn != 0;
+  std::array<point, 4> corners() const { // counter-clockwise
+    return {world(centre - hx, -hy), world(centre + hx, -hy), world(centre + hx, hy),
+            world(centre - hx, hy)};
+  }
+  /// A world point in the box's frame (origin at the box's centre, x along the axis).
+  point local(point q) const {
+    const double dx = q.x - pose.x, dy = q.y - pose.y;
+    return {c * dx + s * dy - centre, -s * dx + c * dy};
+  }
+};
+
+car_box box_at(const vehicle& v, const pose2d& p, double c, double s, double inflate) {
+  const double back = v.rear() - inflate, front = v.front() + inflate;
+  return {p, c, s, (back + front) / 2, (front - back) / 2, v.half_width() + inflate};
 }
 
-bool inside_rectangle(point p, const std::array<point, 4>& r) {
-  for (std::size_t i = 0; i < 4; ++i)
-    if (cross(r[i], r[(i + 1) % 4], p) < 0) return false;
-  return true;
+/// Does the closed segment ab (box frame) meet the closed box [-hx, hx] x [-hy, hy]? Separating
+/// axes of a segment and a box: the box's two and the segment's normal.
+bool segment_meets_box(point a, point b, double hx, double hy) {
+  if (std::max(a.x, b.x) < -hx || std::min(a.x, b.x) > hx || std::max(a.y, b.y) < -hy ||
+      std::min(a.y, b.y) > hy)
+    return false;
+  const double nx = a.y - b.y, ny = b.x - a.x; // the segment's normal
+  // The box's centre (the origin) against the segment's line, and the box's half-extent on it.
+  return std::abs(nx * a.x + ny * a.y) <= std::abs(nx) * hx + std::abs(ny) * hy;
+}
+
+/// Closed box (in its frame) and simple polygon overlap: an edge meets the box, or else the box
+/// lies wholly inside (the winding number of its centre) or wholly outside.
+bool box_overlaps(const car_box& box, const polygon& poly) {
+  point a = box.local(poly.back());
+  int winding = 0;
+  for (const point& q : poly) {
+    const point b = box.local(q);
+    if (segment_meets_box(a, b, box.hx, box.hy)) return true;
+    const double side = a.x * b.y - a.y * b.x; // > 0: the origin is left of ab
+    if (a.y <= 0) {
+      if (b.y > 0 && side > 0) ++winding;
+    } else if (b.y <= 0 && side < 0) {
+      --winding;
+    }
+    a = b;
+  }
+  return winding != 0;
 }
 
 } // namespace
 
-bool rectangle_overlaps(const std::array<point, 4>& r, const polygon& poly) {
-  for (std::size_t i = 0; i < 4; ++i)
-    for (std::size_t j = 0; j < poly.size(); ++j)
-      if (segments_meet(r[i], r[(i + 1) % 4], poly[j], poly[(j + 1) % poly.size()])) return true;
-  return inside_rectangle(poly[0], r) || inside_polygon(r[0], poly);
+std::array<point, 4> footprint(const vehicle& v, const pose2d& p, double inflate) {
+  return box_at(v, p, std::cos(p.theta), std::sin(p.theta), inflate).corners();
 }
 
 collision_checker::collision_checker(const vehicle& v, const scenario& s,
@@ -124,15 +130,16 @@ bool collision_checker::free(const pose2d& p, double c, double s) const {
     return true;
   }
   ++stats_.exact;
-  return exact_free(p);
+  return exact_free(p, c, s);
 }
 
 template <class F> bool collision_checker::visit_near(const std::array<point, 4>& r, F&& f) const {
   double x0 = r[0].x, y0 = r[0].y, x1 = r[0].x, y1 = r[0].y;
   for (const auto& q : r)
     x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
-  for (int by = bucket_y(y0); by <= bucket_y(y1); ++by)
-    for (int bx = bucket_x(x0); bx <= bucket_x(x1); ++bx)
+  const int bx0 = bucket_x(x0), bx1 = bucket_x(x1), by0 = bucket_y(y0), by1 = bucket_y(y1);
+  for (int by = by0; by <= by1; ++by)
+    for (int bx = bx0; bx <= bx1; ++bx)
       for (const std::uint32_t i : buckets_[static_cast<std::size_t>(by) * buckets_x_ + bx]) {
         const auto& b = boxes_[i];
         if (b[0] > x1 || b[2] < x0 || b[1] > y1 || b[3] < y0) continue;
@@ -141,32 +148,32 @@ template <class F> bool collision_checker::visit_near(const std::array<point, 4>
   return false;
 }
 
-bool collision_checker::exact_free(const pose2d& p) const {
+bool collision_checker::exact_free(const pose2d& p, double c, double s) const {
   // As first_hit, but any hit will do: no allocation, no sorting, and the first overlap ends it.
   // A polygon spanning several buckets is tested once (a short list of those already tested).
-  const auto r = footprint(*vehicle_, p, margin_);
+  const car_box box = box_at(*vehicle_, p, c, s, margin_);
   std::array<std::uint32_t, 32> tested{};
   std::size_t n_tested = 0;
-  return !visit_near(r, [&](std::uint32_t i) {
+  return !visit_near(box.corners(), [&](std::uint32_t i) {
     if (std::find(tested.begin(), tested.begin() + n_tested, i) != tested.begin() + n_tested)
       return false;
-    if (rectangle_overlaps(r, scenario_->obstacles[i])) return true;
+    if (box_overlaps(box, scenario_->obstacles[i])) return true;
     if (n_tested < tested.size()) tested[n_tested++] = i; // a full list only repeats tests
     return false;
   });
 }
 
 int collision_checker::first_hit(const pose2d& p, double inflate) const {
-  const auto r = footprint(*vehicle_, p, inflate);
+  const car_box box = box_at(*vehicle_, p, std::cos(p.theta), std::sin(p.theta), inflate);
   std::vector<std::uint32_t> near;
-  visit_near(r, [&](std::uint32_t i) {
+  visit_near(box.corners(), [&](std::uint32_t i) {
     near.push_back(i);
     return false;
   });
   std::sort(near.begin(), near.end()); // file order: the first hit is the lowest index
   near.erase(std::unique(near.begin(), near.end()), near.end());
   for (const std::uint32_t i : near)
-    if (rectangle_overlaps(r, scenario_->obstacles[i])) return static_cast<int>(i);
+    if (box_overlaps(box, scenario_->obstacles[i])) return static_cast<int>(i);
   return -1;
 }
 

@@ -20,9 +20,6 @@ namespace mhs::parking {
 /// The four corners of the footprint at pose p, counter-clockwise, grown by `inflate` metres.
 std::array<point, 4> footprint(const vehicle& v, const pose2d& p, double inflate = 0.0);
 
-/// Exact test: does the rectangle `r` (convex, counter-clockwise) overlap the simple polygon?
-bool rectangle_overlaps(const std::array<point, 4>& r, const polygon& poly);
-
 struct collision_stats {
   std::uint64_t checks = 0, decided_free = 0, decided_hit = 0, exact = 0;
 };
@@ -49,7 +46,7 @@ public:
   const collision_stats& stats() const { return stats_; }
 
 private:
-  bool exact_free(const pose2d& p) const;
+  bool exact_free(const pose2d& p, double c, double s) const;
   /// Calls f(obstacle index) for each obstacle whose bounding box meets the rectangle's, bucket by
   /// bucket (one spanning several buckets comes once per bucket); true as soon as f returns true.
   template <class F> bool visit_near(const std::array<point, 4>& r, F&& f) const;
