@@ -106,10 +106,30 @@ inline void polar(double x, double y, double& r, double& theta) {
   theta = std::atan2(y, x);
 }
 
-/// The target (x, y, phi) in the start's frame, unit radius, with phi's sine and cosine computed
-/// once for every formula and symmetry that uses it.
+/// The target (x, y, phi) in the start's frame, unit radius, with what several formulas share
+/// computed once: phi's sine and cosine, and the points a = (x - sin phi, y - 1 + cos phi) and
+/// b = (x + sin phi, y - 1 - cos phi), with a's polar form and b's length.
 struct target {
   double x, y, phi, sin_phi, cos_phi;
+  double xi_a, eta_a, rho_a, theta_a;
+  double xi_b, eta_b, rho_b;
+
+  target(double x_, double y_, double phi_, double sin_, double cos_)
+      : x(x_), y(y_), phi(phi_), sin_phi(sin_), cos_phi(cos_), xi_a(x_ - sin_),
+        eta_a(y_ - 1 + cos_), xi_b(x_ + sin_), eta_b(y_ - 1 - cos_) {
+    polar(xi_a, eta_a, rho_a, theta_a);
+    rho_b = std::sqrt(xi_b * xi_b + eta_b * eta_b);
+  }
+};
+
+/// A target and its time-flip (x -> -x, phi -> -phi), reflection (y -> -y, phi -> -phi) and
+/// both, each prepared once for every formula.
+struct symmetric_targets {
+  target plain, time_flip, reflect, both;
+  explicit symmetric_targets(const target& q)
+      : plain(q), time_flip(-q.x, q.y, -q.phi, -q.sin_phi, q.cos_phi),
+        reflect(q.x, -q.y, -q.phi, -q.sin_phi, q.cos_phi),
+        both(-q.x, -q.y, q.phi, q.sin_phi, q.cos_phi) {}
 };
 
 /// Total length of a candidate, in units of the radius.
@@ -140,35 +160,28 @@ template <class Cost> struct best_path {
 // Each base formula solves for segment lengths (t, u, v) from the origin to (x, y, phi), unit
 // radius.
 
-inline bool lsl(const target& q, double& t, double& u, double& v) {
-  const auto [x, y, phi, sin_phi, cos_phi] = q; // 8.1
-  polar(x - sin_phi, y - 1 + cos_phi, u, t);
+inline bool lsl(const target& q, double& t, double& u, double& v) { // 8.1
+  u = q.rho_a;
+  t = q.theta_a;
   if (t < -eps) return false;
-  v = wrap_angle(phi - t);
+  v = wrap_angle(q.phi - t);
   return v >= -eps;
 }
 
-inline bool lsr(const target& q, double& t, double& u, double& v) {
-  const auto [x, y, phi, sin_phi, cos_phi] = q; // 8.2
-  double u1, t1;
-  polar(x + sin_phi, y - 1 - cos_phi, u1, t1);
-  u1 *= u1;
+inline bool lsr(const target& q, double& t, double& u, double& v) { // 8.2
+  const double u1 = q.rho_b * q.rho_b;
   if (u1 < 4) return false;
   u = std::sqrt(u1 - 4);
-  t = wrap_angle(t1 + std::atan2(2, u));
-  v = wrap_angle(t - phi);
+  t = wrap_angle(std::atan2(q.eta_b, q.xi_b) + std::atan2(2, u));
+  v = wrap_angle(t - q.phi);
   return t >= -eps && v >= -eps;
 }
 
-inline bool lrl(const target& q, double& t, double& u, double& v) {
-  const auto [x, y, phi, sin_phi, cos_phi] = q; // 8.3 / 8.4
-  const double xi = x - sin_phi, eta = y - 1 + cos_phi;
-  double u1, theta;
-  polar(xi, eta, u1, theta);
-  if (u1 > 4) return false;
-  u = -2 * std::asin(u1 / 4);
-  t = wrap_angle(theta + u / 2 + pi);
-  v = wrap_angle(phi - t + u);
+inline bool lrl(const target& q, double& t, double& u, double& v) { // 8.3 / 8.4
+  if (q.rho_a > 4) return false;
+  u = -2 * std::asin(q.rho_a / 4);
+  t = wrap_angle(q.theta_a + u / 2 + pi);
+  v = wrap_angle(q.phi - t + u);
   return t >= -eps && u <= eps;
 }
 
@@ -182,62 +195,48 @@ inline void tau_omega(double u, double v, double xi, double eta, double phi, dou
   omega = wrap_angle(tau - u + v - phi);
 }
 
-inline bool lrlr_same(const target& q, double& t, double& u, double& v) {
-  const auto [x, y, phi, sin_phi, cos_phi] = q; // 8.7
-  const double xi = x + sin_phi, eta = y - 1 - cos_phi;
-  const double rho = 0.25 * (2 + std::hypot(xi, eta));
+inline bool lrlr_same(const target& q, double& t, double& u, double& v) { // 8.7
+  const double rho = 0.25 * (2 + std::hypot(q.xi_b, q.eta_b));
   if (rho > 1) return false;
   u = std::acos(rho);
-  tau_omega(u, -u, xi, eta, phi, t, v);
+  tau_omega(u, -u, q.xi_b, q.eta_b, q.phi, t, v);
   return t >= -eps && v <= eps;
 }
 
-inline bool lrlr_opposite(const target& q, double& t, double& u, double& v) {
-  const auto [x, y, phi, sin_phi, cos_phi] = q; // 8.8
-  const double xi = x + sin_phi, eta = y - 1 - cos_phi;
-  const double rho = (20 - xi * xi - eta * eta) / 16;
+inline bool lrlr_opposite(const target& q, double& t, double& u, double& v) { // 8.8
+  const double rho = (20 - q.xi_b * q.xi_b - q.eta_b * q.eta_b) / 16;
   if (rho < 0 || rho > 1) return false;
   u = -std::acos(rho);
   if (u < -pi / 2) return false;
-  tau_omega(u, u, xi, eta, phi, t, v);
+  tau_omega(u, u, q.xi_b, q.eta_b, q.phi, t, v);
   return t >= -eps && v >= -eps;
 }
 
-inline bool lrsl(const target& q, double& t, double& u, double& v) {
-  const auto [x, y, phi, sin_phi, cos_phi] = q; // 8.9
-  const double xi = x - sin_phi, eta = y - 1 + cos_phi;
-  double rho, theta;
-  polar(xi, eta, rho, theta);
-  if (rho < 2) return false;
-  const double r = std::sqrt(rho * rho - 4);
+inline bool lrsl(const target& q, double& t, double& u, double& v) { // 8.9
+  if (q.rho_a < 2) return false;
+  const double r = std::sqrt(q.rho_a * q.rho_a - 4);
   u = 2 - r;
-  t = wrap_angle(theta + std::atan2(r, -2));
-  v = wrap_angle(phi - pi / 2 - t);
+  t = wrap_angle(q.theta_a + std::atan2(r, -2));
+  v = wrap_angle(q.phi - pi / 2 - t);
   return t >= -eps && u <= eps && v <= eps;
 }
 
-inline bool lrsr(const target& q, double& t, double& u, double& v) {
-  const auto [x, y, phi, sin_phi, cos_phi] = q; // 8.10
-  const double xi = x + sin_phi, eta = y - 1 - cos_phi;
-  double rho, theta;
-  polar(-eta, xi, rho, theta);
-  if (rho < 2) return false;
-  t = theta;
-  u = 2 - rho;
-  v = wrap_angle(t + pi / 2 - phi);
+inline bool lrsr(const target& q, double& t, double& u, double& v) { // 8.10
+  // The polar form of b turned a quarter left: the length of b, its own angle.
+  if (q.rho_b < 2) return false;
+  t = std::atan2(q.xi_b, -q.eta_b);
+  u = 2 - q.rho_b;
+  v = wrap_angle(t + pi / 2 - q.phi);
   return t >= -eps && u <= eps && v <= eps;
 }
 
-inline bool lrslr(const target& q, double& t, double& u, double& v) {
-  const auto [x, y, phi, sin_phi, cos_phi] = q; // 8.11
-  const double xi = x + sin_phi, eta = y - 1 - cos_phi;
-  double rho, theta;
-  polar(xi, eta, rho, theta);
+inline bool lrslr(const target& q, double& t, double& u, double& v) { // 8.11
+  const double xi = q.xi_b, eta = q.eta_b, rho = q.rho_b;
   if (rho < 2) return false;
   u = 4 - std::sqrt(rho * rho - 4);
   if (u > eps) return false;
   t = wrap_angle(std::atan2((4 - u) * xi - 2 * eta, -2 * xi + (u - 4) * eta));
-  v = wrap_angle(t - phi);
+  v = wrap_angle(t - q.phi);
   return t >= -eps && v >= -eps;
 }
 
@@ -247,7 +246,7 @@ constexpr seg flip(seg s) {
 
 /// Tries a base formula with its time-flip, reflection and both.
 template <class Best, class F>
-void with_symmetries(Best& best, const target& q, F formula, std::array<seg, 5> type,
+void with_symmetries(Best& best, const symmetric_targets& q, F formula, std::array<seg, 5> type,
                      std::array<double, 5> (*lengths)(double, double, double)) {
   const std::array<seg, 5> reflected{flip(type[0]), flip(type[1]), flip(type[2]), flip(type[3]),
                                      flip(type[4])};
@@ -257,13 +256,10 @@ void with_symmetries(Best& best, const target& q, F formula, std::array<seg, 5> 
     return l;
   };
   double t, u, v;
-  if (formula(q, t, u, v)) best.offer(type, lengths(t, u, v));
-  if (formula({-q.x, q.y, -q.phi, -q.sin_phi, q.cos_phi}, t, u, v))
-    best.offer(type, negated(lengths(t, u, v))); // time-flip
-  if (formula({q.x, -q.y, -q.phi, -q.sin_phi, q.cos_phi}, t, u, v))
-    best.offer(reflected, lengths(t, u, v)); // reflect
-  if (formula({-q.x, -q.y, q.phi, q.sin_phi, q.cos_phi}, t, u, v))
-    best.offer(reflected, negated(lengths(t, u, v))); // both
+  if (formula(q.plain, t, u, v)) best.offer(type, lengths(t, u, v));
+  if (formula(q.time_flip, t, u, v)) best.offer(type, negated(lengths(t, u, v)));
+  if (formula(q.reflect, t, u, v)) best.offer(reflected, lengths(t, u, v));
+  if (formula(q.both, t, u, v)) best.offer(reflected, negated(lengths(t, u, v)));
 }
 
 } // namespace detail::rs
@@ -280,9 +276,10 @@ reeds_shepp_path reeds_shepp_cheapest(const pose2d& from, const pose2d& to, doub
   const double x = (c * dx + s * dy) / radius, y = (-s * dx + c * dy) / radius;
   const double phi = wrap_angle(to.theta - from.theta);
   const double sin_phi = std::sin(phi), cos_phi = std::cos(phi);
-  const target q{x, y, phi, sin_phi, cos_phi};
+  const symmetric_targets q(target(x, y, phi, sin_phi, cos_phi));
   // Backwards symmetry: the same words driven from the goal, segment order reversed.
-  const target b{x * cos_phi + y * sin_phi, x * sin_phi - y * cos_phi, phi, sin_phi, cos_phi};
+  const symmetric_targets b(
+      target(x * cos_phi + y * sin_phi, x * sin_phi - y * cos_phi, phi, sin_phi, cos_phi));
 
   best_path<Cost> best{cost, {}};
   using lens = std::array<double, 5>;
