@@ -115,15 +115,14 @@ bool collision_checker::free(const pose2d& p) const {
 bool collision_checker::free(const pose2d& p, double c, double s) const {
   ++stats_.checks;
   bool all_clear = true;
-  for (double o : offsets_) {
-    const point q{p.x + c * o, p.y + s * o};
-    const int cx = grid_->cell_x(q.x), cy = grid_->cell_y(q.y);
-    if (!grid_->in_bounds(cx, cy)) return false; // outside the planning region
-    if (grid_->clearance_upper(q) < inner_) {
+  for (const double o : offsets_) {
+    const auto b = grid_->clearance({p.x + c * o, p.y + s * o});
+    if (!b.inside) return false; // outside the planning region
+    if (b.upper < inner_) {
       ++stats_.decided_hit;
       return false;
     }
-    if (grid_->clearance_lower(q) <= radius_) all_clear = false;
+    if (b.lower <= radius_) all_clear = false;
   }
   if (all_clear) {
     ++stats_.decided_free;

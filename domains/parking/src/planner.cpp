@@ -85,7 +85,7 @@ public:
   static constexpr double unreachable = 1e9;
 
 private:
-  int cell(double v, double o) const { return static_cast<int>(std::floor((v - o) / res_)); }
+  int cell(double v, double o) const { return floor_int((v - o) / res_); }
   double res_;
   point origin_;
   int width_ = 0, height_ = 0;

@@ -67,7 +67,7 @@ private:
   int bucket_x(double x) const { return bucket_of(x, bucket_origin_.x, buckets_x_); }
   int bucket_y(double y) const { return bucket_of(y, bucket_origin_.y, buckets_y_); }
   int bucket_of(double v, double origin, int n) const {
-    return std::clamp(static_cast<int>(std::floor((v - origin) / bucket_size_)), 0, n - 1);
+    return std::clamp(floor_int((v - origin) / bucket_size_), 0, n - 1);
   }
   mutable collision_stats stats_; // counters only; no effect on results
 };

@@ -12,6 +12,13 @@
 
 namespace mhs::parking {
 
+/// floor(v) as an int, for v within int's range: the truncation, less one below a negative
+/// non-integer (std::floor is a library call on the baseline x86-64 target).
+inline int floor_int(double v) {
+  const int i = static_cast<int>(v);
+  return i - (v < i ? 1 : 0);
+}
+
 class occupancy_grid {
 public:
   /// Throws mhs::input_error when the region would exceed max_cells.
@@ -25,8 +32,8 @@ public:
   /// Free cells (1) and occupied (0), for grid searches.
   std::vector<std::uint8_t> passable() const;
 
-  int cell_x(double x) const { return static_cast<int>(std::floor((x - origin_.x) / res_)); }
-  int cell_y(double y) const { return static_cast<int>(std::floor((y - origin_.y) / res_)); }
+  int cell_x(double x) const { return floor_int((x - origin_.x) / res_); }
+  int cell_y(double y) const { return floor_int((y - origin_.y) / res_); }
   bool in_bounds(int cx, int cy) const { return cx >= 0 && cy >= 0 && cx < width_ && cy < height_; }
   point center(int cx, int cy) const {
     return {origin_.x + (cx + 0.5) * res_, origin_.y + (cy + 0.5) * res_};
@@ -36,12 +43,19 @@ public:
   double distance(int cx, int cy) const {
     return in_bounds(cx, cy) ? dist_[static_cast<std::size_t>(cy) * width_ + cx] : 0.0;
   }
-  /// Lower and upper bounds on the true clearance of point p to every obstacle.
-  double clearance_lower(point p) const { return distance(cell_x(p.x), cell_y(p.y)) - slack(); }
-  /// (An occupied cell holds an obstacle point within half a diagonal of its centre.)
-  double clearance_upper(point p) const {
-    return distance(cell_x(p.x), cell_y(p.y)) + 2 * 0.7072 * res_;
+  /// Lower and upper bounds on the true clearance of point p to every obstacle, from one lookup,
+  /// and whether p lies in the region at all (outside, the bounds say nothing).
+  struct clearance_bounds {
+    double lower, upper;
+    bool inside;
+  };
+  clearance_bounds clearance(point p) const {
+    const int cx = cell_x(p.x), cy = cell_y(p.y);
+    const double d = distance(cx, cy);
+    // (An occupied cell holds an obstacle point within half a diagonal of its centre.)
+    return {d - slack(), d + 2 * 0.7072 * res_, in_bounds(cx, cy)};
   }
+  double clearance_lower(point p) const { return clearance(p).lower; }
   /// The error of the raster for a lower bound: the point is up to half a cell diagonal from its
   /// cell's centre, the nearest obstacle point up to half a diagonal plus half the edge-sampling
   /// step from the centre of an occupied cell.
