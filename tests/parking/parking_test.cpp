@@ -165,6 +165,46 @@ TEST(Collision, NeverCallsAnOverlappingPoseFree) {
   EXPECT_EQ(checked, 20000);
 }
 
+// The distance transform against brute force: every cell's distance to the nearest occupied
+// cell centre, by looking at every occupied cell. Stored distances are floats rounded down.
+TEST(DistanceTransform, MatchesBruteForceOnEveryCell) {
+  int compared = 0;
+  for (int i : {1, 7, 14}) {
+    const scenario s = load_tpcap(case_path(i));
+    const occupancy_grid grid(s, 0.4, 5.0, 10'000'000);
+    const int w = grid.width(), h = grid.height();
+    std::vector<std::pair<int, int>> occupied;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        if (grid.occupied()[static_cast<std::size_t>(y) * w + x]) occupied.emplace_back(x, y);
+    ASSERT_GT(occupied.size(), 100u) << "case " << i;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        long best = std::numeric_limits<long>::max();
+        for (const auto& [ox, oy] : occupied)
+          best = std::min(best, static_cast<long>(ox - x) * (ox - x) +
+                                    static_cast<long>(oy - y) * (oy - y));
+        const double truth = std::sqrt(static_cast<double>(best)) * grid.resolution();
+        const double d = grid.distance(x, y);
+        ASSERT_LE(d, truth) << "case " << i << " cell " << x << "," << y;
+        ASSERT_GE(d, truth * (1 - 3e-7)) << "case " << i << " cell " << x << "," << y;
+        ++compared;
+      }
+  }
+  EXPECT_GT(compared, 10'000);
+}
+
+TEST(DistanceTransform, NoObstacleIsFarEverywhere) {
+  scenario s;
+  s.name = "empty";
+  s.goal = {12, 3, 0};
+  const occupancy_grid grid(s, 0.1, 5.0, 10'000'000);
+  const double across = std::hypot(grid.width(), grid.height()) * grid.resolution();
+  for (int y = 0; y < grid.height(); y += 7)
+    for (int x = 0; x < grid.width(); x += 7)
+      ASSERT_GE(grid.distance(x, y), across * (1 - 1e-6));
+}
+
 // Poses that barely touch an obstacle are where a distance-map bound that is off by a fraction of
 // a cell shows: bisect between a colliding and a free pose down to the contact, and check the
 // colliding side of it.

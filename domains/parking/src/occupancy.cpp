@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <memory>
 
@@ -81,38 +83,54 @@ void occupancy_grid::rasterise(const polygon& p) {
 }
 
 namespace {
-constexpr double unreached = 1e20; // finite stand-in for infinity keeps the parabola algebra exact
 
-/// 1D squared distance transform of f (Felzenszwalb & Huttenlocher 2012) into d.
-void dt1d(const std::vector<double>& f, std::vector<double>& d, std::vector<int>& v,
-          std::vector<double>& z) {
-  const int n = static_cast<int>(f.size());
-  const auto meet = [&](int q, int p) {
-    return ((f[q] + 1.0 * q * q) - (f[p] + 1.0 * p * p)) / (2.0 * q - 2.0 * p);
-  };
-  int k = 0;
-  v[0] = 0;
-  z[0] = -std::numeric_limits<double>::infinity();
-  z[1] = std::numeric_limits<double>::infinity();
-  for (int q = 1; q < n; ++q) {
-    double s = meet(q, v[k]);
-    while (s <= z[k]) {
-      --k;
-      s = meet(q, v[k]);
+/// The lower envelope of the parabolas (x - v)^2 + f(v) of one row (Felzenszwalb & Huttenlocher
+/// 2012), in integers: with integer sites and heights, the point where two parabolas meet is a
+/// fraction, kept as numerator and (positive) denominator, so every comparison is exact and no
+/// division is done.
+class row_envelope {
+public:
+  explicit row_envelope(std::size_t n) : v_(n), height_(n), num_(n), den_(n) {}
+
+  /// Sites are added left to right: a parabola of height f at x.
+  void clear() { k_ = -1; }
+  void add(std::int64_t x, std::int64_t f) {
+    const std::int64_t h = f + x * x; // f(x) + x^2: the meeting points need only these
+    while (k_ >= 0) {
+      const std::int64_t num = h - height_[k_], den = 2 * (x - v_[k_]);
+      // The new parabola is below the top one from num / den on; the top one is hidden when
+      // that is left of where the top one itself began.
+      if (k_ > 0 && num * den_[k_] <= num_[k_] * den) {
+        --k_;
+        continue;
+      }
+      push(x, h, num, den);
+      return;
     }
-    ++k;
-    v[k] = q;
-    z[k] = s;
-    z[k + 1] = std::numeric_limits<double>::infinity();
+    push(x, h, 0, 0);
   }
-  k = 0;
-  for (int q = 0; q < n; ++q) {
-    while (z[k + 1] < q)
-      ++k;
-    const double dq = q - v[k];
-    d[q] = dq * dq + f[v[k]];
+  bool empty() const { return k_ < 0; }
+  /// The envelope's squared distances at 0 .. n-1, in order: call once per x, increasing.
+  template <class Out> void scan(std::size_t n, Out&& out) const {
+    std::ptrdiff_t j = 0;
+    for (std::size_t q = 0; q < n; ++q) {
+      const auto x = static_cast<std::int64_t>(q);
+      while (j < k_ && num_[j + 1] < x * den_[j + 1]) // the next parabola begins left of x
+        ++j;
+      const std::int64_t d = x - v_[j];
+      out(q, d * d + height_[j] - v_[j] * v_[j]);
+    }
   }
-}
+
+private:
+  void push(std::int64_t x, std::int64_t h, std::int64_t num, std::int64_t den) {
+    ++k_;
+    v_[k_] = x, height_[k_] = h, num_[k_] = num, den_[k_] = den;
+  }
+  std::vector<std::int64_t> v_, height_, num_, den_;
+  std::ptrdiff_t k_ = -1;
+};
+
 } // namespace
 
 void occupancy_grid::distance_transform() {
@@ -132,21 +150,26 @@ void occupancy_grid::distance_transform() {
   for (std::size_t y = h - 1; y-- > 0;)
     for (std::size_t x = 0, i = y * w; x < w; ++x, ++i)
       g[i] = std::min(g[i], g[i + w] + 1.0f);
-  std::vector<double> f(w), d(w), z(w + 1);
-  std::vector<int> v(w);
-  // No obstacle at all: every cell is as far as the region is wide.
-  const double far = res_ * static_cast<double>(w + h);
+  row_envelope envelope(w);
+  // No obstacle at all: every cell is as far as the region is wide (rounded down as below).
+  const auto far = static_cast<float>(res_ * static_cast<double>(w + h) * (1.0 - 1e-7));
   for (std::size_t y = 0; y < h; ++y) {
     float* row = g + y * w;
+    envelope.clear();
     for (std::size_t x = 0; x < w; ++x)
-      f[x] = row[x] >= none ? unreached : static_cast<double>(row[x]) * row[x];
-    dt1d(f, d, v, z);
-    for (std::size_t x = 0; x < w; ++x) {
-      const double dist = d[x] >= unreached / 2 ? far : std::sqrt(d[x]) * res_;
-      // Stored as float, rounded down so the clearance bounds stay conservative: 1e-7 below dist
-      // is more than the half float ulp (6e-8 relative) that rounding to nearest can add.
-      row[x] = static_cast<float>(dist * (1.0 - 1e-7));
+      if (row[x] < none) {
+        const auto c = static_cast<std::int64_t>(row[x]);
+        envelope.add(static_cast<std::int64_t>(x), c * c);
+      }
+    if (envelope.empty()) {
+      std::fill(row, row + w, far);
+      continue;
     }
+    envelope.scan(w, [&](std::size_t x, std::int64_t d2) {
+      // Stored as float, rounded down so the clearance bounds stay conservative: 1e-7 below the
+      // distance is more than the half float ulp (6e-8 relative) that rounding to nearest adds.
+      row[x] = static_cast<float>(std::sqrt(static_cast<double>(d2)) * res_ * (1.0 - 1e-7));
+    });
   }
 }
 
