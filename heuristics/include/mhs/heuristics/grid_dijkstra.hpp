@@ -5,6 +5,7 @@
 // Unreachable cells read +infinity. It is consistent for any 8- or 4-connected motion on that grid.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -24,27 +25,33 @@ public:
       : width_(width), height_(height),
         dist_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height),
               std::numeric_limits<double>::infinity()) {
-    const auto free = [&](int x, int y) {
-      return x >= 0 && y >= 0 && x < width && y < height &&
-             passable[static_cast<std::size_t>(y) * width + x] != 0;
-    };
-    if (!free(source_x, source_y)) return;
+    if (source_x < 0 || source_y < 0 || source_x >= width || source_y >= height ||
+        passable[static_cast<std::size_t>(source_y) * width + source_x] == 0)
+      return;
+    // The search runs on a copy framed by one row and column of blocked cells, so a neighbour
+    // is one offset away and never out of bounds.
+    const std::ptrdiff_t pw = width + 2;
+    const auto padded = [&](int x, int y) { return (y + 1) * pw + (x + 1); };
+    std::vector<std::uint8_t> open(static_cast<std::size_t>(pw) * (height + 2), 0);
+    std::vector<double> dist(open.size(), std::numeric_limits<double>::infinity());
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x)
+        open[padded(x, y)] = passable[static_cast<std::size_t>(y) * width + x] != 0;
     // Only two edge costs exist, so Dijkstra needs no heap: cells reached by a straight step go
     // into one FIFO queue and cells reached by a diagonal step into another. Cells leave in order
     // of distance, so each queue receives its distances in order too, and the smaller of the two
     // heads is always the next cell. Stale entries (a cell since reached more cheaply) are skipped.
     struct entry {
       double d;
-      std::uint32_t cell;
+      std::ptrdiff_t cell;
     };
     std::vector<entry> queue[2];
     std::size_t head[2] = {0, 0};
-    const auto src = static_cast<std::uint32_t>(source_y * width + source_x);
-    dist_[src] = 0.0;
+    const std::ptrdiff_t src = padded(source_x, source_y);
+    dist[src] = 0.0;
     queue[0].push_back({0.0, src});
-    const double step[2] = {cell_size, std::sqrt(2.0) * cell_size};
-    static constexpr int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-    static constexpr int dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+    const double straight = cell_size, diagonal = std::sqrt(2.0) * cell_size;
+    const std::ptrdiff_t side[4] = {1, -1, pw, -pw};
     for (;;) {
       const bool has0 = head[0] < queue[0].size(), has1 = head[1] < queue[1].size();
       if (!has0 && !has1) break;
@@ -54,22 +61,24 @@ public:
         queue[q].erase(queue[q].begin(), queue[q].begin() + static_cast<std::ptrdiff_t>(head[q]));
         head[q] = 0;
       }
-      if (d > dist_[i]) continue;
-      const int x = static_cast<int>(i % static_cast<std::uint32_t>(width));
-      const int y = static_cast<int>(i / static_cast<std::uint32_t>(width));
-      for (int k = 0; k < 8; ++k) {
-        const int nx = x + dx[k], ny = y + dy[k];
-        if (!free(nx, ny)) continue;
-        const int diagonal = k >= 4 ? 1 : 0;
-        if (diagonal && (!free(nx, y) || !free(x, ny))) continue;
-        const double nd = d + step[diagonal];
-        const auto j = static_cast<std::uint32_t>(ny * width + nx);
-        if (nd < dist_[j]) {
-          dist_[j] = nd;
-          queue[diagonal].push_back({nd, j});
+      if (d > dist[i]) continue;
+      const auto relax = [&](std::ptrdiff_t j, double nd, int kind) {
+        if (nd < dist[j]) {
+          dist[j] = nd;
+          queue[kind].push_back({nd, j});
         }
-      }
+      };
+      for (const std::ptrdiff_t o : side)
+        if (open[i + o]) relax(i + o, d + straight, 0);
+      // A diagonal step needs both cells it passes free (no corner cutting).
+      for (const std::ptrdiff_t ox : {std::ptrdiff_t{1}, std::ptrdiff_t{-1}})
+        for (const std::ptrdiff_t oy : {pw, -pw})
+          if (open[i + ox + oy] && open[i + ox] && open[i + oy])
+            relax(i + ox + oy, d + diagonal, 1);
     }
+    for (int y = 0; y < height; ++y)
+      std::copy_n(dist.begin() + padded(0, y), width,
+                  dist_.begin() + static_cast<std::ptrdiff_t>(y) * width);
   }
 
   double operator()(int x, int y) const {
