@@ -127,8 +127,10 @@ bool hybrid_domain::shoot(const car_state& s, car_state& out, double& cost) cons
   const rs_samples samples(s.pose(), path, sample_step_, 2);
   for (int stride = 16; stride >= 1; stride /= 2)
     for (int k = stride; k <= samples.size(); k += stride)
-      if ((stride == 16 || k % (2 * stride) != 0) && !checker_->free(samples[k].first))
-        return false;
+      if (stride == 16 || k % (2 * stride) != 0) {
+        const auto sample = samples[k];
+        if (!checker_->free(sample.pose, sample.cos_theta, sample.sin_theta)) return false;
+      }
   int last_dir = s.dir;
   for (std::size_t i = 0; i < path.size(); ++i)
     if (std::abs(path.lengths[i]) > 1e-9) last_dir = path.lengths[i] > 0 ? 1 : -1;
@@ -154,8 +156,10 @@ void hybrid_domain::sample_motion(const car_state& from, const car_state& to, do
     return;
   }
   const rs_samples samples(from.pose(), cheapest_shot(from), step, 1);
-  for (int k = 1; k <= samples.size(); ++k)
-    out.push_back(samples[k]);
+  for (int k = 1; k <= samples.size(); ++k) {
+    const auto sample = samples[k];
+    out.emplace_back(sample.pose, sample.dir);
+  }
   if (!out.empty()) out.back().first = goal_; // end exactly on the goal
 }
 
@@ -163,24 +167,29 @@ hybrid_domain::rs_samples::rs_samples(const pose2d& from, const reeds_shepp_path
                                       int sub)
     : radius_(path.radius) {
   pose2d p = from;
+  double c = std::cos(p.theta), s = std::sin(p.theta);
   std::size_t used = 0;
   for (std::size_t i = 0; i < path.size(); ++i) {
     const double l = path.lengths[i], len = std::abs(l) * path.radius;
     if (len < 1e-9) continue;
     const int n = sub * std::max(1, static_cast<int>(std::ceil(len / step)));
-    segments_[used++] = {p, path.type[i], l, n};
+    segments_[used++] = {p, c, s, path.type[i], l, n};
     total_ += n;
-    p = reeds_shepp_path::advance(p, path.type[i], l * n / n, path.radius);
+    p = reeds_shepp_path::advance(p, c, s, path.type[i], l * n / n, path.radius, c, s);
   }
 }
 
-std::pair<pose2d, int> hybrid_domain::rs_samples::operator[](int k) const {
+hybrid_domain::rs_samples::sample hybrid_domain::rs_samples::operator[](int k) const {
   std::size_t i = 0;
   while (k > segments_[i].parts)
     k -= segments_[i++].parts;
   const segment& g = segments_[i];
-  return {reeds_shepp_path::advance(g.start, g.type, g.length * k / g.parts, radius_),
-          g.length > 0 ? 1 : -1};
+  sample out;
+  out.pose =
+      reeds_shepp_path::advance(g.start, g.cos_theta, g.sin_theta, g.type, g.length * k / g.parts,
+                                radius_, out.cos_theta, out.sin_theta);
+  out.dir = g.length > 0 ? 1 : -1;
+  return out;
 }
 
 } // namespace mhs::parking

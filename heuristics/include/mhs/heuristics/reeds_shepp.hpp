@@ -80,16 +80,27 @@ struct reeds_shepp_path {
 
   /// Drives one segment of signed length l (radius units) from pose p.
   static pose2d advance(const pose2d& p, rs_segment t, double l, double r) {
-    const double c = std::cos(p.theta), s = std::sin(p.theta);
+    double c, s;
+    return advance(p, std::cos(p.theta), std::sin(p.theta), t, l, r, c, s);
+  }
+  /// The same, given the cosine c and sine s of p.theta; also gives those of the end's heading.
+  static pose2d advance(const pose2d& p, double c, double s, rs_segment t, double l, double r,
+                        double& c_end, double& s_end) {
     switch (t) {
-    case rs_segment::left:
-      return {p.x + r * (std::sin(p.theta + l) - s), p.y + r * (c - std::cos(p.theta + l)),
-              p.theta + l};
-    case rs_segment::right:
-      return {p.x + r * (s - std::sin(p.theta - l)), p.y + r * (std::cos(p.theta - l) - c),
-              p.theta - l};
-    case rs_segment::straight: return {p.x + r * l * c, p.y + r * l * s, p.theta};
-    default: return p;
+    case rs_segment::left: {
+      const double th = p.theta + l;
+      c_end = std::cos(th), s_end = std::sin(th);
+      return {p.x + r * (s_end - s), p.y + r * (c - c_end), th};
+    }
+    case rs_segment::right: {
+      const double th = p.theta - l;
+      c_end = std::cos(th), s_end = std::sin(th);
+      return {p.x + r * (s - s_end), p.y + r * (c_end - c), th};
+    }
+    case rs_segment::straight:
+      c_end = c, s_end = s;
+      return {p.x + r * l * c, p.y + r * l * s, p.theta};
+    default: c_end = c, s_end = s; return p;
     }
   }
 };

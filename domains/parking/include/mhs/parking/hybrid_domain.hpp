@@ -116,12 +116,19 @@ public:
   public:
     rs_samples(const pose2d& from, const reeds_shepp_path& path, double step, int sub);
     int size() const { return total_; }
-    /// Sample k (1 <= k <= size()) and the direction of travel into it.
-    std::pair<pose2d, int> operator[](int k) const;
+    /// Sample k (1 <= k <= size()), the direction of travel into it, and its heading's cosine
+    /// and sine (for the collision check).
+    struct sample {
+      pose2d pose;
+      int dir;
+      double cos_theta, sin_theta;
+    };
+    sample operator[](int k) const;
 
   private:
     struct segment {
       pose2d start;
+      double cos_theta, sin_theta; ///< of the start's heading
       rs_segment type;
       double length; ///< in units of the radius, negative in reverse
       int parts;
