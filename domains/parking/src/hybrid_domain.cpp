@@ -112,25 +112,30 @@ double hybrid_domain::path_cost(int prev, const std::array<double, 5>& lengths) 
 }
 
 reeds_shepp_path hybrid_domain::cheapest_shot(const car_state& from) const {
-  return reeds_shepp_cheapest(from.pose(), goal_, radius_,
-                              [&](const auto&, const std::array<double, 5>& lengths) {
-                                return path_cost(from.dir, lengths);
-                              });
+  return cheapest_between(from.pose(), goal_, from.dir);
 }
 
-bool hybrid_domain::shoot(const car_state& s, car_state& out, double& cost) const {
-  const auto path = cheapest_shot(s);
-  const double total = path.length();
-  // Coarse to fine: every 16th sample first, then those halfway between, and so on. A shot that
-  // is blocked (most are, and often far along) is found out after a few checks; a free one still
-  // has every sample checked.
-  const rs_samples samples(s.pose(), path, sample_step_, 2);
+reeds_shepp_path hybrid_domain::cheapest_between(const pose2d& from, const pose2d& to,
+                                                 int prev) const {
+  return reeds_shepp_cheapest(
+      from, to, radius_,
+      [&](const auto&, const std::array<double, 5>& lengths) { return path_cost(prev, lengths); });
+}
+
+bool hybrid_domain::path_free(const pose2d& from, const reeds_shepp_path& path) const {
+  const rs_samples samples(from, path, sample_step_, 2);
   for (int stride = 16; stride >= 1; stride /= 2)
     for (int k = stride; k <= samples.size(); k += stride)
       if (stride == 16 || k % (2 * stride) != 0) {
         const auto sample = samples[k];
         if (!checker_->free(sample.pose, sample.cos_theta, sample.sin_theta)) return false;
       }
+  return true;
+}
+
+bool hybrid_domain::shoot(const car_state& s, car_state& out, double& cost) const {
+  const auto path = cheapest_shot(s);
+  if (!path_free(s.pose(), path)) return false;
   int last_dir = s.dir;
   for (std::size_t i = 0; i < path.size(); ++i)
     if (std::abs(path.lengths[i]) > 1e-9) last_dir = path.lengths[i] > 0 ? 1 : -1;
@@ -140,7 +145,7 @@ bool hybrid_domain::shoot(const car_state& s, car_state& out, double& cost) cons
          static_cast<std::int8_t>(last_dir),
          0,
          true,
-         static_cast<float>(total)};
+         static_cast<float>(path.length())};
   cost = path_cost(s.dir, path.lengths);
   return true;
 }

@@ -102,6 +102,13 @@ public:
   /// The analytic shot from `from` to the goal: the Reeds-Shepp word of least cost by the
   /// domain's own rule (reverse factor, switch penalty), not merely the shortest.
   reeds_shepp_path cheapest_shot(const car_state& from) const;
+  /// The Reeds-Shepp word of least cost by that rule between two poses, entered after a motion
+  /// in direction prev.
+  reeds_shepp_path cheapest_between(const pose2d& from, const pose2d& to, int prev) const;
+  /// Is the Reeds-Shepp path from `from` collision-free, checked at half the sample step?
+  /// Coarse to fine: every 16th check first, then those halfway between, and so on, so a
+  /// blocked path (most shots are, often far along) is found out after a few checks.
+  bool path_free(const pose2d& from, const reeds_shepp_path& path) const;
 
   /// Samples of the motion from `from` into `to` (excluding `from`), at most `step` apart, each
   /// with the direction of travel into it; cusps are samples.
