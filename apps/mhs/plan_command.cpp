@@ -71,6 +71,9 @@ int run_plan(plan_args& a) {
 void add_plan_options(CLI::App& cmd, parking::plan_options& o) {
   cmd.add_flag("--bidirectional", o.bidirectional,
                "forward, backward, then a Reeds-Shepp join (Algorithm 1)");
+  cmd.add_flag(
+      "--no-shortcut", [&o](std::int64_t) { o.shortcut = false; },
+      "keep the search's path as found (no Reeds-Shepp shortcuts afterwards)");
   add_number(cmd, "--w1", o.w1, 1.0, 1e6, "SMHA*/IMHA* inflation, >= 1 (default 2)");
   add_number(cmd, "--w2", o.w2, 1.0, 1e6, "SMHA*/IMHA* anchor factor, >= 1 (default 5)");
   add_number(cmd, "--hybrid-weight", o.hybrid_weight, 1.0, 1e6, "Hybrid A* weight, >= 1");

@@ -1,9 +1,11 @@
-// mhs_ompl_peers CASE.csv...: SMHA* (bidirectional, defaults) against OMPL on the same cases and
-// the same collision geometry (mhs's collision_checker decides every state OMPL asks about, at a
-// 5 cm motion resolution, on the same Reeds-Shepp space with the car's turning radius):
+// mhs_ompl_peers CASE.csv...: SMHA* (bidirectional) against OMPL on the same cases and the same
+// collision geometry (mhs's collision_checker decides every state OMPL asks about, at a 5 cm
+// motion resolution, on the same Reeds-Shepp space with the car's turning radius):
 //   - RRTConnect: time to its first solution, the median over 5 runs;
 //   - RRTConnect with path simplification, 5 runs, and BIT* for 10 s: the shortest path found.
-// Prints one CSV row per case with the ratios, then the medians. Built only with OMPL.
+// SMHA* runs as often, at its defaults (reversing costs 1.5x, a change of direction 2 m) and with
+// OMPL's objective (length alone); its time is the median too. Prints one CSV row per case, then
+// the medians over the cases both solved. Built only with OMPL.
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
@@ -114,34 +116,59 @@ int main(int argc, char** argv) {
       files.push_back(a);
   }
   const vehicle v = tpcap_vehicle();
-  std::printf("case,smha_ms,smha_length_m,rrtc_first_ms,rrtc_solved,rrtc_simplified_m,bitstar_m,"
-              "ompl_best_m,time_ratio,length_ratio\n");
-  std::vector<double> smha_ms, rrtc_ms, ratios;
+  std::printf("case,smha_ms,smha_length_m,smha_len_obj_ms,smha_len_obj_m,rrtc_first_ms,rrtc_solved,"
+              "rrtc_simplified_m,bitstar_m,ompl_best_m,time_ratio,length_ratio,"
+              "len_obj_length_ratio\n");
+  std::vector<double> smha_ms, len_obj_ms, rrtc_ms, ratios, len_obj_ratios;
+  // SMHA* `runs` times: the median time and the (deterministic) result.
+  const auto smha = [&](const scenario& s, const plan_options& o) {
+    std::vector<double> ms;
+    plan_result r;
+    for (int run = 0; run < runs; ++run) {
+      r = plan(s, v, o);
+      ms.push_back(r.kpis.time_ms);
+    }
+    r.kpis.time_ms = median(ms);
+    return r;
+  };
   try {
     for (const auto& f : files) {
       const scenario s = load_tpcap(f);
       plan_options o;
       o.bidirectional = true;
-      const plan_result r = plan(s, v, o);
+      const plan_result r = smha(s, o);
+      o.domain.reverse_factor = 1.0, o.domain.switch_penalty = 0.0;
+      const plan_result l = smha(s, o);
       const peer_result p = run_ompl(s, v, bitstar_s, runs);
-      const bool solved = r.status == "solved";
-      const double t_ratio = solved ? r.kpis.time_ms / p.rrtc_first_ms : NAN;
-      const double l_ratio = solved ? r.kpis.path_length_m / p.best_length : NAN;
-      std::printf("%s,%.2f,%.2f,%.2f,%d,%.2f,%.2f,%.2f,%.3f,%.3f\n",
-                  std::filesystem::path(f).stem().c_str(), solved ? r.kpis.time_ms : NAN,
-                  solved ? r.kpis.path_length_m : NAN, p.rrtc_first_ms, p.rrtc_solved,
-                  p.rrtc_length, p.bitstar_length, p.best_length, t_ratio, l_ratio);
+      const bool both = r.status == "solved" && l.status == "solved" && p.rrtc_solved > 0;
+      const auto value = [](const plan_result& x, double y) {
+        return x.status == "solved" ? y : NAN;
+      };
+      const double t_ratio = value(r, r.kpis.time_ms / p.rrtc_first_ms);
+      const double l_ratio = value(r, r.kpis.path_length_m / p.best_length);
+      const double lo_ratio = value(l, l.kpis.path_length_m / p.best_length);
+      std::printf("%s,%.2f,%.2f,%.2f,%.2f,%.2f,%d,%.2f,%.2f,%.2f,%.3f,%.3f,%.3f\n",
+                  std::filesystem::path(f).stem().c_str(), value(r, r.kpis.time_ms),
+                  value(r, r.kpis.path_length_m), value(l, l.kpis.time_ms),
+                  value(l, l.kpis.path_length_m), p.rrtc_first_ms, p.rrtc_solved, p.rrtc_length,
+                  p.bitstar_length, p.best_length, t_ratio, l_ratio, lo_ratio);
       std::fflush(stdout);
-      if (solved) smha_ms.push_back(r.kpis.time_ms), ratios.push_back(l_ratio);
-      if (!std::isnan(p.rrtc_first_ms)) rrtc_ms.push_back(p.rrtc_first_ms);
+      if (!both) continue;
+      smha_ms.push_back(r.kpis.time_ms), len_obj_ms.push_back(l.kpis.time_ms);
+      rrtc_ms.push_back(p.rrtc_first_ms);
+      ratios.push_back(l_ratio), len_obj_ratios.push_back(lo_ratio);
     }
   } catch (const mhs::input_error& e) {
     std::cerr << "mhs_ompl_peers: " << e.what() << "\n";
     return 2;
   }
-  std::printf("# median SMHA* time %.2f ms, median RRTConnect first-solution time %.2f ms; worst "
-              "length ratio %.3f\n",
-              median(smha_ms), median(rrtc_ms),
-              ratios.empty() ? NAN : *std::max_element(ratios.begin(), ratios.end()));
+  const auto worst = [](const std::vector<double>& x) {
+    return x.empty() ? NAN : *std::max_element(x.begin(), x.end());
+  };
+  std::printf("# over the %zu cases both solved: median time SMHA* %.2f ms (length objective %.2f "
+              "ms), RRTConnect first solution %.2f ms; worst length ratio %.3f (length objective "
+              "%.3f)\n",
+              smha_ms.size(), median(smha_ms), median(len_obj_ms), median(rrtc_ms), worst(ratios),
+              worst(len_obj_ratios));
   return 0;
 }

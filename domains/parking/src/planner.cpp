@@ -11,6 +11,7 @@
 #include "mhs/heuristics/grid_dijkstra.hpp"
 #include "mhs/parking/collision.hpp"
 #include "mhs/parking/occupancy.hpp"
+#include "mhs/parking/shortcut.hpp"
 #include "mhs/search/astar.hpp"
 #include "mhs/search/mha_star.hpp"
 #include "mhs/search/node_table.hpp"
@@ -223,6 +224,11 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
 
   const auto finish = [&](std::string st) {
     result.status = std::move(st);
+    if (o.shortcut && result.status == "solved") {
+      // Shortcuts are priced in forward time, by the forward domain's rule.
+      const hybrid_domain forward(v, checker, s.start, s.goal, o.sample_step, o.domain);
+      shortcut(forward, result.path, o.sample_step);
+    }
     // KPIs from the samples themselves, as a checker would measure them.
     int last = 0;
     for (std::size_t i = 1; i < result.path.size(); ++i) {

@@ -41,6 +41,8 @@ struct plan_options {
   /// (infinite by default: every backward state tries, and the first good join ends the leg)
   double d_fw2 = std::numeric_limits<double>::infinity();
   bool record_expansions = false; ///< keep expanded poses (for pictures)
+  /// Shortcut the found path with cheaper collision-free Reeds-Shepp curves (shortcut.hpp).
+  bool shortcut = true;
   /// Bidirectional: when the backward leg cannot leave the goal's pocket on the coarse lattice,
   /// it is retried with the fine lattice wherever the room beyond the disks is below this.
   double tight_room = 0.0;
