@@ -136,9 +136,7 @@ bool hybrid_domain::path_free(const pose2d& from, const reeds_shepp_path& path) 
 bool hybrid_domain::shoot(const car_state& s, car_state& out, double& cost) const {
   const auto path = cheapest_shot(s);
   if (!path_free(s.pose(), path)) return false;
-  int last_dir = s.dir;
-  for (std::size_t i = 0; i < path.size(); ++i)
-    if (std::abs(path.lengths[i]) > 1e-9) last_dir = path.lengths[i] > 0 ? 1 : -1;
+  const int last_dir = path.last_direction() != 0 ? path.last_direction() : s.dir;
   out = {goal_.x,
          goal_.y,
          goal_.theta,
@@ -160,11 +158,7 @@ void hybrid_domain::sample_motion(const car_state& from, const car_state& to, do
     out.emplace_back(to.pose(), to.dir); // the stored end, exactly
     return;
   }
-  const rs_samples samples(from.pose(), cheapest_shot(from), step, 1);
-  for (int k = 1; k <= samples.size(); ++k) {
-    const auto sample = samples[k];
-    out.emplace_back(sample.pose, sample.dir);
-  }
+  rs_samples(from.pose(), cheapest_shot(from), step, 1).append_to(out);
   if (!out.empty()) out.back().first = goal_; // end exactly on the goal
 }
 
@@ -181,6 +175,13 @@ hybrid_domain::rs_samples::rs_samples(const pose2d& from, const reeds_shepp_path
     segments_[used++] = {p, c, s, path.type[i], l, n};
     total_ += n;
     p = reeds_shepp_path::advance(p, c, s, path.type[i], l * n / n, path.radius, c, s);
+  }
+}
+
+void hybrid_domain::rs_samples::append_to(std::vector<std::pair<pose2d, int>>& out) const {
+  for (int k = 1; k <= size(); ++k) {
+    const sample at = (*this)[k];
+    out.emplace_back(at.pose, at.dir);
   }
 }
 

@@ -40,14 +40,6 @@ std::vector<std::size_t> waypoints_of(const sampled_path& path, const std::vecto
   return out;
 }
 
-/// The direction of a word's last segment that has length.
-int last_direction(const reeds_shepp_path& p) {
-  int dir = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (std::abs(p.lengths[i]) > 1e-9) dir = p.lengths[i] > 0 ? 1 : -1;
-  return dir;
-}
-
 } // namespace
 
 double sampled_cost(const hybrid_domain& d, const sampled_path& path) {
@@ -56,13 +48,15 @@ double sampled_cost(const hybrid_domain& d, const sampled_path& path) {
 
 shortcut_stats shortcut(const hybrid_domain& d, sampled_path& path, double step,
                         const shortcut_options& o) {
-  shortcut_stats stats;
-  stats.cost_before = stats.cost_after = sampled_cost(d, path);
+  if (path.empty()) return {};
   const double penalty = d.options().switch_penalty;
   std::size_t a = 0; // the waypoint shortcuts start from
+  // The running totals and the waypoints change only when a piece is replaced.
+  running_totals t = totals_of(d, path);
+  std::vector<std::size_t> waypoints = waypoints_of(path, t.arc, o.waypoint_spacing);
+  shortcut_stats stats;
+  stats.cost_before = t.cost.back();
   while (a + 1 < path.size() && stats.attempts < o.max_attempts) {
-    const running_totals t = totals_of(d, path);
-    const std::vector<std::size_t> waypoints = waypoints_of(path, t.arc, o.waypoint_spacing);
     const pose2d from = path[a].first;
     const int dir_in = a == 0 ? 0 : path[a].second;
     bool replaced = false;
@@ -81,20 +75,18 @@ shortcut_stats shortcut(const hybrid_domain& d, sampled_path& path, double step,
       if (word.length() < 1e-6) continue;
       const double new_cost =
           d.path_cost(dir_in, word.lengths) +
-          (has_next && last_direction(word) != path[b + 1].second ? penalty : 0.0);
+          (has_next && word.last_direction() != path[b + 1].second ? penalty : 0.0);
       if (new_cost >= old_cost - o.min_gain || !d.path_free(from, word)) continue;
-      const hybrid_domain::rs_samples samples(from, word, step, 1);
       sampled_path piece;
-      for (int k = 1; k <= samples.size(); ++k) {
-        const auto sample = samples[k];
-        piece.emplace_back(sample.pose, sample.dir);
-      }
+      hybrid_domain::rs_samples(from, word, step, 1).append_to(piece);
       piece.back().first = to; // end exactly on the waypoint
       path.erase(path.begin() + static_cast<std::ptrdiff_t>(a) + 1,
                  path.begin() + static_cast<std::ptrdiff_t>(b) + 1);
       path.insert(path.begin() + static_cast<std::ptrdiff_t>(a) + 1, piece.begin(), piece.end());
       ++stats.replaced;
       a += piece.size(); // the piece is the cheapest curve between its ends: go on from its end
+      t = totals_of(d, path);
+      waypoints = waypoints_of(path, t.arc, o.waypoint_spacing);
       replaced = true;
       break;
     }
@@ -108,7 +100,7 @@ shortcut_stats shortcut(const hybrid_domain& d, sampled_path& path, double step,
       }
     a = next;
   }
-  stats.cost_after = sampled_cost(d, path);
+  stats.cost_after = t.cost.back();
   return stats;
 }
 

@@ -55,6 +55,13 @@ struct reeds_shepp_path {
       l += std::abs(lengths[i]);
     return l * radius;
   }
+  /// The direction of the last segment that has length (+1 forward, -1 reverse), 0 if none.
+  int last_direction() const {
+    int dir = 0;
+    for (std::size_t i = 0; i < size(); ++i)
+      if (std::abs(lengths[i]) > 1e-9) dir = lengths[i] > 0 ? 1 : -1;
+    return dir;
+  }
   /// The word with directions, e.g. "L+R-S-L-"; zero-length segments are dropped.
   std::string word() const {
     std::string w;

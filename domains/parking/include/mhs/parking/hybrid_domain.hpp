@@ -131,6 +131,8 @@ public:
       double cos_theta, sin_theta;
     };
     sample operator[](int k) const;
+    /// Appends every sample, in order, with its direction of travel.
+    void append_to(std::vector<std::pair<pose2d, int>>& out) const;
 
   private:
     struct segment {
