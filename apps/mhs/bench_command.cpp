@@ -28,6 +28,7 @@ struct sweep_args {
   std::string vehicle = "tpcap", out_dir = "sweep";
   int jobs = 1;
   parking::plan_options options;
+  parking::map_options maps;
 };
 
 /// Natural order: "enter_9" before "enter_10".
@@ -128,7 +129,7 @@ int run_sweep_command(const sweep_args& a) {
       std::cerr << line.str() << '\n';
     }
   };
-  table.results = parking::run_sweep(cases, v, planners, a.jobs, progress);
+  table.results = parking::run_sweep(cases, v, a.maps, planners, a.jobs, progress);
 
   const fs::path out(a.out_dir);
   for (std::size_t c = 0; c < cases.size(); ++c)
@@ -162,7 +163,7 @@ int run_sweep_command(const sweep_args& a) {
       parking::scenario titled = cases[c]; // titled by the case's name, not its path
       titled.name = table.cases[c] + " (" + p.name + ")";
       write_file((out / "pictures" / (table.cases[c] + "." + p.name + ".svg")).string(),
-                 parking::plan_svg(parking::plan(cases[c], v, o), titled, v, true));
+                 parking::plan_svg(parking::plan(cases[c], v, o, a.maps), titled, v, true));
     }
   std::size_t solved = 0;
   for (const auto& r : table.results)
@@ -189,7 +190,7 @@ command add_bench_command(CLI::App& app) {
   cmd->add_option("--jobs", a->jobs, "parallel runs (default 1)")->check(CLI::Range(1, 256));
   cmd->add_option("--out", a->out_dir, "output directory (default sweep)");
   cmd->add_option("--vehicle", a->vehicle, "tpcap | leon | FILE.json");
-  add_plan_options(*cmd, a->options);
+  add_plan_options(*cmd, a->options, a->maps);
   cmd->add_option("--pictures", a->pictures,
                   "comma-separated case names to draw (default: slot 27, else the first case)")
       ->delimiter(',');

@@ -11,7 +11,8 @@
 
 namespace mhs::parking {
 struct plan_options;
-}
+struct map_options;
+} // namespace mhs::parking
 
 namespace mhs::app {
 
@@ -23,9 +24,9 @@ command add_plan_command(CLI::App& app);
 command add_lot_command(CLI::App& app);
 command add_bench_command(CLI::App& app);
 
-/// The tuning options of a parking plan (weights, limits, lattice, costs, --bidirectional),
-/// shared by `mhs plan` and `mhs bench sweep`.
-void add_plan_options(CLI::App& cmd, parking::plan_options& o);
+/// The tuning options of a parking plan (weights, limits, lattice, costs, --bidirectional) and of
+/// its maps (--margin), shared by `mhs plan` and `mhs bench sweep`.
+void add_plan_options(CLI::App& cmd, parking::plan_options& o, parking::map_options& m);
 
 /// Planner names shared by the grid and puzzle commands.
 enum class planner { astar, wastar, smha, imha, bidirectional };

@@ -21,6 +21,7 @@ struct plan_args {
   std::string planner = "smha";
   bool show_expanded = false;
   parking::plan_options options;
+  parking::map_options maps;
 };
 
 int run_plan(plan_args& a) {
@@ -41,7 +42,7 @@ int run_plan(plan_args& a) {
   std::string error;
   try {
     s = parking::load_tpcap(a.case_path);
-    r = parking::plan(s, v, a.options);
+    r = parking::plan(s, v, a.options, a.maps);
   } catch (const input_error& e) {
     r.status = "invalid_input";
     r.error = e.what();
@@ -68,7 +69,7 @@ int run_plan(plan_args& a) {
 } // namespace
 
 /// The options every parking plan is tuned by, shared by `mhs plan` and `mhs bench sweep`.
-void add_plan_options(CLI::App& cmd, parking::plan_options& o) {
+void add_plan_options(CLI::App& cmd, parking::plan_options& o, parking::map_options& m) {
   cmd.add_flag("--bidirectional", o.bidirectional,
                "forward, backward, then a Reeds-Shepp join (Algorithm 1)");
   cmd.add_flag(
@@ -83,7 +84,7 @@ void add_plan_options(CLI::App& cmd, parking::plan_options& o) {
   add_number(
       cmd, "--max-memory", [&o](double gib) { o.max_memory_bytes = gib * (1u << 30); }, 0.0001,
       1024.0, "memory for search nodes, GiB (default 4)");
-  add_number(cmd, "--margin", o.margin, 0.0, 1000.0,
+  add_number(cmd, "--margin", m.margin, 0.0, 1000.0,
              "planning region margin around everything, metres");
   add_number(cmd, "--reverse-factor", o.domain.reverse_factor, 1.0, 100.0,
              "cost factor for reverse motion, >= 1");
@@ -106,7 +107,7 @@ command add_plan_command(CLI::App& app) {
   cmd->add_option("--planner", a->planner, "smha | imha | hybrid-astar")
       ->check(CLI::IsMember({"smha", "imha", "hybrid-astar"}));
   cmd->add_option("--vehicle", a->vehicle, "tpcap | leon | FILE.json");
-  add_plan_options(*cmd, a->options);
+  add_plan_options(*cmd, a->options, a->maps);
   cmd->add_option("--json", a->json_path, "write the plan JSON here");
   cmd->add_option("--svg", a->svg_path, "write an SVG picture here");
   cmd->add_flag("--show-expanded", a->show_expanded, "draw expanded states in the SVG");

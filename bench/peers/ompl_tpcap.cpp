@@ -4,8 +4,10 @@
 //   - RRTConnect: time to its first solution, the median over 5 runs;
 //   - RRTConnect with path simplification, 5 runs, and BIT* for 10 s: the shortest path found.
 // SMHA* runs as often, at its defaults (reversing costs 1.5x, a change of direction 2 m) and with
-// OMPL's objective (length alone); its time is the median too. Prints one CSV row per case, then
-// the medians over the cases both solved. Built only with OMPL.
+// OMPL's objective (length alone); its time is the median too, both from scratch (the collision
+// map built inside the plan) and on the case's prepared environment (RRTConnect's footing: its
+// collision map is built before its clock starts). Prints one CSV row per case, then the medians
+// over the cases both solved. Built only with OMPL.
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
@@ -23,8 +25,7 @@
 #include <vector>
 
 #include "mhs/common/input_error.hpp"
-#include "mhs/parking/collision.hpp"
-#include "mhs/parking/occupancy.hpp"
+#include "mhs/parking/environment.hpp"
 #include "mhs/parking/planner.hpp"
 #include "mhs/parking/scenario.hpp"
 #include "mhs/parking/vehicle.hpp"
@@ -46,10 +47,11 @@ struct peer_result {
   int rrtc_solved = 0;
 };
 
-peer_result run_ompl(const scenario& s, const vehicle& v, double bitstar_s, int runs) {
-  const plan_options defaults;
-  const occupancy_grid grid(s, defaults.collision_resolution, defaults.margin, defaults.max_cells);
-  const collision_checker checker(v, s, grid);
+peer_result run_ompl(const environment& env, double bitstar_s, int runs) {
+  const scenario& s = env.lot();
+  const vehicle& v = env.car();
+  const occupancy_grid& grid = env.grid();
+  const collision_checker& checker = env.checker();
   auto space = std::make_shared<ob::ReedsSheppStateSpace>(v.min_turning_radius());
   ob::RealVectorBounds bounds(2);
   bounds.setLow(0, grid.origin().x),
@@ -116,16 +118,17 @@ int main(int argc, char** argv) {
       files.push_back(a);
   }
   const vehicle v = tpcap_vehicle();
-  std::printf("case,smha_ms,smha_length_m,smha_len_obj_ms,smha_len_obj_m,rrtc_first_ms,rrtc_solved,"
-              "rrtc_simplified_m,bitstar_m,ompl_best_m,time_ratio,length_ratio,"
-              "len_obj_length_ratio\n");
-  std::vector<double> smha_ms, len_obj_ms, rrtc_ms, ratios, len_obj_ratios;
+  std::printf("case,smha_ms,smha_ready_ms,smha_length_m,smha_len_obj_ms,smha_len_obj_ready_ms,"
+              "smha_len_obj_m,rrtc_first_ms,rrtc_solved,rrtc_simplified_m,bitstar_m,ompl_best_m,"
+              "time_ratio,ready_time_ratio,length_ratio,len_obj_length_ratio\n");
+  std::vector<double> smha_ms, ready_ms, len_obj_ms, len_obj_ready_ms, rrtc_ms, ratios,
+      len_obj_ratios;
   // SMHA* `runs` times: the median time and the (deterministic) result.
-  const auto smha = [&](const scenario& s, const plan_options& o) {
+  const auto smha = [&](const auto& plan_once) {
     std::vector<double> ms;
     plan_result r;
     for (int run = 0; run < runs; ++run) {
-      r = plan(s, v, o);
+      r = plan_once();
       ms.push_back(r.kpis.time_ms);
     }
     r.kpis.time_ms = median(ms);
@@ -134,27 +137,34 @@ int main(int argc, char** argv) {
   try {
     for (const auto& f : files) {
       const scenario s = load_tpcap(f);
+      const environment env(s, v);
+      const mhs::pose2d start = s.to_file(s.start), goal = s.to_file(s.goal);
       plan_options o;
       o.bidirectional = true;
-      const plan_result r = smha(s, o);
+      const plan_result r = smha([&] { return plan(s, v, o); });
+      const plan_result rr = smha([&] { return plan(env, start, goal, o); });
       o.domain.reverse_factor = 1.0, o.domain.switch_penalty = 0.0;
-      const plan_result l = smha(s, o);
-      const peer_result p = run_ompl(s, v, bitstar_s, runs);
+      const plan_result l = smha([&] { return plan(s, v, o); });
+      const plan_result lr = smha([&] { return plan(env, start, goal, o); });
+      const peer_result p = run_ompl(env, bitstar_s, runs);
       const bool both = r.status == "solved" && l.status == "solved" && p.rrtc_solved > 0;
       const auto value = [](const plan_result& x, double y) {
         return x.status == "solved" ? y : NAN;
       };
       const double t_ratio = value(r, r.kpis.time_ms / p.rrtc_first_ms);
+      const double rt_ratio = value(rr, rr.kpis.time_ms / p.rrtc_first_ms);
       const double l_ratio = value(r, r.kpis.path_length_m / p.best_length);
       const double lo_ratio = value(l, l.kpis.path_length_m / p.best_length);
-      std::printf("%s,%.2f,%.2f,%.2f,%.2f,%.2f,%d,%.2f,%.2f,%.2f,%.3f,%.3f,%.3f\n",
+      std::printf("%s,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%d,%.2f,%.2f,%.2f,%.3f,%.3f,%.3f,%.3f\n",
                   std::filesystem::path(f).stem().c_str(), value(r, r.kpis.time_ms),
-                  value(r, r.kpis.path_length_m), value(l, l.kpis.time_ms),
+                  value(rr, rr.kpis.time_ms), value(r, r.kpis.path_length_m),
+                  value(l, l.kpis.time_ms), value(lr, lr.kpis.time_ms),
                   value(l, l.kpis.path_length_m), p.rrtc_first_ms, p.rrtc_solved, p.rrtc_length,
-                  p.bitstar_length, p.best_length, t_ratio, l_ratio, lo_ratio);
+                  p.bitstar_length, p.best_length, t_ratio, rt_ratio, l_ratio, lo_ratio);
       std::fflush(stdout);
       if (!both) continue;
       smha_ms.push_back(r.kpis.time_ms), len_obj_ms.push_back(l.kpis.time_ms);
+      ready_ms.push_back(rr.kpis.time_ms), len_obj_ready_ms.push_back(lr.kpis.time_ms);
       rrtc_ms.push_back(p.rrtc_first_ms);
       ratios.push_back(l_ratio), len_obj_ratios.push_back(lo_ratio);
     }
@@ -165,10 +175,10 @@ int main(int argc, char** argv) {
   const auto worst = [](const std::vector<double>& x) {
     return x.empty() ? NAN : *std::max_element(x.begin(), x.end());
   };
-  std::printf("# over the %zu cases both solved: median time SMHA* %.2f ms (length objective %.2f "
-              "ms), RRTConnect first solution %.2f ms; worst length ratio %.3f (length objective "
-              "%.3f)\n",
-              smha_ms.size(), median(smha_ms), median(len_obj_ms), median(rrtc_ms), worst(ratios),
-              worst(len_obj_ratios));
+  std::printf("# over the %zu cases both solved: median time SMHA* %.2f ms from scratch, %.2f ms "
+              "on the prepared environment (length objective %.2f and %.2f ms), RRTConnect first "
+              "solution %.2f ms; worst length ratio %.3f (length objective %.3f)\n",
+              smha_ms.size(), median(smha_ms), median(ready_ms), median(len_obj_ms),
+              median(len_obj_ready_ms), median(rrtc_ms), worst(ratios), worst(len_obj_ratios));
   return 0;
 }

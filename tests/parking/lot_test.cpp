@@ -172,9 +172,9 @@ TEST(Sweep, ThreadCountDoesNotChangeAnyResult) {
   const std::vector<sweep_planner> planners{make_sweep_planner("hybrid-astar", base),
                                             make_sweep_planner("smha", base)};
   std::size_t calls = 0;
-  const auto serial = run_sweep(cases, v, planners, 1);
+  const auto serial = run_sweep(cases, v, {}, planners, 1);
   const auto threaded =
-      run_sweep(cases, v, planners, 2, [&](std::size_t done, std::size_t total, auto...) {
+      run_sweep(cases, v, {}, planners, 2, [&](std::size_t done, std::size_t total, auto...) {
         ++calls;
         EXPECT_LE(done, total);
       });

@@ -5,8 +5,7 @@
 
 #include <cmath>
 
-#include "mhs/parking/collision.hpp"
-#include "mhs/parking/occupancy.hpp"
+#include "mhs/parking/environment.hpp"
 #include "mhs/parking/planner.hpp"
 #include "mhs/parking/scenario.hpp"
 #include "mhs/parking/shortcut.hpp"
@@ -75,9 +74,8 @@ TEST(Shortcut, NeverRaisesTheCostAndKeepsEveryPlanVerified) {
     ASSERT_EQ(cut.status, "solved") << "case " << i;
     EXPECT_EQ(cut.kpis.expanded_states, raw.kpis.expanded_states) << "case " << i;
     // Both priced by the same rule, from the planner's file-frame samples.
-    const occupancy_grid grid(s, o.collision_resolution, o.margin, o.max_cells);
-    const collision_checker checker(v, s, grid);
-    const hybrid_domain d(v, checker, s.start, s.goal, o.sample_step, o.domain);
+    const environment env(s, v);
+    const hybrid_domain d(v, env.checker(), s.start, s.goal, o.sample_step, o.domain);
     const auto local = [&](const plan_result& r) {
       sampled_path p;
       for (const auto& [q, dir] : r.path)

@@ -113,23 +113,14 @@ bool collision_checker::free(const pose2d& p) const {
 }
 
 bool collision_checker::free(const pose2d& p, double c, double s) const {
-  ++stats_.checks;
   bool all_clear = true;
   for (const double o : offsets_) {
     const auto b = grid_->clearance({p.x + c * o, p.y + s * o});
     if (!b.inside) return false; // outside the planning region
-    if (b.upper < inner_) {
-      ++stats_.decided_hit;
-      return false;
-    }
+    if (b.upper < inner_) return false;
     if (b.lower <= radius_) all_clear = false;
   }
-  if (all_clear) {
-    ++stats_.decided_free;
-    return true;
-  }
-  ++stats_.exact;
-  return exact_free(p, c, s);
+  return all_clear || exact_free(p, c, s);
 }
 
 template <class F> bool collision_checker::visit_near(const std::array<point, 4>& r, F&& f) const {

@@ -9,8 +9,6 @@
 
 #include "mhs/heuristics/combinators.hpp"
 #include "mhs/heuristics/grid_dijkstra.hpp"
-#include "mhs/parking/collision.hpp"
-#include "mhs/parking/occupancy.hpp"
 #include "mhs/parking/shortcut.hpp"
 #include "mhs/search/astar.hpp"
 #include "mhs/search/mha_star.hpp"
@@ -31,28 +29,17 @@ namespace {
 
 using clock_type = std::chrono::steady_clock;
 
-/// 2D cost-to-go from one pose on a coarse grid whose free cells are those the rear-axle centre
-/// may occupy (clearance at least the footprint's smallest half-extent around it).
+/// 2D cost-to-go from one pose on the environment's coarse grid of cells the rear-axle centre may
+/// occupy (the target's own cell is let in, so a target beside an obstacle still has a table).
 class holonomic_heuristic {
 public:
-  holonomic_heuristic(const occupancy_grid& fine, const vehicle& v, double res,
-                      const pose2d& target)
-      : res_(res), origin_(fine.origin()) {
-    width_ = std::max(1, static_cast<int>(std::ceil(fine.width() * fine.resolution() / res)));
-    height_ = std::max(1, static_cast<int>(std::ceil(fine.height() * fine.resolution() / res)));
-    const double need = std::min(v.half_width(), v.rear_overhang) - fine.slack() - res * 0.7072;
-    std::vector<std::uint8_t> passable(static_cast<std::size_t>(width_) * height_, 0);
-    for (int y = 0; y < height_; ++y)
-      for (int x = 0; x < width_; ++x) {
-        const point c{origin_.x + (x + 0.5) * res, origin_.y + (y + 0.5) * res};
-        passable[static_cast<std::size_t>(y) * width_ + x] =
-            fine.distance(fine.cell_x(c.x), fine.cell_y(c.y)) > need ? 1 : 0;
-      }
-    const int tx = cell(target.x, origin_.x), ty = cell(target.y, origin_.y);
-    passable[static_cast<std::size_t>(std::clamp(ty, 0, height_ - 1)) * width_ +
-             std::clamp(tx, 0, width_ - 1)] = 1;
-    table_.emplace(width_, height_, passable, std::clamp(tx, 0, width_ - 1),
-                   std::clamp(ty, 0, height_ - 1), res);
+  holonomic_heuristic(const axle_raster& cells, const pose2d& target)
+      : res_(cells.resolution), origin_(cells.origin), width_(cells.width), height_(cells.height) {
+    std::vector<std::uint8_t> passable = cells.passable;
+    const int tx = std::clamp(cells.cell_x(target.x), 0, width_ - 1);
+    const int ty = std::clamp(cells.cell_y(target.y), 0, height_ - 1);
+    passable[static_cast<std::size_t>(ty) * width_ + tx] = 1;
+    table_.emplace(width_, height_, passable, tx, ty, res_);
   }
   double operator()(const car_state& s) const {
     const double d = (*table_)(cell(s.x, origin_.x), cell(s.y, origin_.y));
@@ -198,35 +185,37 @@ std::string status_name(status s) {
   return std::string(mhs::to_string(s));
 }
 
-} // namespace
-
-plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
-  const auto t0 = clock_type::now();
+/// Plans from start to goal (the lot's local frame) in env; time_ms counts from t0.
+plan_result plan_in(const environment& env, const pose2d& start_pose, const pose2d& goal_pose,
+                    const plan_options& o, clock_type::time_point t0) {
   const auto deadline = t0 + std::chrono::duration_cast<clock_type::duration>(
                                  std::chrono::duration<double>(o.time_limit_s));
+  const vehicle& v = env.car();
+  const collision_checker& checker = env.checker();
+  const scenario& lot = env.lot();
   plan_result result;
-  const occupancy_grid grid(s, o.collision_resolution, o.margin, o.max_cells);
-  const collision_checker checker(v, s, grid);
-
-  for (const auto& [what, pose] : {std::pair{"start", s.start}, std::pair{"goal", s.goal}}) {
-    if (const int hit = checker.first_hit(pose); hit >= 0) {
-      result.status = "invalid_input";
-      result.error = std::string(what) + " pose collides with obstacle " + std::to_string(hit + 1);
-      result.kpis.time_ms =
-          std::chrono::duration<double, std::milli>(clock_type::now() - t0).count();
-      return result;
-    }
+  const auto invalid = [&](std::string error) {
+    result.status = "invalid_input";
+    result.error = std::move(error);
+    result.kpis.time_ms = std::chrono::duration<double, std::milli>(clock_type::now() - t0).count();
+    return result;
+  };
+  for (const auto& [what, pose] : {std::pair{"start", start_pose}, std::pair{"goal", goal_pose}}) {
+    if (!env.covers(pose))
+      return invalid(std::string(what) + " pose lies outside the planning region");
+    if (const int hit = checker.first_hit(pose); hit >= 0)
+      return invalid(std::string(what) + " pose collides with obstacle " + std::to_string(hit + 1));
   }
 
-  const holonomic_heuristic h_goal(grid, v, o.heuristic_resolution, s.goal);
+  const holonomic_heuristic h_goal(env.axle_cells(), goal_pose);
   std::vector<pose2d>* rec = o.record_expansions ? &result.expanded : nullptr;
-  const car_state start{s.start.x, s.start.y, s.start.theta, 0, 0, false, 0};
+  const car_state start{start_pose.x, start_pose.y, start_pose.theta, 0, 0, false, 0};
 
   const auto finish = [&](std::string st) {
     result.status = std::move(st);
     if (o.shortcut && result.status == "solved") {
       // Shortcuts are priced in forward time, by the forward domain's rule.
-      const hybrid_domain forward(v, checker, s.start, s.goal, o.sample_step, o.domain);
+      const hybrid_domain forward(v, checker, start_pose, goal_pose, o.sample_step, o.domain);
       shortcut(forward, result.path, o.sample_step);
     }
     // KPIs from the samples themselves, as a checker would measure them.
@@ -245,10 +234,10 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
     if (!result.path.empty()) {
       result.path.front().second = result.path.size() > 1 ? result.path[1].second : 1;
       for (auto& [p, dir] : result.path)
-        p = s.to_file(p);
+        p = lot.to_file(p);
     }
     for (auto& p : result.expanded)
-      p = s.to_file(p);
+      p = lot.to_file(p);
     result.kpis.time_ms = std::chrono::duration<double, std::milli>(clock_type::now() - t0).count();
     return result;
   };
@@ -260,7 +249,7 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
   };
 
   // The 2D table tells at once when the goal is cut off from the start.
-  if (!h_goal.reachable(s.start)) return finish("no_solution");
+  if (!h_goal.reachable(start_pose)) return finish("no_solution");
 
   const auto is_goal = [](const car_state& c) { return c.analytic; };
   // The expansion limit covers all legs and retries of one plan together.
@@ -314,7 +303,7 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
   domain_options back_opts = o.domain;
   back_opts.time_reversed = true;
   back_opts.analytic_radius = o.d_fw2;
-  const car_state goal_state{s.goal.x, s.goal.y, s.goal.theta, 0, 0, false, 0};
+  const car_state goal_state{goal_pose.x, goal_pose.y, goal_pose.theta, 0, 0, false, 0};
   // Appends the samples of a backward leg, driven in forward time: reversed, directions flipped.
   const auto append_reversed = [&](const leg& back) {
     const auto b = sample_states(*back.domain, back.result.path, o.sample_step);
@@ -330,19 +319,19 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
     // time-reversed, the way a car leaves such a slot, and its path is driven back. The probe
     // borrows the goal's 2D table (a table from the start would cost a Dijkstra on every plan):
     // it only orders a search whose question is whether it runs dry.
-    const hybrid_domain probe_domain(v, checker, s.goal, s.start, o.sample_step, back_opts);
+    const hybrid_domain probe_domain(v, checker, goal_pose, start_pose, o.sample_step, back_opts);
     const auto probe = run_leg(probe_domain, goal_state, is_goal, h_goal, o, deadline,
                                std::min(expansions_left(), o.pocket_probe_expansions), nullptr);
     add_stats(result.kpis, probe.stats);
     if (probe.status == status::no_solution) {
-      const holonomic_heuristic h_start(grid, v, o.heuristic_resolution, s.start);
-      const leg back = solve_leg(back_opts, s.goal, s.start, goal_state, is_goal, h_start);
+      const holonomic_heuristic h_start(env.axle_cells(), start_pose);
+      const leg back = solve_leg(back_opts, goal_pose, start_pose, goal_state, is_goal, h_start);
       if (!back.result.solved()) return fail(back.result);
-      result.path.emplace_back(s.start, 0);
+      result.path.emplace_back(start_pose, 0);
       append_reversed(back);
       return finish("solved");
     }
-    const leg only = solve_leg(o.domain, s.start, s.goal, start, is_goal, h_goal);
+    const leg only = solve_leg(o.domain, start_pose, goal_pose, start, is_goal, h_goal);
     if (!only.result.solved()) return fail(only.result);
     result.path = sample_states(*only.domain, only.result.path, o.sample_step);
     return finish("solved");
@@ -351,10 +340,10 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
   // Algorithm 1: forward to within d_fw1 of the goal, and within d_fw1_route of it along the 2D
   // route (or straight onto it) ...
   const auto near_goal = [&](const car_state& c) {
-    return c.analytic ||
-           (std::hypot(c.x - s.goal.x, c.y - s.goal.y) <= o.d_fw1 && h_goal(c) <= o.d_fw1_route);
+    return c.analytic || (std::hypot(c.x - goal_pose.x, c.y - goal_pose.y) <= o.d_fw1 &&
+                          h_goal(c) <= o.d_fw1_route);
   };
-  const leg fwd = solve_leg(o.domain, s.start, s.goal, start, near_goal, h_goal);
+  const leg fwd = solve_leg(o.domain, start_pose, goal_pose, start, near_goal, h_goal);
   if (!fwd.result.solved()) return fail(fwd.result);
   auto fwd_samples = sample_states(*fwd.domain, fwd.result.path, o.sample_step);
   const car_state fwd_end = fwd.result.path.back();
@@ -362,15 +351,37 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
     result.path = std::move(fwd_samples);
     return finish("solved");
   }
+  if (fwd.result.path.size() == 1 && checker.clearance(start_pose) < checker.disk_radius()) {
+    // The start is near the goal already, so the backward leg would have to reach the start
+    // itself; when the start is in a pocket that the coarse lattice cannot enter, that leg
+    // explores the whole lot first (the mirror of the unidirectional probe's case). So a start
+    // in a tight spot (the covering disks reach obstacles) gets a short forward probe on the
+    // coarse lattice: it runs dry in such a pocket, and then the one search runs forward from
+    // the start, with the fine retry that wiggles out. A probe that solves is the plan.
+    const hybrid_domain probe_domain(v, checker, start_pose, goal_pose, o.sample_step, o.domain);
+    const auto probe = run_leg(probe_domain, start, is_goal, h_goal, o, deadline,
+                               std::min(expansions_left(), o.pocket_probe_expansions), nullptr);
+    add_stats(result.kpis, probe.stats);
+    if (probe.solved()) {
+      result.path = sample_states(probe_domain, probe.path, o.sample_step);
+      return finish("solved");
+    }
+    if (probe.status == status::no_solution) {
+      const leg only = solve_leg(o.domain, start_pose, goal_pose, start, is_goal, h_goal);
+      if (!only.result.solved()) return fail(only.result);
+      result.path = sample_states(*only.domain, only.result.path, o.sample_step);
+      return finish("solved");
+    }
+  }
   // ... then backward from the goal toward the forward end. Within d_fw2 of it, every expansion
   // tries to join the two with a collision-free Reeds-Shepp curve (the backward domain's analytic
   // shot, aimed at the forward end); a failed join is retried from the next state expanded.
-  const holonomic_heuristic h_fwd_end(grid, v, o.heuristic_resolution, fwd_end.pose());
-  const leg back = solve_leg(back_opts, s.goal, fwd_end.pose(), goal_state, is_goal, h_fwd_end);
+  const holonomic_heuristic h_fwd_end(env.axle_cells(), fwd_end.pose());
+  const leg back = solve_leg(back_opts, goal_pose, fwd_end.pose(), goal_state, is_goal, h_fwd_end);
   if (back.result.status == status::no_solution || back.cut) {
     // The goal's neighbourhood cannot be left backwards at all: finish forwards from the
     // forward end instead, where analytic shots into the goal may still succeed.
-    const leg rest = solve_leg(o.domain, s.start, s.goal, fwd_end, is_goal, h_goal);
+    const leg rest = solve_leg(o.domain, start_pose, goal_pose, fwd_end, is_goal, h_goal);
     if (!rest.result.solved()) return fail(rest.result);
     auto more = sample_states(*rest.domain, rest.result.path, o.sample_step);
     result.path = std::move(fwd_samples);
@@ -381,6 +392,24 @@ plan_result plan(const scenario& s, const vehicle& v, const plan_options& o) {
   result.path = std::move(fwd_samples);
   append_reversed(back);
   return finish("solved");
+}
+
+} // namespace
+
+plan_result plan(const environment& env, const pose2d& start, const pose2d& goal,
+                 const plan_options& o) {
+  const auto t0 = clock_type::now();
+  const point origin = env.lot().origin;
+  const auto local = [&](const pose2d& p) {
+    return pose2d{p.x - origin.x, p.y - origin.y, p.theta};
+  };
+  return plan_in(env, local(start), local(goal), o, t0);
+}
+
+plan_result plan(const scenario& s, const vehicle& v, const plan_options& o, const map_options& m) {
+  const auto t0 = clock_type::now();
+  const environment env(s, v, m);
+  return plan_in(env, s.start, s.goal, o, t0);
 }
 
 } // namespace mhs::parking

@@ -30,6 +30,7 @@ sweep_planner make_sweep_planner(const std::string& name, const plan_options& ba
 }
 
 std::vector<plan_result> run_sweep(const std::vector<scenario>& cases, const vehicle& v,
+                                   const map_options& maps,
                                    const std::vector<sweep_planner>& planners, int jobs,
                                    const sweep_progress& progress) {
   const std::size_t total = cases.size() * planners.size();
@@ -40,7 +41,7 @@ std::vector<plan_result> run_sweep(const std::vector<scenario>& cases, const veh
   const auto worker = [&] {
     for (std::size_t i; (i = next.fetch_add(1)) < total;) {
       const std::size_t c = i / planners.size(), p = i % planners.size();
-      results[i] = plan(cases[c], v, planners[p].options);
+      results[i] = plan(cases[c], v, planners[p].options, maps);
       const std::lock_guard lock(report);
       ++done;
       if (progress) progress(done, total, c, p, results[i]);

@@ -4,6 +4,7 @@
 // collision when a disk inscribed in the rectangle reaches one. Otherwise the narrow phase tests
 // the exact rectangle against the nearby polygons (edge crossings and containment). The result
 // never calls a pose free whose rectangle overlaps an obstacle (touching counts as overlap).
+// A checker holds nothing that its queries change, so threads may share one.
 #pragma once
 
 #include <algorithm>
@@ -19,10 +20,6 @@ namespace mhs::parking {
 
 /// The four corners of the footprint at pose p, counter-clockwise, grown by `inflate` metres.
 std::array<point, 4> footprint(const vehicle& v, const pose2d& p, double inflate = 0.0);
-
-struct collision_stats {
-  std::uint64_t checks = 0, decided_free = 0, decided_hit = 0, exact = 0;
-};
 
 class collision_checker {
 public:
@@ -43,7 +40,6 @@ public:
 
   int disks() const { return static_cast<int>(offsets_.size()); }
   double disk_radius() const { return radius_; }
-  const collision_stats& stats() const { return stats_; }
 
 private:
   bool exact_free(const pose2d& p, double c, double s) const;
@@ -69,7 +65,6 @@ private:
   int bucket_of(double v, double origin, int n) const {
     return std::clamp(floor_int((v - origin) / bucket_size_), 0, n - 1);
   }
-  mutable collision_stats stats_; // counters only; no effect on results
 };
 
 } // namespace mhs::parking

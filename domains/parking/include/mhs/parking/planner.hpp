@@ -1,13 +1,15 @@
 // The parking planners: Hybrid A* (one queue, max(h_rs, h_2d)), SMHA* and IMHA* (anchor h_rs,
 // which is consistent; inadmissible queues h_2d and max(h_rs, h_2d)), each optionally bidirectional
 // as in the paper's Algorithm 1. One call does all the work after the case is read: grids, distance
-// transform, heuristic tables, search and path sampling; `time_ms` covers all of it.
+// transform, heuristic tables, search and path sampling; `time_ms` covers all of it. Re-planning in
+// one lot builds its environment (environment.hpp) once and plans on it.
 #pragma once
 
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "mhs/parking/environment.hpp"
 #include "mhs/parking/hybrid_domain.hpp"
 #include "mhs/parking/scenario.hpp"
 #include "mhs/parking/vehicle.hpp"
@@ -27,10 +29,6 @@ struct plan_options {
   std::uint64_t max_expansions = 2'000'000;
   double max_memory_bytes = 4.0 * (1u << 30); ///< search nodes are counted against this
   domain_options domain{};
-  double collision_resolution = 0.1; ///< distance-map cell, metres
-  double heuristic_resolution = 0.3; ///< 2D Dijkstra cell, metres
-  double margin = 5.0;               ///< planning region: bounding box plus this, metres
-  std::size_t max_cells = 50'000'000;
   double sample_step = 0.1; ///< output and collision sampling, metres
   double d_fw1 = 8.0;       ///< bidirectional: the forward leg stops within this of the goal
   /// ... and within this of it along the 2D route: a state 8 m from the goal across a wall is
@@ -68,6 +66,16 @@ struct plan_result {
   std::vector<pose2d> expanded; ///< file coordinates, when record_expansions
 };
 
-plan_result plan(const scenario& s, const vehicle& v, const plan_options& o);
+/// Plans case s from scratch: builds its environment (collision map, checker, 2D raster), then
+/// plans from s.start to s.goal; time_ms covers both. Throws mhs::input_error when the region is
+/// too large for m.max_cells.
+plan_result plan(const scenario& s, const vehicle& v, const plan_options& o,
+                 const map_options& m = {});
+
+/// Plans from start to goal, in the file's coordinates (those of env.lot()'s file), in a lot
+/// prepared once: time_ms covers this plan alone. A pose whose footprint leaves the region, or
+/// overlaps an obstacle, is invalid_input.
+plan_result plan(const environment& env, const pose2d& start, const pose2d& goal,
+                 const plan_options& o);
 
 } // namespace mhs::parking

@@ -30,6 +30,7 @@ using sweep_progress =
 
 /// results[c * planners.size() + p] is case c planned by planner p.
 std::vector<plan_result> run_sweep(const std::vector<scenario>& cases, const vehicle& v,
+                                   const map_options& maps,
                                    const std::vector<sweep_planner>& planners, int jobs,
                                    const sweep_progress& progress = {});
 
