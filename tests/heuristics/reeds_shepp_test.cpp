@@ -1,10 +1,12 @@
 // Reeds-Shepp lengths against OMPL 1.5.2 on 3000 pose pairs (tests/data/reeds_shepp), and the
-// sampled path ending on the target pose; grid_dijkstra against the MovingAI optimal lengths.
+// sampled path ending on the target pose; grid_dijkstra against the MovingAI optimal lengths, and
+// its resumable form against the whole table.
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "mhs/grid/movingai.hpp"
@@ -122,6 +124,26 @@ TEST(GridDijkstra, MatchesMovingAiOptimalLengths) {
   }
   const mhs::grid_dijkstra blocked(map.width, map.height, map.passable, 0, 0);
   EXPECT_TRUE(std::isinf(blocked(0, 0))); // (0, 0) is a wall in den312d
+}
+
+TEST(GridDijkstra, ResumableLookupsInAnyOrderEqualTheWholeTable) {
+  // The resumable form settles only what its lookups need; each answer must be final at once,
+  // whatever was asked before. Scenario lines give the MovingAI optimum as well.
+  const std::string dir = std::string(MHS_DATA_DIR) + "/movingai/";
+  const auto map = mhs::grid::load_movingai_map(dir + "den312d.map");
+  const auto scen = mhs::grid::load_movingai_scen(dir + "den312d.map.scen", &map);
+  std::mt19937 rng(7);
+  for (std::size_t i = 0; i < scen.size(); i += 37) {
+    const auto& s = scen[i];
+    const mhs::grid_dijkstra whole(map.width, map.height, map.passable, s.goal_x, s.goal_y, 0.5);
+    mhs::resumable_grid_dijkstra lazy(map.width, map.height, map.passable, s.goal_x, s.goal_y, 0.5);
+    EXPECT_NEAR(lazy(s.start_x, s.start_y), 0.5 * s.optimal, 1e-6) << "line " << s.line;
+    std::uniform_int_distribution<int> x(-2, map.width + 1), y(-2, map.height + 1);
+    for (int k = 0; k < 300; ++k) {
+      const int cx = x(rng), cy = y(rng);
+      EXPECT_EQ(lazy(cx, cy), whole(cx, cy)) << "line " << s.line << " at " << cx << ", " << cy;
+    }
+  }
 }
 
 } // namespace

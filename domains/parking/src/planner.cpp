@@ -31,6 +31,7 @@ using clock_type = std::chrono::steady_clock;
 
 /// 2D cost-to-go from one pose on the environment's coarse grid of cells the rear-axle centre may
 /// occupy (the target's own cell is let in, so a target beside an obstacle still has a table).
+/// The table is settled only as far as the leg's lookups reach, so it is owned by that one leg.
 class holonomic_heuristic {
 public:
   holonomic_heuristic(const axle_raster& cells, const pose2d& target)
@@ -77,7 +78,8 @@ private:
   double res_;
   point origin_;
   int width_ = 0, height_ = 0;
-  std::optional<grid_dijkstra> table_;
+  // Settled on demand: lookups change which cells are settled, never what a lookup returns.
+  mutable std::optional<resumable_grid_dijkstra> table_;
 };
 
 /// The 2D cost-to-go, told which way the car faces: a car whose cheap direction of travel (ahead,

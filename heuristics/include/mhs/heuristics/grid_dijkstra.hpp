@@ -1,15 +1,17 @@
 // Exact 2D cost-to-go on an occupancy grid: Dijkstra from one source cell over 8-connected moves
 // (cost 1 straight, sqrt 2 diagonal, scaled by the cell size), no corner cutting: a diagonal move
-// needs both orthogonal neighbours free. Built once in O(V): with two edge costs, two FIFO queues
-// replace the heap. Lookups are O(1).
-// Unreachable cells read +infinity. It is consistent for any 8- or 4-connected motion on that grid.
+// needs both orthogonal neighbours free. With two edge costs, two FIFO queues replace the heap, so
+// the whole table costs O(V). Unreachable cells read +infinity. It is consistent for any 8- or
+// 4-connected motion on that grid.
+// Two forms of the one search: resumable_grid_dijkstra settles cells in order of distance only as
+// far as its lookups need (a search from a start near the source never pays for the far side of
+// the map); grid_dijkstra runs it to the end and answers every lookup in O(1), const.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <functional>
 #include <limits>
 #include <span>
 #include <utility>
@@ -17,68 +19,120 @@
 
 namespace mhs {
 
+class resumable_grid_dijkstra {
+public:
+  /// passable is row-major, width * height, nonzero = free. A source out of bounds or blocked
+  /// leaves every cell unreachable.
+  resumable_grid_dijkstra(int width, int height, std::span<const std::uint8_t> passable,
+                          int source_x, int source_y, double cell_size = 1.0)
+      : width_(width), height_(height), pw_(width + 2),
+        state_(static_cast<std::size_t>(pw_) * (height + 2), blocked),
+        dist_(state_.size(), std::numeric_limits<double>::infinity()), straight_(cell_size),
+        diagonal_(std::sqrt(2.0) * cell_size) {
+    // The search runs on a copy framed by one row and column of blocked cells, so a neighbour
+    // is one offset away and never out of bounds.
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x)
+        state_[padded(x, y)] =
+            passable[static_cast<std::size_t>(y) * width + x] != 0 ? open : blocked;
+    if (!in_bounds(source_x, source_y) || state_[padded(source_x, source_y)] == blocked) return;
+    const std::ptrdiff_t src = padded(source_x, source_y);
+    dist_[src] = 0.0;
+    queue_[0].push_back({0.0, src});
+  }
+
+  /// The cost-to-go of cell (x, y): cells are settled, nearest first, until this one is.
+  double operator()(int x, int y) {
+    if (!in_bounds(x, y)) return std::numeric_limits<double>::infinity();
+    const std::ptrdiff_t i = padded(x, y);
+    if (state_[i] == blocked) return std::numeric_limits<double>::infinity();
+    while (state_[i] != settled && step()) {
+    }
+    return state_[i] == settled ? dist_[i] : std::numeric_limits<double>::infinity();
+  }
+
+  /// Settles every reachable cell.
+  void settle_all() {
+    while (step()) {
+    }
+  }
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  /// The distance of (x, y) as settled so far (+infinity if not yet settled or unreachable).
+  double settled_distance(int x, int y) const {
+    const std::ptrdiff_t i = padded(x, y);
+    return state_[i] == settled ? dist_[i] : std::numeric_limits<double>::infinity();
+  }
+
+private:
+  static constexpr std::uint8_t blocked = 0, open = 1, settled = 2; // nonzero: passable
+  struct entry {
+    double d;
+    std::ptrdiff_t cell;
+  };
+
+  bool in_bounds(int x, int y) const { return x >= 0 && y >= 0 && x < width_ && y < height_; }
+  std::ptrdiff_t padded(int x, int y) const { return (y + 1) * pw_ + (x + 1); }
+
+  /// Settles the nearest unsettled cell; false when none is left. Cells reached by a straight
+  /// step go into one FIFO queue and cells reached by a diagonal step into another. Cells leave
+  /// in order of distance, so each queue receives its distances in order too, and the smaller of
+  /// the two heads is always the next cell. Stale entries (a cell since reached more cheaply) are
+  /// skipped.
+  bool step() {
+    for (;;) {
+      const bool has0 = head_[0] < queue_[0].size(), has1 = head_[1] < queue_[1].size();
+      if (!has0 && !has1) return false;
+      const int q = !has0 || (has1 && queue_[1][head_[1]].d < queue_[0][head_[0]].d) ? 1 : 0;
+      const auto [d, i] = queue_[q][head_[q]++];
+      if (head_[q] >= 1024 && 2 * head_[q] >= queue_[q].size()) { // keep only the frontier
+        queue_[q].erase(queue_[q].begin(),
+                        queue_[q].begin() + static_cast<std::ptrdiff_t>(head_[q]));
+        head_[q] = 0;
+      }
+      if (d > dist_[i]) continue;
+      state_[i] = settled;
+      const auto relax = [&](std::ptrdiff_t j, double nd, int kind) {
+        if (nd < dist_[j]) {
+          dist_[j] = nd;
+          queue_[kind].push_back({nd, j});
+        }
+      };
+      const std::ptrdiff_t side[4] = {1, -1, pw_, -pw_};
+      for (const std::ptrdiff_t o : side)
+        if (state_[i + o]) relax(i + o, d + straight_, 0);
+      // A diagonal step needs both cells it passes free (no corner cutting).
+      for (const std::ptrdiff_t ox : {std::ptrdiff_t{1}, std::ptrdiff_t{-1}})
+        for (const std::ptrdiff_t oy : {pw_, -pw_})
+          if (state_[i + ox + oy] && state_[i + ox] && state_[i + oy])
+            relax(i + ox + oy, d + diagonal_, 1);
+      return true;
+    }
+  }
+
+  int width_, height_;
+  std::ptrdiff_t pw_;
+  std::vector<std::uint8_t> state_; // blocked, open or settled; padded layout
+  std::vector<double> dist_;        // padded layout
+  double straight_, diagonal_;
+  std::vector<entry> queue_[2];
+  std::size_t head_[2] = {0, 0};
+};
+
 class grid_dijkstra {
 public:
-  /// passable is row-major, width * height, nonzero = free. The source must be in bounds.
+  /// passable is row-major, width * height, nonzero = free. A source out of bounds or blocked
+  /// leaves every cell unreachable.
   grid_dijkstra(int width, int height, std::span<const std::uint8_t> passable, int source_x,
                 int source_y, double cell_size = 1.0)
       : width_(width), height_(height),
-        dist_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height),
-              std::numeric_limits<double>::infinity()) {
-    if (source_x < 0 || source_y < 0 || source_x >= width || source_y >= height ||
-        passable[static_cast<std::size_t>(source_y) * width + source_x] == 0)
-      return;
-    // The search runs on a copy framed by one row and column of blocked cells, so a neighbour
-    // is one offset away and never out of bounds.
-    const std::ptrdiff_t pw = width + 2;
-    const auto padded = [&](int x, int y) { return (y + 1) * pw + (x + 1); };
-    std::vector<std::uint8_t> open(static_cast<std::size_t>(pw) * (height + 2), 0);
-    std::vector<double> dist(open.size(), std::numeric_limits<double>::infinity());
+        dist_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
+    resumable_grid_dijkstra search(width, height, passable, source_x, source_y, cell_size);
+    search.settle_all();
     for (int y = 0; y < height; ++y)
       for (int x = 0; x < width; ++x)
-        open[padded(x, y)] = passable[static_cast<std::size_t>(y) * width + x] != 0;
-    // Only two edge costs exist, so Dijkstra needs no heap: cells reached by a straight step go
-    // into one FIFO queue and cells reached by a diagonal step into another. Cells leave in order
-    // of distance, so each queue receives its distances in order too, and the smaller of the two
-    // heads is always the next cell. Stale entries (a cell since reached more cheaply) are skipped.
-    struct entry {
-      double d;
-      std::ptrdiff_t cell;
-    };
-    std::vector<entry> queue[2];
-    std::size_t head[2] = {0, 0};
-    const std::ptrdiff_t src = padded(source_x, source_y);
-    dist[src] = 0.0;
-    queue[0].push_back({0.0, src});
-    const double straight = cell_size, diagonal = std::sqrt(2.0) * cell_size;
-    const std::ptrdiff_t side[4] = {1, -1, pw, -pw};
-    for (;;) {
-      const bool has0 = head[0] < queue[0].size(), has1 = head[1] < queue[1].size();
-      if (!has0 && !has1) break;
-      const int q = !has0 || (has1 && queue[1][head[1]].d < queue[0][head[0]].d) ? 1 : 0;
-      const auto [d, i] = queue[q][head[q]++];
-      if (head[q] >= 1024 && 2 * head[q] >= queue[q].size()) { // keep only the frontier
-        queue[q].erase(queue[q].begin(), queue[q].begin() + static_cast<std::ptrdiff_t>(head[q]));
-        head[q] = 0;
-      }
-      if (d > dist[i]) continue;
-      const auto relax = [&](std::ptrdiff_t j, double nd, int kind) {
-        if (nd < dist[j]) {
-          dist[j] = nd;
-          queue[kind].push_back({nd, j});
-        }
-      };
-      for (const std::ptrdiff_t o : side)
-        if (open[i + o]) relax(i + o, d + straight, 0);
-      // A diagonal step needs both cells it passes free (no corner cutting).
-      for (const std::ptrdiff_t ox : {std::ptrdiff_t{1}, std::ptrdiff_t{-1}})
-        for (const std::ptrdiff_t oy : {pw, -pw})
-          if (open[i + ox + oy] && open[i + ox] && open[i + oy])
-            relax(i + ox + oy, d + diagonal, 1);
-    }
-    for (int y = 0; y < height; ++y)
-      std::copy_n(dist.begin() + padded(0, y), width,
-                  dist_.begin() + static_cast<std::ptrdiff_t>(y) * width);
+        dist_[static_cast<std::size_t>(y) * width + x] = search.settled_distance(x, y);
   }
 
   double operator()(int x, int y) const {
