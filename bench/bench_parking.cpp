@@ -113,4 +113,23 @@ BENCHMARK(BM_Plan_ParallelLotSlot27)
                    {0, 1}})
     ->Unit(benchmark::kMillisecond);
 
+// The same plans on the lot's environment prepared once (collision map, checker, 2D raster), as
+// re-planning in one lot runs them.
+void BM_Plan_ParallelLotSlot27Prepared(benchmark::State& state) {
+  const scenario s = lot_case_with(28);
+  const environment env(s, tpcap_vehicle());
+  plan_options o;
+  o.planner = static_cast<planner_kind>(state.range(0));
+  o.bidirectional = state.range(1) != 0;
+  plan_result r;
+  for (auto _ : state)
+    r = plan(env, s.to_file(s.start), s.to_file(s.goal), o);
+  state.SetLabel(to_string(o.planner) + (o.bidirectional ? "-bidirectional" : "") + " " + r.status);
+  state.counters["expansions"] = static_cast<double>(r.kpis.expanded_states);
+  state.counters["path_m"] = r.kpis.path_length_m;
+}
+BENCHMARK(BM_Plan_ParallelLotSlot27Prepared)
+    ->ArgsProduct({{static_cast<int>(planner_kind::smha)}, {1}})
+    ->Unit(benchmark::kMillisecond);
+
 } // namespace
