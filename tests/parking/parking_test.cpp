@@ -165,6 +165,35 @@ TEST(Collision, NeverCallsAnOverlappingPoseFree) {
   EXPECT_EQ(checked, 20000);
 }
 
+// free_room's promise: when the disks prove a pose free with room r, any pose whose disk centres
+// move by less than r (here: a shift of r / 2 and a turn that moves the farthest centre by under
+// r / 2) is free too, by the checker and, with the footprint grown by the 1 cm margin, by the
+// independent verifier.
+TEST(Collision, RoomProvesNearbyPosesFree) {
+  const vehicle v = tpcap_vehicle();
+  auto grown = as_car(v);
+  grown.front_overhang += 0.01, grown.rear_overhang += 0.01, grown.width += 0.02;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), sign(-1, 1);
+  int with_room = 0;
+  for (int i : {1, 9, 13, 20}) {
+    const collision_fixture f(i, v);
+    for (int k = 0; k < 3000; ++k) {
+      const mhs::pose2d p = f.random_pose(rng);
+      const double room = f.checker.free_room(p, std::cos(p.theta), std::sin(p.theta));
+      EXPECT_EQ(room >= 0, f.checker.free(p)) << "case " << i;
+      if (room <= 0) continue;
+      ++with_room;
+      const double a = angle(rng);
+      const mhs::pose2d q{p.x + 0.5 * room * std::cos(a), p.y + 0.5 * room * std::sin(a),
+                          p.theta + sign(rng) * 0.499 * room / f.checker.farthest_disk()};
+      EXPECT_TRUE(f.checker.free(q)) << "case " << i;
+      EXPECT_FALSE(verify::collides(grown, f.obs, q.x, q.y, q.theta)) << "case " << i;
+    }
+  }
+  EXPECT_GT(with_room, 2000);
+}
+
 // The distance transform against brute force: every cell's distance to the nearest occupied
 // cell centre, by looking at every occupied cell. Stored distances are floats rounded down.
 TEST(DistanceTransform, MatchesBruteForceOnEveryCell) {

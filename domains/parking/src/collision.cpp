@@ -78,26 +78,48 @@ collision_checker::collision_checker(const vehicle& v, const scenario& s,
     offsets_.push_back(v.rear() + (i + 0.5) * section);
   radius_ = std::hypot(section / 2, v.half_width()) + safety_margin;
   inner_ = std::min(section / 2, v.half_width());
+  // radius_ is the decision rule of free (and so the planner's results); cover_ is what the
+  // room of free_room is measured from: the grown section's corner lies up to margin * sqrt 2
+  // beyond the section's.
+  cover_ = std::hypot(section / 2 + safety_margin, v.half_width() + safety_margin);
+  for (const double o : offsets_)
+    farthest_ = std::max(farthest_, std::abs(o));
+  region_lo_ = grid.origin();
+  region_hi_ = {grid.origin().x + grid.width() * grid.resolution(),
+                grid.origin().y + grid.height() * grid.resolution()};
   for (const auto& p : s.obstacles) {
     std::array<double, 4> b{p[0].x, p[0].y, p[0].x, p[0].y};
     for (const auto& q : p)
       b = {std::min(b[0], q.x), std::min(b[1], q.y), std::max(b[2], q.x), std::max(b[3], q.y)};
     boxes_.push_back(b);
   }
+  {
+    const car_box box = box_at(v, {}, 1, 0, safety_margin);
+    reach_ = std::hypot(box.hx, box.hy);
+  }
   bucket_origin_ = grid.origin();
   buckets_x_ =
       std::max(1, static_cast<int>(std::ceil(grid.width() * grid.resolution() / bucket_size_)));
   buckets_y_ =
       std::max(1, static_cast<int>(std::ceil(grid.height() * grid.resolution() / bucket_size_)));
-  buckets_.resize(static_cast<std::size_t>(buckets_x_) * buckets_y_);
-  for (std::size_t i = 0; i < boxes_.size(); ++i) {
+  // Two passes over the obstacles: count each bucket's entries, then fill them in index order.
+  const auto for_each_bucket = [&](std::size_t i, auto&& f) {
     const auto& b = boxes_[i];
-    const int x0 = bucket_x(b[0]), x1 = bucket_x(b[2]), y0 = bucket_y(b[1]), y1 = bucket_y(b[3]);
+    const int x0 = bucket_x(b[0] - reach_), x1 = bucket_x(b[2] + reach_);
+    const int y0 = bucket_y(b[1] - reach_), y1 = bucket_y(b[3] + reach_);
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x)
-        buckets_[static_cast<std::size_t>(y) * buckets_x_ + x].push_back(
-            static_cast<std::uint32_t>(i));
-  }
+        f(static_cast<std::size_t>(y) * buckets_x_ + x);
+  };
+  bucket_begin_.assign(static_cast<std::size_t>(buckets_x_) * buckets_y_ + 1, 0);
+  for (std::size_t i = 0; i < boxes_.size(); ++i)
+    for_each_bucket(i, [&](std::size_t k) { ++bucket_begin_[k + 1]; });
+  for (std::size_t k = 1; k < bucket_begin_.size(); ++k)
+    bucket_begin_[k] += bucket_begin_[k - 1];
+  near_.resize(bucket_begin_.back());
+  std::vector<std::uint32_t> fill(bucket_begin_.begin(), bucket_begin_.end() - 1);
+  for (std::size_t i = 0; i < boxes_.size(); ++i)
+    for_each_bucket(i, [&](std::size_t k) { near_[fill[k]++] = static_cast<std::uint32_t>(i); });
 }
 
 double collision_checker::clearance(const pose2d& p) const {
@@ -112,58 +134,56 @@ bool collision_checker::free(const pose2d& p) const {
   return free(p, std::cos(p.theta), std::sin(p.theta));
 }
 
-bool collision_checker::free(const pose2d& p, double c, double s) const {
+double collision_checker::free_room(const pose2d& p, double c, double s) const {
   bool all_clear = true;
+  double least = std::numeric_limits<double>::infinity();
   for (const double o : offsets_) {
     const auto b = grid_->clearance({p.x + c * o, p.y + s * o});
-    if (!b.inside) return false; // outside the planning region
-    if (b.upper < inner_) return false;
+    if (!b.inside) return -1; // outside the planning region
+    if (b.upper < inner_) return -1;
     if (b.lower <= radius_) all_clear = false;
+    // The room ends where the disk centre could leave the region, or a clearance of cover_.
+    const double x = p.x + c * o, y = p.y + s * o;
+    const double border = std::min(std::min(x - region_lo_.x, region_hi_.x - x),
+                                   std::min(y - region_lo_.y, region_hi_.y - y));
+    least = std::min(least, std::min(b.lower - cover_, border - 1e-6));
   }
-  return all_clear || exact_free(p, c, s);
-}
-
-template <class F> bool collision_checker::visit_near(const std::array<point, 4>& r, F&& f) const {
-  double x0 = r[0].x, y0 = r[0].y, x1 = r[0].x, y1 = r[0].y;
-  for (const auto& q : r)
-    x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
-  const int bx0 = bucket_x(x0), bx1 = bucket_x(x1), by0 = bucket_y(y0), by1 = bucket_y(y1);
-  for (int by = by0; by <= by1; ++by)
-    for (int bx = bx0; bx <= bx1; ++bx)
-      for (const std::uint32_t i : buckets_[static_cast<std::size_t>(by) * buckets_x_ + bx]) {
-        const auto& b = boxes_[i];
-        if (b[0] > x1 || b[2] < x0 || b[1] > y1 || b[3] < y0) continue;
-        if (f(i)) return true;
-      }
-  return false;
+  // A disk centre moved by at most the room stays in the region with a true clearance above
+  // cover_, so the grown section it covers stays free: the pose there is free, and free would
+  // say so.
+  if (all_clear) return std::max(0.0, least);
+  return exact_free(p, c, s) ? 0.0 : -1.0;
 }
 
 bool collision_checker::exact_free(const pose2d& p, double c, double s) const {
-  // As first_hit, but any hit will do: no allocation, no sorting, and the first overlap ends it.
-  // A polygon spanning several buckets is tested once (a short list of those already tested).
   const car_box box = box_at(*vehicle_, p, c, s, margin_);
-  std::array<std::uint32_t, 32> tested{};
-  std::size_t n_tested = 0;
-  return !visit_near(box.corners(), [&](std::uint32_t i) {
-    if (std::find(tested.begin(), tested.begin() + n_tested, i) != tested.begin() + n_tested)
-      return false;
-    if (box_overlaps(box, scenario_->obstacles[i])) return true;
-    if (n_tested < tested.size()) tested[n_tested++] = i; // a full list only repeats tests
-    return false;
-  });
+  const point mid = box.world(box.centre, 0);
+  // The footprint's bounding box, for a cheap test before the exact one.
+  const double ex = std::abs(c) * box.hx + std::abs(s) * box.hy;
+  const double ey = std::abs(s) * box.hx + std::abs(c) * box.hy;
+  const std::size_t k = static_cast<std::size_t>(bucket_y(mid.y)) * buckets_x_ + bucket_x(mid.x);
+  for (std::uint32_t j = bucket_begin_[k]; j < bucket_begin_[k + 1]; ++j) {
+    const std::uint32_t i = near_[j];
+    const auto& b = boxes_[i];
+    if (b[0] > mid.x + ex || b[2] < mid.x - ex || b[1] > mid.y + ey || b[3] < mid.y - ey) continue;
+    if (box_overlaps(box, scenario_->obstacles[i])) return false;
+  }
+  return true;
 }
 
 int collision_checker::first_hit(const pose2d& p, double inflate) const {
+  // Any inflation, so every obstacle is a candidate; in file order, the first hit is the lowest
+  // index. (Called to validate a plan's ends, not in the search.)
   const car_box box = box_at(*vehicle_, p, std::cos(p.theta), std::sin(p.theta), inflate);
-  std::vector<std::uint32_t> near;
-  visit_near(box.corners(), [&](std::uint32_t i) {
-    near.push_back(i);
-    return false;
-  });
-  std::sort(near.begin(), near.end()); // file order: the first hit is the lowest index
-  near.erase(std::unique(near.begin(), near.end()), near.end());
-  for (const std::uint32_t i : near)
+  const auto r = box.corners();
+  double x0 = r[0].x, y0 = r[0].y, x1 = r[0].x, y1 = r[0].y;
+  for (const auto& q : r)
+    x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
+  for (std::size_t i = 0; i < boxes_.size(); ++i) {
+    const auto& b = boxes_[i];
+    if (b[0] > x1 || b[2] < x0 || b[1] > y1 || b[3] < y0) continue;
     if (box_overlaps(box, scenario_->obstacles[i])) return static_cast<int>(i);
+  }
   return -1;
 }
 

@@ -66,17 +66,28 @@ bool hybrid_domain::drive(const car_state& s, std::int8_t dir, std::int8_t steer
   // The start's sine and cosine are shared by every sample, and each sample's own go on to the
   // collision check: one sincos per checked pose.
   const double s0 = std::sin(s.theta), c0 = std::cos(s.theta);
-  const auto free_at = [&](double d) {
+  const auto room_at = [&](double d) {
     const arc_point a = arc_pose(s.pose(), s0, c0, dir, k, d);
-    return checker_->free(a.pose, a.cos_theta, a.sin_theta);
+    return checker_->free_room(a.pose, a.cos_theta, a.sin_theta);
   };
+  const auto free_at = [&](double d) { return room_at(d) >= 0; };
+  // No disk centre moves faster than this per metre of the rear axle's arc.
+  const double speed = std::sqrt(1 + k * k * checker_->farthest_disk() * checker_->farthest_disk());
+  // The checks fall every len / n. A check that the disks pass with room to spare proves the
+  // next ones free, as far as no disk centre has moved by the room: those are skipped, with
+  // the same outcome as checking them.
   const auto free_along = [&](double len, double& reached, double& blocked) {
     const int n = 2 * samples_along(static_cast<float>(len));
+    const double per_check = len / n * speed;
     reached = 0;
-    for (int i = 1; i <= n; ++i) {
+    for (int i = 1; i <= n;) {
       blocked = len * i / n;
-      if (!free_at(blocked)) return false;
-      reached = blocked;
+      const double room = room_at(blocked);
+      if (room < 0) return false;
+      const double skip = std::min<double>(n - i, room / per_check * (1 - 1e-9));
+      const int proven = i + static_cast<int>(skip);
+      reached = len * proven / n;
+      i = proven + 1;
     }
     return true;
   };

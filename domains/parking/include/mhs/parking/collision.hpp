@@ -32,7 +32,16 @@ public:
   /// True when the footprint at p overlaps no obstacle and lies inside the planning region.
   bool free(const pose2d& p) const;
   /// The same, with cos and sin of p.theta already known (motions compute them anyway).
-  bool free(const pose2d& p, double cos_theta, double sin_theta) const;
+  bool free(const pose2d& p, double cos_theta, double sin_theta) const {
+    return free_room(p, cos_theta, sin_theta) >= 0;
+  }
+  /// As free, and how far every disk centre may move with the footprint (grown by the safety
+  /// margin) still certainly free: > 0 when the disks prove that with room to spare, 0 when the
+  /// pose is free but no room is known, < 0 when it is not free.
+  double free_room(const pose2d& p, double cos_theta, double sin_theta) const;
+  /// The largest distance of a disk centre from the rear axle: moving the rear axle by ds along
+  /// an arc of curvature k moves no disk centre more than ds * sqrt(1 + (k * this)^2).
+  double farthest_disk() const { return farthest_; }
   /// The smallest clearance lower bound over the disk centres (for adaptive step lengths).
   double clearance(const pose2d& p) const;
   /// The first obstacle (index) the footprint at p, grown by `inflate`, overlaps; or -1.
@@ -43,22 +52,25 @@ public:
 
 private:
   bool exact_free(const pose2d& p, double c, double s) const;
-  /// Calls f(obstacle index) for each obstacle whose bounding box meets the rectangle's, bucket by
-  /// bucket (one spanning several buckets comes once per bucket); true as soon as f returns true.
-  template <class F> bool visit_near(const std::array<point, 4>& r, F&& f) const;
 
   const vehicle* vehicle_;
   const scenario* scenario_;
   const occupancy_grid* grid_;
   std::vector<double> offsets_; // disk centres along the car axis, from the rear axle
   double radius_ = 0, inner_ = 0, margin_ = 0;
+  double cover_ = 0;            // the radius of a disk that covers its section grown by the margin
+  double farthest_ = 0;         // max |offset|
+  point region_lo_, region_hi_; // the planning region's corners
   std::vector<std::array<double, 4>> boxes_; // obstacle bounding boxes
-  // Obstacles by 2 m buckets of their bounding boxes, so the narrow phase looks only at the
-  // polygons near the footprint (100,000 obstacles stay fast).
-  double bucket_size_ = 2.0;
+  // The narrow phase looks only at the polygons near the footprint (100,000 obstacles stay
+  // fast): for each 2 m bucket of the region, the obstacles whose bounding box comes within
+  // reach_ of it, where reach_ is the footprint's (grown by the margin) circumradius. A footprint
+  // whose centre lies in a bucket can meet only the obstacles of that one bucket, each listed
+  // once. Stored flat: bucket b's obstacles are near_[bucket_begin_[b] .. bucket_begin_[b + 1]).
+  double bucket_size_ = 2.0, reach_ = 0;
   int buckets_x_ = 0, buckets_y_ = 0;
   point bucket_origin_;
-  std::vector<std::vector<std::uint32_t>> buckets_;
+  std::vector<std::uint32_t> bucket_begin_, near_;
   /// The bucket column (row) of coordinate x (y), clamped to the grid of buckets.
   int bucket_x(double x) const { return bucket_of(x, bucket_origin_.x, buckets_x_); }
   int bucket_y(double y) const { return bucket_of(y, bucket_origin_.y, buckets_y_); }
