@@ -1,8 +1,10 @@
 // One environment, many plans: plans on a prepared lot are those planned from scratch, plans
 // between other poses of the lot pass the exact verifier, concurrent plans on one environment
-// equal serial ones, and poses the region does not cover are invalid input.
+// equal serial ones, and poses the region does not cover, or not finite, are invalid input.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <string>
 #include <thread>
 #include <vector>
@@ -74,7 +76,7 @@ TEST(Environment, ConcurrentPlansOnOneEnvironmentEqualSerialOnes) {
   }
 }
 
-TEST(Environment, PosesOutsideTheRegionAreInvalidInput) {
+TEST(Environment, PosesOutsideTheRegionOrNotFiniteAreInvalidInput) {
   const scenario s = tpcap_case(1);
   const environment env(s, tpcap_vehicle());
   const pose2d goal = s.to_file(s.goal);
@@ -89,6 +91,12 @@ TEST(Environment, PosesOutsideTheRegionAreInvalidInput) {
   const plan_result r = plan(env, s.to_file(s.start), pose2d{goal.x, goal.y - 500, 0}, {});
   EXPECT_EQ(r.status, "invalid_input");
   EXPECT_EQ(r.error, "goal pose lies outside the planning region") << r.error;
+  const plan_result nan_start = plan(env, pose2d{std::nan(""), goal.y, 0}, goal, {});
+  EXPECT_EQ(nan_start.status, "invalid_input");
+  EXPECT_EQ(nan_start.error, "start pose is not finite") << nan_start.error;
+  const double inf = std::numeric_limits<double>::infinity();
+  const plan_result inf_goal = plan(env, s.to_file(s.start), pose2d{goal.x, goal.y, inf}, {});
+  EXPECT_EQ(inf_goal.error, "goal pose is not finite") << inf_goal.error;
 }
 
 } // namespace

@@ -203,6 +203,8 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
     return result;
   };
   for (const auto& [what, pose] : {std::pair{"start", start_pose}, std::pair{"goal", goal_pose}}) {
+    if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta))
+      return invalid(std::string(what) + " pose is not finite");
     if (!env.covers(pose))
       return invalid(std::string(what) + " pose lies outside the planning region");
     if (const int hit = checker.first_hit(pose); hit >= 0)
