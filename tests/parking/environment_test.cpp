@@ -12,6 +12,7 @@
 #include "mhs/parking/environment.hpp"
 #include "mhs/parking/planner.hpp"
 #include "plan_verifier.hpp"
+#include "same_plan.hpp"
 
 namespace {
 
@@ -20,19 +21,6 @@ using mhs::pose2d;
 
 scenario tpcap_case(int i) {
   return load_tpcap(std::string(MHS_DATA_DIR) + "/tpcap/Case" + std::to_string(i) + ".csv");
-}
-
-void expect_same_plan(const plan_result& a, const plan_result& b, const std::string& what) {
-  EXPECT_EQ(a.status, b.status) << what;
-  EXPECT_EQ(a.kpis.expanded_states, b.kpis.expanded_states) << what;
-  EXPECT_EQ(a.kpis.direction_changes, b.kpis.direction_changes) << what;
-  ASSERT_EQ(a.path.size(), b.path.size()) << what;
-  for (std::size_t i = 0; i < a.path.size(); ++i) {
-    EXPECT_EQ(a.path[i].first.x, b.path[i].first.x) << what << ", sample " << i;
-    EXPECT_EQ(a.path[i].first.y, b.path[i].first.y) << what << ", sample " << i;
-    EXPECT_EQ(a.path[i].first.theta, b.path[i].first.theta) << what << ", sample " << i;
-    EXPECT_EQ(a.path[i].second, b.path[i].second) << what << ", sample " << i;
-  }
 }
 
 TEST(Environment, PlansOnAPreparedLotAreThePlansFromScratchAndItServesOtherPoses) {

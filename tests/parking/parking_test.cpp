@@ -16,6 +16,7 @@
 #include "mhs/parking/scenario.hpp"
 #include "mhs/parking/vehicle.hpp"
 #include "plan_verifier.hpp"
+#include "same_plan.hpp"
 
 namespace {
 
@@ -414,15 +415,8 @@ TEST(Determinism, SamePlanTwice) {
   for (const bool bidirectional : {false, true}) {
     plan_options o;
     o.bidirectional = bidirectional;
-    const auto a = plan(s, tpcap_vehicle(), o), b = plan(s, tpcap_vehicle(), o);
-    ASSERT_EQ(a.path.size(), b.path.size());
-    for (std::size_t i = 0; i < a.path.size(); ++i) {
-      EXPECT_EQ(a.path[i].first.x, b.path[i].first.x);
-      EXPECT_EQ(a.path[i].first.y, b.path[i].first.y);
-      EXPECT_EQ(a.path[i].first.theta, b.path[i].first.theta);
-      EXPECT_EQ(a.path[i].second, b.path[i].second);
-    }
-    EXPECT_EQ(a.kpis.expanded_states, b.kpis.expanded_states);
+    expect_same_plan(plan(s, tpcap_vehicle(), o), plan(s, tpcap_vehicle(), o),
+                     bidirectional ? "bidirectional" : "unidirectional");
   }
 }
 

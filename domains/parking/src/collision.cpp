@@ -21,12 +21,23 @@ struct car_box {
     return {world(centre - hx, -hy), world(centre + hx, -hy), world(centre + hx, hy),
             world(centre - hx, hy)};
   }
+  /// The world bounding box {x0, y0, x1, y1}.
+  std::array<double, 4> bounds() const {
+    const point m = world(centre, 0);
+    const double ex = std::abs(c) * hx + std::abs(s) * hy, ey = std::abs(s) * hx + std::abs(c) * hy;
+    return {m.x - ex, m.y - ey, m.x + ex, m.y + ey};
+  }
   /// A world point in the box's frame (origin at the box's centre, x along the axis).
   point local(point q) const {
     const double dx = q.x - pose.x, dy = q.y - pose.y;
     return {c * dx + s * dy - centre, -s * dx + c * dy};
   }
 };
+
+/// Do two bounding boxes {x0, y0, x1, y1} meet (touching counts)?
+bool bounds_meet(const std::array<double, 4>& a, const std::array<double, 4>& b) {
+  return !(a[0] > b[2] || a[2] < b[0] || a[1] > b[3] || a[3] < b[1]);
+}
 
 car_box box_at(const vehicle& v, const pose2d& p, double c, double s, double inflate) {
   const double back = v.rear() - inflate, front = v.front() + inflate;
@@ -138,14 +149,14 @@ double collision_checker::free_room(const pose2d& p, double c, double s) const {
   bool all_clear = true;
   double least = std::numeric_limits<double>::infinity();
   for (const double o : offsets_) {
-    const auto b = grid_->clearance({p.x + c * o, p.y + s * o});
+    const point q{p.x + c * o, p.y + s * o}; // the disk's centre
+    const auto b = grid_->clearance(q);
     if (!b.inside) return -1; // outside the planning region
     if (b.upper < inner_) return -1;
     if (b.lower <= radius_) all_clear = false;
     // The room ends where the disk centre could leave the region, or a clearance of cover_.
-    const double x = p.x + c * o, y = p.y + s * o;
-    const double border = std::min(std::min(x - region_lo_.x, region_hi_.x - x),
-                                   std::min(y - region_lo_.y, region_hi_.y - y));
+    const double border = std::min(std::min(q.x - region_lo_.x, region_hi_.x - q.x),
+                                   std::min(q.y - region_lo_.y, region_hi_.y - q.y));
     least = std::min(least, std::min(b.lower - cover_, border - 1e-6));
   }
   // A disk centre moved by at most the room stays in the region with a true clearance above
@@ -158,15 +169,11 @@ double collision_checker::free_room(const pose2d& p, double c, double s) const {
 bool collision_checker::exact_free(const pose2d& p, double c, double s) const {
   const car_box box = box_at(*vehicle_, p, c, s, margin_);
   const point mid = box.world(box.centre, 0);
-  // The footprint's bounding box, for a cheap test before the exact one.
-  const double ex = std::abs(c) * box.hx + std::abs(s) * box.hy;
-  const double ey = std::abs(s) * box.hx + std::abs(c) * box.hy;
+  const auto bounds = box.bounds(); // a cheap test before the exact one
   const std::size_t k = static_cast<std::size_t>(bucket_y(mid.y)) * buckets_x_ + bucket_x(mid.x);
   for (std::uint32_t j = bucket_begin_[k]; j < bucket_begin_[k + 1]; ++j) {
     const std::uint32_t i = near_[j];
-    const auto& b = boxes_[i];
-    if (b[0] > mid.x + ex || b[2] < mid.x - ex || b[1] > mid.y + ey || b[3] < mid.y - ey) continue;
-    if (box_overlaps(box, scenario_->obstacles[i])) return false;
+    if (bounds_meet(boxes_[i], bounds) && box_overlaps(box, scenario_->obstacles[i])) return false;
   }
   return true;
 }
@@ -175,15 +182,10 @@ int collision_checker::first_hit(const pose2d& p, double inflate) const {
   // Any inflation, so every obstacle is a candidate; in file order, the first hit is the lowest
   // index. (Called to validate a plan's ends, not in the search.)
   const car_box box = box_at(*vehicle_, p, std::cos(p.theta), std::sin(p.theta), inflate);
-  const auto r = box.corners();
-  double x0 = r[0].x, y0 = r[0].y, x1 = r[0].x, y1 = r[0].y;
-  for (const auto& q : r)
-    x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
-  for (std::size_t i = 0; i < boxes_.size(); ++i) {
-    const auto& b = boxes_[i];
-    if (b[0] > x1 || b[2] < x0 || b[1] > y1 || b[3] < y0) continue;
-    if (box_overlaps(box, scenario_->obstacles[i])) return static_cast<int>(i);
-  }
+  const auto bounds = box.bounds();
+  for (std::size_t i = 0; i < boxes_.size(); ++i)
+    if (bounds_meet(boxes_[i], bounds) && box_overlaps(box, scenario_->obstacles[i]))
+      return static_cast<int>(i);
   return -1;
 }
 

@@ -302,6 +302,27 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
     return out;
   };
 
+  // A short search on the coarse lattice, pocket_probe_expansions at most: from a pose in a
+  // pocket that lattice cannot leave, it runs dry within a few expansions. A probe borrows the
+  // goal's 2D table (a table of its own would cost a Dijkstra on every plan): it only orders a
+  // search whose question is whether it runs dry.
+  const auto probe = [&](const domain_options& opts, const pose2d& root, const pose2d& target,
+                         const car_state& from) {
+    leg out;
+    out.domain.emplace(v, checker, root, target, o.sample_step, opts);
+    out.result = run_leg(*out.domain, from, is_goal, h_goal, o, deadline,
+                         std::min(expansions_left(), o.pocket_probe_expansions), nullptr);
+    add_stats(result.kpis, out.result.stats);
+    return out;
+  };
+  // The one search, forward from the start with every retry, ends the plan.
+  const auto plan_forward = [&] {
+    const leg only = solve_leg(o.domain, start_pose, goal_pose, start, is_goal, h_goal);
+    if (!only.result.solved()) return fail(only.result);
+    result.path = sample_states(*only.domain, only.result.path, o.sample_step);
+    return finish("solved");
+  };
+
   // A backward leg searches time-reversed from `root` toward `target`; a join within d_fw2 of
   // the target (an analytic shot, aimed at it) ends it.
   domain_options back_opts = o.domain;
@@ -320,14 +341,8 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
     // spare) is reached only by a long wiggle, which a forward search finds only by exhausting
     // the open lot first. A short backward probe on the coarse lattice tells: in such a pocket
     // it runs dry within a few expansions. The one search then runs from the goal to the start,
-    // time-reversed, the way a car leaves such a slot, and its path is driven back. The probe
-    // borrows the goal's 2D table (a table from the start would cost a Dijkstra on every plan):
-    // it only orders a search whose question is whether it runs dry.
-    const hybrid_domain probe_domain(v, checker, goal_pose, start_pose, o.sample_step, back_opts);
-    const auto probe = run_leg(probe_domain, goal_state, is_goal, h_goal, o, deadline,
-                               std::min(expansions_left(), o.pocket_probe_expansions), nullptr);
-    add_stats(result.kpis, probe.stats);
-    if (probe.status == status::no_solution) {
+    // time-reversed, the way a car leaves such a slot, and its path is driven back.
+    if (probe(back_opts, goal_pose, start_pose, goal_state).result.status == status::no_solution) {
       const holonomic_heuristic h_start(env.axle_cells(), start_pose);
       const leg back = solve_leg(back_opts, goal_pose, start_pose, goal_state, is_goal, h_start);
       if (!back.result.solved()) return fail(back.result);
@@ -335,10 +350,7 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
       append_reversed(back);
       return finish("solved");
     }
-    const leg only = solve_leg(o.domain, start_pose, goal_pose, start, is_goal, h_goal);
-    if (!only.result.solved()) return fail(only.result);
-    result.path = sample_states(*only.domain, only.result.path, o.sample_step);
-    return finish("solved");
+    return plan_forward();
   }
 
   // Algorithm 1: forward to within d_fw1 of the goal, and within d_fw1_route of it along the 2D
@@ -362,20 +374,12 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
     // in a tight spot (the covering disks reach obstacles) gets a short forward probe on the
     // coarse lattice: it runs dry in such a pocket, and then the one search runs forward from
     // the start, with the fine retry that wiggles out. A probe that solves is the plan.
-    const hybrid_domain probe_domain(v, checker, start_pose, goal_pose, o.sample_step, o.domain);
-    const auto probe = run_leg(probe_domain, start, is_goal, h_goal, o, deadline,
-                               std::min(expansions_left(), o.pocket_probe_expansions), nullptr);
-    add_stats(result.kpis, probe.stats);
-    if (probe.solved()) {
-      result.path = sample_states(probe_domain, probe.path, o.sample_step);
+    const leg tried = probe(o.domain, start_pose, goal_pose, start);
+    if (tried.result.solved()) {
+      result.path = sample_states(*tried.domain, tried.result.path, o.sample_step);
       return finish("solved");
     }
-    if (probe.status == status::no_solution) {
-      const leg only = solve_leg(o.domain, start_pose, goal_pose, start, is_goal, h_goal);
-      if (!only.result.solved()) return fail(only.result);
-      result.path = sample_states(*only.domain, only.result.path, o.sample_step);
-      return finish("solved");
-    }
+    if (tried.result.status == status::no_solution) return plan_forward();
   }
   // ... then backward from the goal toward the forward end. Within d_fw2 of it, every expansion
   // tries to join the two with a collision-free Reeds-Shepp curve (the backward domain's analytic
