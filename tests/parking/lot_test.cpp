@@ -154,6 +154,35 @@ TEST(Lot, EveryCaseIsPlannedAndVerified) {
   EXPECT_EQ(verified, 224u);
 }
 
+// A 3 m lane is too narrow for the coarse lattice's turns: leaving slot 5 backwards on it runs
+// dry after searching the lane. Finishing forwards on the coarse lattice, with shots into the
+// slot, then solves it in a few thousand expansions; the fine lattice, tried first before, took
+// 385,335.
+TEST(Lot, NarrowLaneSlotIsEnteredOnTheCoarseLattice) {
+  const auto cases =
+      generate_lot({.layout = lot_layout::perpendicular, .aisle = 3.0}, tpcap_vehicle());
+  const auto r = plan_checked(cases, "perpendicular_enter_5", planner_kind::smha);
+  ASSERT_EQ(r.status, "solved");
+  EXPECT_LT(r.kpis.expanded_states, 20'000u);
+}
+
+// In the same lane, slot 2 is left backwards only on the fine lattice, and only by its second
+// (shifted) attempt, after the first ran out of its share. That leg is kept: it once was thrown
+// away for the first attempt's shortfall, and the plan then ran out of time.
+TEST(SlowLot, FineBackwardLegThatSolvesAfterAShortfallIsKept) {
+  const vehicle v = tpcap_vehicle();
+  const auto cases = generate_lot({.layout = lot_layout::perpendicular, .aisle = 3.0}, v);
+  const scenario s = as_scenario(find_case(cases, "perpendicular_enter_2"));
+  plan_options o;
+  o.bidirectional = true;
+  o.time_limit_s = 300; // the test bounds expansions, not time
+  const auto r = plan(s, v, o);
+  ASSERT_EQ(r.status, "solved");
+  EXPECT_LT(r.kpis.expanded_states, 400'000u);
+  const auto errors = verify::check_plan(s, v, r);
+  EXPECT_TRUE(errors.empty()) << errors.front();
+}
+
 TEST(Lot, BadOptionsAreRejected) {
   EXPECT_THROW(generate_lot({.slots = 0}, tpcap_vehicle()), std::invalid_argument);
   EXPECT_THROW(generate_lot({.slots = 401}, tpcap_vehicle()), std::invalid_argument);

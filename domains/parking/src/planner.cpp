@@ -183,6 +183,13 @@ sample_states(const hybrid_domain& d, const std::vector<car_state>& states, doub
   return out;
 }
 
+/// A range of a leg's attempts (solve_leg): 0 and 1 on the coarse lattice (plain, shifted by
+/// half a cell), 2 and 3 with the fine lattice in tight spots.
+struct attempts {
+  int first, end;
+};
+constexpr attempts every{0, 4}, coarse{0, 2}, fine{2, 4};
+
 std::string status_name(status s) {
   return std::string(mhs::to_string(s));
 }
@@ -266,7 +273,8 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
   // One leg from `from` on a lattice rooted at `root`, aimed at `target`. A lattice that runs dry
   // proves nothing (one state per cell can lose the way), so no_solution is retried: on a lattice
   // shifted by half a cell, then with the fine lattice in tight spots, then both. A fine attempt
-  // gets a bounded share of the expansions, so what follows keeps its chance.
+  // gets a bounded share of the expansions, so what follows keeps its chance. `tries` is the
+  // range of attempts made: all four, or only the coarse or only the fine ones.
   struct leg {
     std::optional<hybrid_domain> domain;
     search_result<car_state, double> result;
@@ -274,9 +282,9 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
   };
   const auto solve_leg = [&](const domain_options& base, const pose2d& root, const pose2d& target,
                              const car_state& from, const auto& goal_test,
-                             const holonomic_heuristic& h) {
+                             const holonomic_heuristic& h, attempts tries = every) {
     leg out;
-    for (int attempt = 0; attempt < 4; ++attempt) {
+    for (int attempt = tries.first; attempt < tries.end; ++attempt) {
       domain_options opts = base;
       if (attempt % 2 == 1) opts.lattice_shift = 0.5;
       const bool fine = attempt >= 2;
@@ -385,17 +393,38 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
   // tries to join the two with a collision-free Reeds-Shepp curve (the backward domain's analytic
   // shot, aimed at the forward end); a failed join is retried from the next state expanded.
   const holonomic_heuristic h_fwd_end(env.axle_cells(), fwd_end.pose());
-  const leg back = solve_leg(back_opts, goal_pose, fwd_end.pose(), goal_state, is_goal, h_fwd_end);
-  if (back.result.status == status::no_solution || back.cut) {
-    // The goal's neighbourhood cannot be left backwards at all: finish forwards from the
-    // forward end instead, where analytic shots into the goal may still succeed.
-    const leg rest = solve_leg(o.domain, start_pose, goal_pose, fwd_end, is_goal, h_goal);
+  // Where the backward leg cannot join, the plan finishes forwards from the forward end
+  // instead, where analytic shots into the goal may still succeed.
+  const auto finish_forward = [&](const leg& rest) {
     if (!rest.result.solved()) return fail(rest.result);
     auto more = sample_states(*rest.domain, rest.result.path, o.sample_step);
     result.path = std::move(fwd_samples);
     result.path.insert(result.path.end(), more.begin() + 1, more.end());
     return finish("solved");
+  };
+  const auto forward_rest = [&](attempts tries) {
+    return solve_leg(o.domain, start_pose, goal_pose, fwd_end, is_goal, h_goal, tries);
+  };
+  leg back =
+      solve_leg(back_opts, goal_pose, fwd_end.pose(), goal_state, is_goal, h_fwd_end, coarse);
+  attempts rest_tries = every;
+  if (back.result.status == status::no_solution) {
+    // The coarse lattice cannot join. When it ran dry at once, the goal sits in a pocket that
+    // only the fine lattice leaves (a slot with centimetres to spare), so the fine backward leg
+    // comes next. When it ran dry only after searching the neighbourhood (a lane too narrow for
+    // the coarse lattice's turns), finishing forwards on the coarse lattice, with shots into the
+    // goal, is tried first: it is far cheaper than the fine lattice when it succeeds.
+    if (back.result.stats.expansions > o.pocket_probe_expansions) {
+      const leg rest = forward_rest(coarse);
+      if (rest.result.status != status::no_solution) return finish_forward(rest);
+      rest_tries = fine;
+    }
+    back = solve_leg(back_opts, goal_pose, fwd_end.pose(), goal_state, is_goal, h_fwd_end, fine);
   }
+  // The goal's neighbourhood cannot be left backwards at all, or not within the fine share.
+  if (back.result.status == status::no_solution ||
+      (back.cut && back.result.status == status::stopped))
+    return finish_forward(forward_rest(rest_tries));
   if (!back.result.solved()) return fail(back.result);
   result.path = std::move(fwd_samples);
   append_reversed(back);

@@ -45,8 +45,10 @@ struct plan_options {
   /// it is retried with the fine lattice wherever the room beyond the disks is below this.
   double tight_room = 0.0;
   std::uint64_t tight_expansions = 200'000; ///< expansion budget of that fine retry
-  /// Unidirectional: the coarse backward probe that tells a goal in a tight pocket (it runs dry
-  /// within this many expansions there); then the search runs from the goal, time-reversed.
+  /// What tells a pose in a tight pocket: the coarse lattice runs dry within this many
+  /// expansions from it. Unidirectional, a goal's probe; bidirectional, a start's probe when
+  /// the forward leg is empty, and the test that sends a backward leg whose coarse attempts ran
+  /// dry to the fine lattice at once (a pocket) or to finishing forwards first (a narrow lane).
   std::uint64_t pocket_probe_expansions = 64;
 };
 
