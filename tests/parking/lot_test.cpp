@@ -154,33 +154,34 @@ TEST(Lot, EveryCaseIsPlannedAndVerified) {
   EXPECT_EQ(verified, 224u);
 }
 
-// A 3 m lane is too narrow for the coarse lattice's turns: leaving slot 5 backwards on it runs
-// dry after searching the lane. Finishing forwards on the coarse lattice, with shots into the
-// slot, then solves it in a few thousand expansions; the fine lattice, tried first before, took
-// 385,335.
-TEST(Lot, NarrowLaneSlotIsEnteredOnTheCoarseLattice) {
+// A 3 m lane is too narrow for the coarse lattice's turns: leaving these slots backwards on it
+// runs dry after searching the lane. Slot 5 is then entered forwards on the coarse lattice,
+// with shots into the slot; slot 2 is left backwards on the medium lattice, and slot 3 entered
+// forwards on it. Before the medium lattice and this order, SMHA* took 385,335 expansions on
+// slot 5 (the fine lattice) and ran out of time on slots 2 and 3.
+TEST(Lot, NarrowLaneSlotsAreReachedOnTheCoarseOrMediumLattice) {
   const auto cases =
       generate_lot({.layout = lot_layout::perpendicular, .aisle = 3.0}, tpcap_vehicle());
-  const auto r = plan_checked(cases, "perpendicular_enter_5", planner_kind::smha);
-  ASSERT_EQ(r.status, "solved");
-  EXPECT_LT(r.kpis.expanded_states, 20'000u);
+  for (const char* name :
+       {"perpendicular_enter_2", "perpendicular_enter_3", "perpendicular_enter_5"})
+    for (const planner_kind kind : {planner_kind::smha, planner_kind::hybrid_astar}) {
+      const auto r = plan_checked(cases, name, kind);
+      ASSERT_EQ(r.status, "solved") << name << " " << to_string(kind);
+      EXPECT_LT(r.kpis.expanded_states, 50'000u) << name << " " << to_string(kind);
+    }
 }
 
-// In the same lane, slot 2 is left backwards only on the fine lattice, and only by its second
-// (shifted) attempt, after the first ran out of its share. That leg is kept: it once was thrown
-// away for the first attempt's shortfall, and the plan then ran out of time.
-TEST(SlowLot, FineBackwardLegThatSolvesAfterAShortfallIsKept) {
+// Finer lattices get a bounded share of the expansions. When every share runs out, nothing is
+// proven: the plan stopped for want of expansions, it does not claim there is no solution.
+TEST(Lot, FinerAttemptsOutOfTheirShareStopTheirPlan) {
   const vehicle v = tpcap_vehicle();
   const auto cases = generate_lot({.layout = lot_layout::perpendicular, .aisle = 3.0}, v);
-  const scenario s = as_scenario(find_case(cases, "perpendicular_enter_2"));
   plan_options o;
   o.bidirectional = true;
-  o.time_limit_s = 300; // the test bounds expansions, not time
-  const auto r = plan(s, v, o);
-  ASSERT_EQ(r.status, "solved");
-  EXPECT_LT(r.kpis.expanded_states, 400'000u);
-  const auto errors = verify::check_plan(s, v, r);
-  EXPECT_TRUE(errors.empty()) << errors.front();
+  o.tight_expansions = 50;
+  const auto r = plan(as_scenario(find_case(cases, "perpendicular_enter_3")), v, o);
+  EXPECT_EQ(r.status, "stopped");
+  EXPECT_EQ(r.stopped_by, "expansion_limit");
 }
 
 TEST(Lot, BadOptionsAreRejected) {

@@ -183,12 +183,14 @@ sample_states(const hybrid_domain& d, const std::vector<car_state>& states, doub
   return out;
 }
 
-/// A range of a leg's attempts (solve_leg): 0 and 1 on the coarse lattice (plain, shifted by
-/// half a cell), 2 and 3 with the fine lattice in tight spots.
+/// A range of a leg's attempts (solve_leg): 0 and 1 on the coarse lattice (plain, and shifted by
+/// half a cell), 2 on a medium one (half the cell, twice the headings), 3 and 4 with the fine
+/// lattice in tight spots (plain, shifted). The three levels are coarse, medium and fine.
 struct attempts {
   int first, end;
 };
-constexpr attempts every{0, 4}, coarse{0, 2}, fine{2, 4};
+constexpr attempts every{0, 5}, coarse{0, 2}, medium{2, 3}, fine{3, 5};
+constexpr attempts levels[] = {coarse, medium, fine};
 
 std::string status_name(status s) {
   return std::string(mhs::to_string(s));
@@ -272,13 +274,20 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
 
   // One leg from `from` on a lattice rooted at `root`, aimed at `target`. A lattice that runs dry
   // proves nothing (one state per cell can lose the way), so no_solution is retried: on a lattice
-  // shifted by half a cell, then with the fine lattice in tight spots, then both. A fine attempt
-  // gets a bounded share of the expansions, so what follows keeps its chance. `tries` is the
-  // range of attempts made: all four, or only the coarse or only the fine ones.
+  // shifted by half a cell, then on a medium lattice (a lane too narrow for the coarse one's
+  // turns), then with the fine lattice in tight spots (a pocket with centimetres to spare), plain
+  // and shifted. A medium or fine attempt gets a bounded share of the expansions, so what follows
+  // keeps its chance. `tries` is the range of attempts made (all, or one level's).
   struct leg {
     std::optional<hybrid_domain> domain;
     search_result<car_state, double> result;
-    bool cut = false; ///< a fine attempt ran out of its share (then no_solution proves nothing)
+    bool cut = false; ///< a finer attempt ran out of its share (then no_solution proves nothing)
+  };
+  // A search that ran dry when some attempt had run out of its share proves nothing: it stopped.
+  const auto unproven = [](search_result<car_state, double>& r) {
+    if (r.status != status::no_solution) return;
+    r.status = status::stopped;
+    r.stats.stopped_by = stop_reason::expansion_limit;
   };
   const auto solve_leg = [&](const domain_options& base, const pose2d& root, const pose2d& target,
                              const car_state& from, const auto& goal_test,
@@ -286,19 +295,22 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
     leg out;
     for (int attempt = tries.first; attempt < tries.end; ++attempt) {
       domain_options opts = base;
-      if (attempt % 2 == 1) opts.lattice_shift = 0.5;
-      const bool fine = attempt >= 2;
-      if (fine) {
+      if (attempt == coarse.first + 1 || attempt == fine.first + 1) opts.lattice_shift = 0.5;
+      const bool finer = attempt >= medium.first;
+      if (attempt == medium.first) {
+        opts.xy_resolution /= 2;
+        opts.heading_bins *= 2;
+      } else if (finer) {
         opts.tight_room = o.tight_room;
         opts.analytic_radius = std::numeric_limits<double>::infinity();
       }
       out.domain.emplace(v, checker, root, target, o.sample_step, opts);
       const std::uint64_t left = expansions_left();
-      const std::uint64_t budget = fine ? std::min(left, o.tight_expansions) : left;
+      const std::uint64_t budget = finer ? std::min(left, o.tight_expansions) : left;
       out.result = run_leg(*out.domain, from, goal_test, h, o, deadline, budget, rec);
       add_stats(result.kpis, out.result.stats);
       auto& r = out.result;
-      if (fine && r.status == status::stopped &&
+      if (finer && r.status == status::stopped &&
           r.stats.stopped_by == stop_reason::expansion_limit && budget < left) {
         r.status = status::no_solution;
         out.cut = true;
@@ -306,8 +318,12 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
       if (r.status != status::no_solution) break;
     }
     // Every attempt failed, but one only for want of expansions: the plan stopped, unproven.
-    if (out.cut && out.result.status == status::no_solution) out.result.status = status::stopped;
+    if (out.cut) unproven(out.result);
     return out;
+  };
+  // A leg that found nothing on its lattices, whether they ran dry or a finer one's share ran out.
+  const auto ran_dry = [](const leg& l) {
+    return l.result.status == status::no_solution || (l.cut && l.result.status == status::stopped);
   };
 
   // A short search on the coarse lattice, pocket_probe_expansions at most: from a pose in a
@@ -407,24 +423,32 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
   };
   leg back =
       solve_leg(back_opts, goal_pose, fwd_end.pose(), goal_state, is_goal, h_fwd_end, coarse);
-  attempts rest_tries = every;
-  if (back.result.status == status::no_solution) {
-    // The coarse lattice cannot join. When it ran dry at once, the goal sits in a pocket that
-    // only the fine lattice leaves (a slot with centimetres to spare), so the fine backward leg
-    // comes next. When it ran dry only after searching the neighbourhood (a lane too narrow for
-    // the coarse lattice's turns), finishing forwards on the coarse lattice, with shots into the
-    // goal, is tried first: it is far cheaper than the fine lattice when it succeeds.
-    if (back.result.stats.expansions > o.pocket_probe_expansions) {
-      const leg rest = forward_rest(coarse);
-      if (rest.result.status != status::no_solution) return finish_forward(rest);
-      rest_tries = fine;
+  // The coarse lattice cannot join. When it ran dry at once, the goal sits in a pocket that only
+  // a finer lattice leaves (a slot with centimetres to spare), so the backward leg goes on with
+  // the finer levels first. When it ran dry only after searching the neighbourhood (a lane too
+  // narrow for the coarse lattice's turns), each level is tried forwards from the forward end,
+  // with shots into the goal, before the backward leg takes the next finer one: a coarser level
+  // is far cheaper when it succeeds.
+  const bool pocket = back.result.stats.expansions <= o.pocket_probe_expansions;
+  int forward_levels = 0; // levels already tried forwards
+  bool cut = back.cut;    // some attempt ran out of its share: running dry then proves nothing
+  for (int level = 1; level < 3 && ran_dry(back); ++level) {
+    if (!pocket) {
+      const leg rest = forward_rest(levels[level - 1]);
+      forward_levels = level;
+      if (!ran_dry(rest)) return finish_forward(rest);
+      cut = cut || rest.cut;
     }
-    back = solve_leg(back_opts, goal_pose, fwd_end.pose(), goal_state, is_goal, h_fwd_end, fine);
+    back = solve_leg(back_opts, goal_pose, fwd_end.pose(), goal_state, is_goal, h_fwd_end,
+                     levels[level]);
+    cut = cut || back.cut;
   }
-  // The goal's neighbourhood cannot be left backwards at all, or not within the fine share.
-  if (back.result.status == status::no_solution ||
-      (back.cut && back.result.status == status::stopped))
-    return finish_forward(forward_rest(rest_tries));
+  // The goal's neighbourhood cannot be left backwards at all, or not within the finer shares.
+  if (ran_dry(back)) {
+    leg rest = forward_rest({levels[forward_levels].first, every.end});
+    if (cut) unproven(rest.result);
+    return finish_forward(rest);
+  }
   if (!back.result.solved()) return fail(back.result);
   result.path = std::move(fwd_samples);
   append_reversed(back);

@@ -44,7 +44,8 @@ struct plan_options {
   /// Bidirectional: when the backward leg cannot leave the goal's pocket on the coarse lattice,
   /// it is retried with the fine lattice wherever the room beyond the disks is below this.
   double tight_room = 0.0;
-  std::uint64_t tight_expansions = 200'000; ///< expansion budget of that fine retry
+  /// Expansion budget of each retry finer than the coarse lattice (the medium and fine ones)
+  std::uint64_t tight_expansions = 200'000;
   /// What tells a pose in a tight pocket: the coarse lattice runs dry within this many
   /// expansions from it. Unidirectional, a goal's probe; bidirectional, a start's probe when
   /// the forward leg is empty, and the test that sends a backward leg whose coarse attempts ran
