@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <numbers>
 #include <random>
 #include <sstream>
 
@@ -365,6 +366,55 @@ TEST(Planning, WalledOffGoalIsNoSolutionAtOnce) {
   const auto r = plan(s, v, o);
   EXPECT_EQ(r.status, "no_solution") << r.error;
   EXPECT_EQ(r.kpis.expanded_states, 0u); // decided by the 2D reachability table alone
+}
+
+/// The TPCAP car at the origin, heading 0, in a walled box with `gap` metres to spare behind,
+/// ahead and on each side; the goal is `goal`.
+scenario boxed_car(double gap, const mhs::pose2d& goal) {
+  const vehicle v = tpcap_vehicle();
+  const double x0 = v.rear() - gap, x1 = v.front() + gap;
+  const double y1 = v.width / 2 + gap, t = 0.3;
+  scenario s;
+  s.name = "box";
+  s.goal = goal;
+  s.obstacles = {{{x0 - t, -y1 - t}, {x1 + t, -y1 - t}, {x1 + t, -y1}, {x0 - t, -y1}},
+                 {{x0 - t, y1}, {x1 + t, y1}, {x1 + t, y1 + t}, {x0 - t, y1 + t}},
+                 {{x0 - t, -y1}, {x0, -y1}, {x0, y1}, {x0 - t, y1}},
+                 {{x1, -y1}, {x1 + t, -y1}, {x1 + t, y1}, {x1, y1}}};
+  return s;
+}
+
+// Turning round in a box 2.3 m wide: impossible for a 4.69 m car (half way round it would need
+// its length across the box). The 2D table cannot tell, as the goal is in the same room, so
+// every lattice runs dry, and the plan says so within a fraction of a second.
+TEST(Planning, TurningRoundInABoxNarrowerThanTheCarIsNoSolution) {
+  const vehicle v = tpcap_vehicle();
+  // Facing the other way, 2 cm clear of the box's end.
+  const scenario s =
+      boxed_car(0.18, {v.length() - 2 * v.rear_overhang - 0.02, 0, std::numbers::pi});
+  for (const bool bidirectional : {false, true}) {
+    plan_options o;
+    o.bidirectional = bidirectional;
+    const auto r = plan(s, v, o);
+    EXPECT_EQ(r.status, "no_solution") << r.error;
+    EXPECT_LT(r.kpis.expanded_states, 50'000u);
+  }
+}
+
+// The same box, the goal 5 cm to the left: the fine lattice wiggles there, and the exact
+// verifier passes the path.
+TEST(Planning, SidewaysShiftInATightBoxIsSolvedAndVerified) {
+  const vehicle v = tpcap_vehicle();
+  const scenario s = boxed_car(0.18, {0, 0.05, 0});
+  for (const bool bidirectional : {false, true}) {
+    plan_options o;
+    o.bidirectional = bidirectional;
+    const auto r = plan(s, v, o);
+    ASSERT_EQ(r.status, "solved");
+    EXPECT_GE(r.kpis.direction_changes, 2);
+    const auto errors = verify::check_plan(s, v, r);
+    EXPECT_TRUE(errors.empty()) << errors.front();
+  }
 }
 
 TEST(Planning, StartInCollisionIsInvalidInput) {
