@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -430,9 +431,9 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
   // with shots into the goal, before the backward leg takes the next finer one: a coarser level
   // is far cheaper when it succeeds.
   const bool pocket = back.result.stats.expansions <= o.pocket_probe_expansions;
-  int forward_levels = 0; // levels already tried forwards
-  bool cut = back.cut;    // some attempt ran out of its share: running dry then proves nothing
-  for (int level = 1; level < 3 && ran_dry(back); ++level) {
+  std::size_t forward_levels = 0; // levels already tried forwards
+  bool cut = back.cut; // some attempt ran out of its share: running dry then proves nothing
+  for (std::size_t level = 1; level < std::size(levels) && ran_dry(back); ++level) {
     if (!pocket) {
       const leg rest = forward_rest(levels[level - 1]);
       forward_levels = level;
