@@ -49,7 +49,8 @@ struct plan_options {
   /// What tells a pose in a tight pocket: the coarse lattice runs dry within this many
   /// expansions from it. Unidirectional, a goal's probe; bidirectional, a start's probe when
   /// the forward leg is empty, and the test that sends a backward leg whose coarse attempts ran
-  /// dry to the fine lattice at once (a pocket) or to finishing forwards first (a narrow lane).
+  /// dry on to the finer lattices at once (a pocket), or tries each level forwards first (a
+  /// narrow lane).
   std::uint64_t pocket_probe_expansions = 64;
 };
 
