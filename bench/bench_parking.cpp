@@ -23,12 +23,8 @@ scenario lot_case_with(int slots) {
 }
 
 double area_m2(const scenario& s) {
-  double x0 = 1e18, x1 = -1e18, y0 = 1e18, y1 = -1e18;
-  for (const auto& p : s.obstacles)
-    for (const auto& q : p)
-      x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y),
-      y1 = std::max(y1, q.y);
-  return (x1 - x0 + 10) * (y1 - y0 + 10); // with the 5 m margin each side
+  const bounding_box b = s.bounds();
+  return (b.x1 - b.x0 + 10) * (b.y1 - b.y0 + 10); // with the 5 m margin each side
 }
 
 // Args: slots (28 -> about 73 x 38 m with the margin), resolution in cm.

@@ -14,13 +14,8 @@ namespace mhs::parking {
 occupancy_grid::occupancy_grid(const scenario& s, double resolution, double margin,
                                std::size_t max_cells)
     : res_(resolution) {
-  double x0 = std::min(s.start.x, s.goal.x), x1 = std::max(s.start.x, s.goal.x);
-  double y0 = std::min(s.start.y, s.goal.y), y1 = std::max(s.start.y, s.goal.y);
-  for (const auto& p : s.obstacles)
-    for (const auto& q : p)
-      x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y),
-      y1 = std::max(y1, q.y);
-  x0 -= margin, y0 -= margin, x1 += margin, y1 += margin;
+  const bounding_box b = s.bounds();
+  const double x0 = b.x0 - margin, y0 = b.y0 - margin, x1 = b.x1 + margin, y1 = b.y1 + margin;
   const double cells = std::ceil((x1 - x0) / res_) * std::ceil((y1 - y0) / res_);
   if (!(cells <= static_cast<double>(max_cells)))
     throw make_input_error(s.name, 0,

@@ -42,13 +42,8 @@ std::string plan_svg(const plan_result& r, const scenario& s, const vehicle& v,
   const auto local = [&](const pose2d& p) {
     return pose2d{p.x - s.origin.x, p.y - s.origin.y, p.theta};
   };
-  double x0 = std::min(s.start.x, s.goal.x), x1 = std::max(s.start.x, s.goal.x);
-  double y0 = std::min(s.start.y, s.goal.y), y1 = std::max(s.start.y, s.goal.y);
-  for (const auto& p : s.obstacles)
-    for (const auto& q : p)
-      x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y),
-      y1 = std::max(y1, q.y);
-  x0 -= 3, y0 -= 3, x1 += 3, y1 += 3;
+  const bounding_box b = s.bounds();
+  const double x0 = b.x0 - 3, y0 = b.y0 - 3, x1 = b.x1 + 3, y1 = b.y1 + 3;
   const double scale = 800.0 / std::max(x1 - x0, y1 - y0);
   const auto X = [&](double x) { return (x - x0) * scale; };
   const auto Y = [&](double y) { return (y1 - y) * scale; };

@@ -1,10 +1,20 @@
 #include "mhs/parking/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "mhs/common/input_error.hpp"
 
 namespace mhs::parking {
+
+bounding_box scenario::bounds() const {
+  bounding_box b{std::min(start.x, goal.x), std::min(start.y, goal.y), std::max(start.x, goal.x),
+                 std::max(start.y, goal.y)};
+  for (const auto& p : obstacles)
+    for (const auto& q : p)
+      b = {std::min(b.x0, q.x), std::min(b.y0, q.y), std::max(b.x1, q.x), std::max(b.y1, q.y)};
+  return b;
+}
 
 scenario parse_tpcap(const std::string& text, const std::string& name) {
   const auto fields = split_fields(text, ",");

@@ -15,6 +15,11 @@ struct point {
 };
 using polygon = std::vector<point>;
 
+/// An axis-aligned box, [x0, x1] x [y0, y1].
+struct bounding_box {
+  double x0, y0, x1, y1;
+};
+
 struct scenario {
   std::string name;
   pose2d start, goal;             ///< in the local frame (origin at the start position)
@@ -22,6 +27,8 @@ struct scenario {
   point origin;                   ///< the local frame's origin in the file's coordinates
 
   pose2d to_file(const pose2d& p) const { return {p.x + origin.x, p.y + origin.y, p.theta}; }
+  /// The bounding box of the start and goal positions and every obstacle vertex.
+  bounding_box bounds() const;
 };
 
 /// Parses TPCAP CSV text (see tests/data/tpcap/SOURCE.md). Throws mhs::input_error.
