@@ -75,7 +75,7 @@ add_library(mhs::puzzle ALIAS mhs_puzzle)
 find_package(nlohmann_json 3 REQUIRED)
 add_library(mhs_parking domains/parking/src/vehicle.cpp domains/parking/src/scenario.cpp
             domains/parking/src/occupancy.cpp domains/parking/src/collision.cpp
-            domains/parking/src/environment.cpp
+            domains/parking/src/environment.cpp domains/parking/src/footprint_reachability.cpp
             domains/parking/src/hybrid_domain.cpp domains/parking/src/shortcut.cpp
             domains/parking/src/planner.cpp domains/parking/src/report.cpp domains/parking/src/lot.cpp
             domains/parking/src/sweep.cpp)

@@ -19,7 +19,7 @@ mhs_test(grid_tests grid/movingai_test.cpp grid/grid_search_test.cpp grid/bgl_te
 mhs_test(puzzle_tests puzzle/puzzle_test.cpp)
 mhs_test(heuristics_tests heuristics/reeds_shepp_test.cpp)
 mhs_test(parking_tests parking/parking_test.cpp parking/lot_test.cpp parking/shortcut_test.cpp
-         parking/environment_test.cpp)
+         parking/environment_test.cpp parking/footprint_reachability_test.cpp)
 
 # A type that does not model the concept must fail with the readable message.
 add_executable(compile_fail_not_a_problem EXCLUDE_FROM_ALL compile_fail/not_a_problem.cpp)

@@ -13,15 +13,12 @@
 #include "mhs/parking/planner.hpp"
 #include "plan_verifier.hpp"
 #include "same_plan.hpp"
+#include "tpcap_data.hpp"
 
 namespace {
 
 using namespace mhs::parking;
 using mhs::pose2d;
-
-scenario tpcap_case(int i) {
-  return load_tpcap(std::string(MHS_DATA_DIR) + "/tpcap/Case" + std::to_string(i) + ".csv");
-}
 
 TEST(Environment, PlansOnAPreparedLotAreThePlansFromScratchAndItServesOtherPoses) {
   const vehicle v = tpcap_vehicle();

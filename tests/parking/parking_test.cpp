@@ -18,6 +18,7 @@
 #include "mhs/parking/vehicle.hpp"
 #include "plan_verifier.hpp"
 #include "same_plan.hpp"
+#include "tight_spaces.hpp"
 
 namespace {
 
@@ -368,44 +369,72 @@ TEST(Planning, WalledOffGoalIsNoSolutionAtOnce) {
   EXPECT_EQ(r.kpis.expanded_states, 0u); // decided by the 2D reachability table alone
 }
 
-/// The TPCAP car at the origin, heading 0, in a walled box with `gap` metres to spare behind,
-/// ahead and on each side; the goal is `goal`.
-scenario boxed_car(double gap, const mhs::pose2d& goal) {
-  const vehicle v = tpcap_vehicle();
-  const double x0 = v.rear() - gap, x1 = v.front() + gap;
-  const double y1 = v.width / 2 + gap, t = 0.3;
-  scenario s;
-  s.name = "box";
-  s.goal = goal;
-  s.obstacles = {{{x0 - t, -y1 - t}, {x1 + t, -y1 - t}, {x1 + t, -y1}, {x0 - t, -y1}},
-                 {{x0 - t, y1}, {x1 + t, y1}, {x1 + t, y1 + t}, {x0 - t, y1 + t}},
-                 {{x0 - t, -y1}, {x0, -y1}, {x0, y1}, {x0 - t, y1}},
-                 {{x1, -y1}, {x1 + t, -y1}, {x1 + t, y1}, {x1, y1}}};
-  return s;
-}
-
 // Turning round in a box 2.3 m wide: impossible for a 4.69 m car (half way round it would need
-// its length across the box). The 2D table cannot tell, as the goal is in the same room, so
-// every lattice runs dry, and the plan says so within a fraction of a second.
+// its length across the box). The 2D table cannot tell, as the goal is in the same room. The
+// coarse lattice runs dry within a few expansions, and the footprint reachability proof then
+// says no before the finer lattices search (they took about 4,800 expansions to run dry).
 TEST(Planning, TurningRoundInABoxNarrowerThanTheCarIsNoSolution) {
   const vehicle v = tpcap_vehicle();
   // Facing the other way, 2 cm clear of the box's end.
   const scenario s =
-      boxed_car(0.18, {v.length() - 2 * v.rear_overhang - 0.02, 0, std::numbers::pi});
+      tight::boxed_car(0.18, {v.length() - 2 * v.rear_overhang - 0.02, 0, std::numbers::pi});
   for (const bool bidirectional : {false, true}) {
     plan_options o;
     o.bidirectional = bidirectional;
     const auto r = plan(s, v, o);
     EXPECT_EQ(r.status, "no_solution") << r.error;
-    EXPECT_LT(r.kpis.expanded_states, 50'000u);
+    EXPECT_LT(r.kpis.expanded_states, 1'000u);
   }
+}
+
+/// Plans s by SMHA* and Hybrid A*, one- and bidirectionally: each must say no_solution, with no
+/// limit named (a proof, not a search stopped), within max_expansions.
+void expect_no_solution_within(const scenario& s, std::uint64_t max_expansions) {
+  for (const auto planner : {planner_kind::smha, planner_kind::hybrid_astar}) {
+    for (const bool bidirectional : {false, true}) {
+      plan_options o;
+      o.planner = planner;
+      o.bidirectional = bidirectional;
+      const auto r = plan(s, tpcap_vehicle(), o);
+      EXPECT_EQ(r.status, "no_solution") << r.error;
+      EXPECT_TRUE(r.stopped_by.empty()) << r.stopped_by;
+      EXPECT_LT(r.kpis.expanded_states, max_expansions);
+    }
+  }
+}
+
+// A corridor 2.4 m wide with a right-angled corner: the car fits along it (the 2D table sees a
+// way) but cannot turn the corner, however it steers. Each lattice would run dry only after
+// hundreds of thousands of expansions (the corridor is all tight spots for the fine one); the
+// footprint reachability proof, asked when the coarse lattice runs dry, says no at once. (Before
+// it, the plan stopped at the finer lattices' shares after 400,000 expansions.)
+TEST(Planning, ACorridorCornerTooTightToTurnIsNoSolutionAtOnce) {
+  const vehicle v = tpcap_vehicle();
+  const scenario s = tight::corridor_corner(2.4);
+  expect_no_solution_within(s, 5'000);
+  // 4 m wide, the corner is turned without a manoeuvre, and the exact verifier passes the path.
+  const scenario wide = tight::corridor_corner(4.0);
+  const auto r = plan(wide, v, {});
+  ASSERT_EQ(r.status, "solved");
+  const auto errors = verify::check_plan(wide, v, r);
+  EXPECT_TRUE(errors.empty()) << errors.front();
+}
+
+// TPCAP Case 11's goal walled into a room whose door (1.5 m) is narrower than the car (1.94 m).
+// The 2D table sees a way through the door, and the coarse lattice would search the open lot
+// for longer than the time limit before it ran dry. A search that has made
+// reachability_after_expansions expansions asks the proof, whose search from the goal runs out
+// of cells in the room: no_solution, a few hundred milliseconds in.
+TEST(Planning, AGoalBehindADoorNarrowerThanTheCarIsNoSolutionSoon) {
+  const scenario s = tight::room_round_goal(load_tpcap(case_path(11)), 1.5);
+  expect_no_solution_within(s, 2 * plan_options{}.reachability_after_expansions);
 }
 
 // The same box, the goal 5 cm to the left: the fine lattice wiggles there, and the exact
 // verifier passes the path.
 TEST(Planning, SidewaysShiftInATightBoxIsSolvedAndVerified) {
   const vehicle v = tpcap_vehicle();
-  const scenario s = boxed_car(0.18, {0, 0.05, 0});
+  const scenario s = tight::boxed_car(0.18, {0, 0.05, 0});
   for (const bool bidirectional : {false, true}) {
     plan_options o;
     o.bidirectional = bidirectional;

@@ -11,6 +11,7 @@
 #include "mhs/parking/shortcut.hpp"
 #include "mhs/parking/vehicle.hpp"
 #include "plan_verifier.hpp"
+#include "tpcap_data.hpp"
 
 namespace {
 
@@ -62,8 +63,7 @@ TEST(Shortcut, NeverRaisesTheCostAndKeepsEveryPlanVerified) {
   const vehicle v = tpcap_vehicle();
   int shortened = 0;
   for (int i = 1; i <= 20; ++i) {
-    const auto s =
-        load_tpcap(std::string(MHS_DATA_DIR) + "/tpcap/Case" + std::to_string(i) + ".csv");
+    const auto s = tpcap_case(i);
     plan_options o;
     o.bidirectional = true;
     o.shortcut = false;

@@ -163,19 +163,40 @@ double collision_checker::free_room(const pose2d& p, double c, double s) const {
   // cover_, so the grown section it covers stays free: the pose there is free, and free would
   // say so.
   if (all_clear) return std::max(0.0, least);
-  return exact_free(p, c, s) ? 0.0 : -1.0;
+  return box_meets_obstacle(p, c, s, margin_) ? -1.0 : 0.0;
 }
 
-bool collision_checker::exact_free(const pose2d& p, double c, double s) const {
-  const car_box box = box_at(*vehicle_, p, c, s, margin_);
+bool collision_checker::surely_overlaps(const pose2d& p, double shrink) const {
+  const double c = std::cos(p.theta), s = std::sin(p.theta);
+  bool all_clear = true;
+  for (const double o : offsets_) {
+    const auto b = grid_->clearance({p.x + c * o, p.y + s * o});
+    if (!b.inside) { // the map says nothing here: the exact test decides
+      all_clear = false;
+      continue;
+    }
+    // A disk inscribed in the section, less the shrink, lies in the shrunk footprint: an
+    // obstacle point nearer its centre than its radius is in every footprint near this one.
+    if (b.upper < inner_ - shrink) return true;
+    if (b.lower <= radius_) all_clear = false;
+  }
+  // The disks prove the whole footprint, and so the shrunk one, clear.
+  if (all_clear) return false;
+  return box_meets_obstacle(p, c, s, -shrink);
+}
+
+bool collision_checker::box_meets_obstacle(const pose2d& p, double c, double s,
+                                           double inflate) const {
+  // Any inflation up to the margin keeps the footprint within reach_ of its centre's bucket.
+  const car_box box = box_at(*vehicle_, p, c, s, inflate);
   const point mid = box.world(box.centre, 0);
   const auto bounds = box.bounds(); // a cheap test before the exact one
   const std::size_t k = static_cast<std::size_t>(bucket_y(mid.y)) * buckets_x_ + bucket_x(mid.x);
   for (std::uint32_t j = bucket_begin_[k]; j < bucket_begin_[k + 1]; ++j) {
     const std::uint32_t i = near_[j];
-    if (bounds_meet(boxes_[i], bounds) && box_overlaps(box, scenario_->obstacles[i])) return false;
+    if (bounds_meet(boxes_[i], bounds) && box_overlaps(box, scenario_->obstacles[i])) return true;
   }
-  return true;
+  return false;
 }
 
 int collision_checker::first_hit(const pose2d& p, double inflate) const {

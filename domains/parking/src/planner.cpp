@@ -1,8 +1,10 @@
 #include "mhs/parking/planner.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <iterator>
 #include <limits>
 #include <numbers>
@@ -10,6 +12,7 @@
 
 #include "mhs/heuristics/combinators.hpp"
 #include "mhs/heuristics/grid_dijkstra.hpp"
+#include "mhs/parking/footprint_reachability.hpp"
 #include "mhs/parking/shortcut.hpp"
 #include "mhs/search/astar.hpp"
 #include "mhs/search/mha_star.hpp"
@@ -118,10 +121,23 @@ struct rs_heuristic {
   }
 };
 
-struct recorder {
-  std::vector<pose2d>* out;
+/// What a leg's search does besides searching: records its expanded poses (for pictures), and
+/// after `ask_after` expansions asks whether the goal can be reached at all; `ask` returns true
+/// when it cannot, which cancels the search.
+struct leg_hooks {
+  std::vector<pose2d>* expanded = nullptr;
+  std::uint64_t ask_after = 0;
+  std::function<bool()> ask;
+};
+
+struct leg_visitor {
+  const leg_hooks* hooks;
+  std::atomic<bool>* cancel;
+  std::uint64_t count = 0;
   void on_expand(const car_state& s, double, std::size_t) {
-    if (out) out->push_back(s.pose());
+    if (hooks->expanded) hooks->expanded->push_back(s.pose());
+    if (++count == hooks->ask_after && hooks->ask && hooks->ask())
+      cancel->store(true, std::memory_order_relaxed);
   }
 };
 
@@ -130,7 +146,7 @@ template <class Goal>
 search_result<car_state, double> run_leg(const hybrid_domain& d, const car_state& start,
                                          const Goal& goal_test, const holonomic_heuristic& h2d,
                                          const plan_options& o, clock_type::time_point deadline,
-                                         std::uint64_t max_exp, std::vector<pose2d>* expanded) {
+                                         std::uint64_t max_exp, const leg_hooks& hooks) {
   rs_heuristic::cache rs_cache;
   const rs_heuristic hrs{d.goal(), d.turning_radius(), &rs_cache};
   stop_condition stop;
@@ -142,7 +158,9 @@ search_result<car_state, double> run_leg(const hybrid_domain& d, const car_state
   stop.max_nodes =
       static_cast<std::size_t>(o.max_memory_bytes / static_cast<double>(table::bytes_per_node));
   stop.check_every = 16;
-  recorder rec{expanded};
+  std::atomic<bool> cancel{false};
+  stop.cancel = &cancel;
+  leg_visitor rec{&hooks, &cancel};
   // A U-turn costs about half a circle at full lock.
   const directed_heuristic hdir{&h2d, d.options().reverse_factor,
                                 std::numbers::pi * d.turning_radius(), d.options().time_reversed};
@@ -284,9 +302,30 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
     search_result<car_state, double> result;
     bool cut = false; ///< a finer attempt ran out of its share (then no_solution proves nothing)
   };
-  // A search that ran dry when some attempt had run out of its share proves nothing: it stopped.
-  const auto unproven = [](search_result<car_state, double>& r) {
-    if (r.status != status::no_solution) return;
+  // Whether the footprint can get from the start to the goal at all, however it steers
+  // (footprint_reachability.hpp): asked once per plan, when a leg's coarse lattice has run dry
+  // (before the finer lattices' long searches) or a search has run long. A no is a proof, and
+  // ends every leg at once.
+  std::optional<reachability> reach;
+  const auto proven_apart = [&] { return reach == reachability::separated; };
+  const auto ask_reachability = [&] {
+    if (!reach) {
+      reachability_options ro;
+      ro.deadline = deadline;
+      ro.distance_to_goal = [&](double x, double y) {
+        return h_goal(car_state{x, y, 0, 0, 0, false, 0});
+      };
+      reach = footprint_reachability(env, start_pose, goal_pose, ro);
+    }
+    return proven_apart();
+  };
+  // A search that runs long asks too: a goal the car cannot get to at all may lie beyond a lot
+  // that the coarse lattice takes far longer than the time limit to exhaust.
+  const leg_hooks hooks{rec, o.reachability_after_expansions, [&] { return ask_reachability(); }};
+  // A search that ran dry when some attempt had run out of its share proves nothing: it stopped
+  // (unless the footprint cannot get there at all).
+  const auto unproven = [&](search_result<car_state, double>& r) {
+    if (r.status != status::no_solution || proven_apart()) return;
     r.status = status::stopped;
     r.stats.stopped_by = stop_reason::expansion_limit;
   };
@@ -295,6 +334,10 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
                              const holonomic_heuristic& h, attempts tries = every) {
     leg out;
     for (int attempt = tries.first; attempt < tries.end; ++attempt) {
+      if (proven_apart() || (attempt >= medium.first && ask_reachability())) {
+        out.result.status = status::no_solution;
+        break;
+      }
       domain_options opts = base;
       if (attempt == coarse.first + 1 || attempt == fine.first + 1) opts.lattice_shift = 0.5;
       const bool finer = attempt >= medium.first;
@@ -308,9 +351,14 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
       out.domain.emplace(v, checker, root, target, o.sample_step, opts);
       const std::uint64_t left = expansions_left();
       const std::uint64_t budget = finer ? std::min(left, o.tight_expansions) : left;
-      out.result = run_leg(*out.domain, from, goal_test, h, o, deadline, budget, rec);
+      out.result = run_leg(*out.domain, from, goal_test, h, o, deadline, budget, hooks);
       add_stats(result.kpis, out.result.stats);
       auto& r = out.result;
+      if (proven_apart()) { // asked during the search, which it then cancelled
+        r.status = status::no_solution;
+        r.stats.stopped_by = stop_reason::none;
+        break;
+      }
       if (finer && r.status == status::stopped &&
           r.stats.stopped_by == stop_reason::expansion_limit && budget < left) {
         r.status = status::no_solution;
@@ -336,7 +384,7 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
     leg out;
     out.domain.emplace(v, checker, root, target, o.sample_step, opts);
     out.result = run_leg(*out.domain, from, is_goal, h_goal, o, deadline,
-                         std::min(expansions_left(), o.pocket_probe_expansions), nullptr);
+                         std::min(expansions_left(), o.pocket_probe_expansions), leg_hooks{});
     add_stats(result.kpis, out.result.stats);
     return out;
   };

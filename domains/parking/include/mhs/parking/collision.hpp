@@ -46,12 +46,19 @@ public:
   double clearance(const pose2d& p) const;
   /// The first obstacle (index) the footprint at p, grown by `inflate`, overlaps; or -1.
   int first_hit(const pose2d& p, double inflate = 0.0) const;
+  /// True only when every footprint none of whose points lies more than `shrink` from where it
+  /// is at p overlaps an obstacle: the footprint at p, shrunk by `shrink` on every side (less
+  /// than the half-width), meets one. The region's border does not count. What proves a cell of
+  /// poses blocked (footprint_reachability.hpp).
+  bool surely_overlaps(const pose2d& p, double shrink) const;
 
   int disks() const { return static_cast<int>(offsets_.size()); }
   double disk_radius() const { return radius_; }
 
 private:
-  bool exact_free(const pose2d& p, double c, double s) const;
+  /// Does the footprint at p (cos c, sin s), grown by `inflate` (negative: shrunk), meet one of
+  /// the obstacles near it? The exact narrow phase.
+  bool box_meets_obstacle(const pose2d& p, double c, double s, double inflate) const;
 
   const vehicle* vehicle_;
   const scenario* scenario_;

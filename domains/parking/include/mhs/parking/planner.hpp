@@ -52,6 +52,10 @@ struct plan_options {
   /// dry on to the finer lattices at once (a pocket), or tries each level forwards first (a
   /// narrow lane).
   std::uint64_t pocket_probe_expansions = 64;
+  /// A search that has made this many expansions without reaching its goal asks whether the
+  /// car's footprint can get there at all (footprint_reachability.hpp), as a leg whose coarse
+  /// lattice runs dry does; a no ends the plan with no_solution.
+  std::uint64_t reachability_after_expansions = 10'000;
 };
 
 struct plan_kpis {
