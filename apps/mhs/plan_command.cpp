@@ -62,7 +62,8 @@ int run_plan(plan_args& a) {
             << r.kpis.reverse_length_m << " m reverse, " << r.kpis.direction_changes
             << " direction changes); " << r.kpis.expanded_states << " expansions, "
             << r.kpis.iterations << " iterations; " << r.kpis.time_ms << " ms"
-            << (r.stopped_by.empty() ? "" : " (stopped by " + r.stopped_by + ")") << "\n";
+            << (r.stopped_by.empty() ? "" : " (stopped by " + r.stopped_by + ")")
+            << (r.proof.empty() ? "" : " (proof: " + r.proof + ")") << "\n";
   return r.status == "solved" ? 0 : 1;
 }
 

@@ -367,6 +367,7 @@ TEST(Planning, WalledOffGoalIsNoSolutionAtOnce) {
   const auto r = plan(s, v, o);
   EXPECT_EQ(r.status, "no_solution") << r.error;
   EXPECT_EQ(r.kpis.expanded_states, 0u); // decided by the 2D reachability table alone
+  EXPECT_EQ(r.proof, "2d_table");
 }
 
 // Turning round in a box 2.3 m wide: impossible for a 4.69 m car (half way round it would need
@@ -383,12 +384,13 @@ TEST(Planning, TurningRoundInABoxNarrowerThanTheCarIsNoSolution) {
     o.bidirectional = bidirectional;
     const auto r = plan(s, v, o);
     EXPECT_EQ(r.status, "no_solution") << r.error;
+    EXPECT_EQ(r.proof, "footprint");
     EXPECT_LT(r.kpis.expanded_states, 1'000u);
   }
 }
 
-/// Plans s by SMHA* and Hybrid A*, one- and bidirectionally: each must say no_solution, with no
-/// limit named (a proof, not a search stopped), within max_expansions.
+/// Plans s by SMHA* and Hybrid A*, one- and bidirectionally: each must say no_solution, proven by
+/// the footprint reachability proof, within max_expansions.
 void expect_no_solution_within(const scenario& s, std::uint64_t max_expansions) {
   for (const auto planner : {planner_kind::smha, planner_kind::hybrid_astar}) {
     for (const bool bidirectional : {false, true}) {
@@ -397,6 +399,7 @@ void expect_no_solution_within(const scenario& s, std::uint64_t max_expansions) 
       o.bidirectional = bidirectional;
       const auto r = plan(s, tpcap_vehicle(), o);
       EXPECT_EQ(r.status, "no_solution") << r.error;
+      EXPECT_EQ(r.proof, "footprint");
       EXPECT_TRUE(r.stopped_by.empty()) << r.stopped_by;
       EXPECT_LT(r.kpis.expanded_states, max_expansions);
     }

@@ -10,6 +10,7 @@
 inline void expect_same_plan(const mhs::parking::plan_result& a, const mhs::parking::plan_result& b,
                              const std::string& what) {
   EXPECT_EQ(a.status, b.status) << what;
+  EXPECT_EQ(a.proof, b.proof) << what;
   EXPECT_EQ(a.kpis.expanded_states, b.kpis.expanded_states) << what;
   EXPECT_EQ(a.kpis.direction_changes, b.kpis.direction_changes) << what;
   ASSERT_EQ(a.path.size(), b.path.size()) << what;

@@ -243,8 +243,12 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
   std::vector<pose2d>* rec = o.record_expansions ? &result.expanded : nullptr;
   const car_state start{start_pose.x, start_pose.y, start_pose.theta, 0, 0, false, 0};
 
+  // Whether the footprint can get from the start to the goal at all (asked below, once).
+  std::optional<reachability> reach;
+  const auto proven_apart = [&] { return reach == reachability::separated; };
   const auto finish = [&](std::string st) {
     result.status = std::move(st);
+    if (result.status == "no_solution" && proven_apart()) result.proof = "footprint";
     if (o.shortcut && result.status == "solved") {
       // Shortcuts are priced in forward time, by the forward domain's rule.
       const hybrid_domain forward(v, checker, start_pose, goal_pose, o.sample_step, o.domain);
@@ -281,7 +285,10 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
   };
 
   // The 2D table tells at once when the goal is cut off from the start.
-  if (!h_goal.reachable(start_pose)) return finish("no_solution");
+  if (!h_goal.reachable(start_pose)) {
+    result.proof = "2d_table";
+    return finish("no_solution");
+  }
 
   const auto is_goal = [](const car_state& c) { return c.analytic; };
   // The expansion limit covers all legs and retries of one plan together.
@@ -306,8 +313,6 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
   // (footprint_reachability.hpp): asked once per plan, when a leg's coarse lattice has run dry
   // (before the finer lattices' long searches) or a search has run long. A no is a proof, and
   // ends every leg at once.
-  std::optional<reachability> reach;
-  const auto proven_apart = [&] { return reach == reachability::separated; };
   const auto ask_reachability = [&] {
     if (!reach) {
       reachability_options ro;

@@ -15,6 +15,7 @@ std::string plan_json(const plan_result& r, const std::string& planner,
   j["status"] = r.status;
   if (!r.error.empty()) j["error"] = r.error;
   if (!r.stopped_by.empty()) j["stopped_by"] = r.stopped_by;
+  if (!r.proof.empty()) j["proof"] = r.proof;
   j["planner"] = planner;
   j["case"] = case_name;
   j["vehicle"] = {{"wheelbase", v.wheelbase},

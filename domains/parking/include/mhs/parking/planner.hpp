@@ -69,6 +69,10 @@ struct plan_result {
   std::string status;     ///< solved | no_solution | stopped | invalid_input
   std::string error;      ///< for invalid_input
   std::string stopped_by; ///< for stopped: time_limit | expansion_limit | memory_limit
+  /// For no_solution, what proves it: "2d_table" (no 2D way for the rear axle), "footprint" (no
+  /// motion of the footprint at all, footprint_reachability.hpp); empty when every lattice ran
+  /// dry, which proves nothing.
+  std::string proof;
   std::vector<std::pair<pose2d, int>> path; ///< file coordinates, with direction into each pose
   plan_kpis kpis;
   std::vector<pose2d> expanded; ///< file coordinates, when record_expansions
