@@ -11,6 +11,7 @@
 
 #include "mhs/parking/environment.hpp"
 #include "mhs/parking/footprint_reachability.hpp"
+#include "mhs/parking/lot.hpp"
 #include "plan_verifier.hpp"
 #include "tight_spaces.hpp"
 #include "tpcap_data.hpp"
@@ -74,6 +75,19 @@ TEST(FootprintReachability, EveryTpcapCaseIsConnectedBothWays) {
     const scenario s = tpcap_case(i);
     EXPECT_EQ(reach(s), reachability::connected) << i;
     EXPECT_EQ(reach(s, true), reachability::connected) << i;
+  }
+}
+
+// Every case of both default lots and of the 3 m-lane perpendicular lot, enter and exit: the
+// sweeps solve all of the default lots' and some of the narrow lot's, so none may be separated.
+TEST(FootprintReachability, EveryLotCaseIsConnected) {
+  for (const lot_options& lot : {lot_options{.layout = lot_layout::parallel},
+                                 lot_options{.layout = lot_layout::perpendicular},
+                                 lot_options{.layout = lot_layout::perpendicular, .aisle = 3}}) {
+    for (const lot_case& c : generate_lot(lot, tpcap_vehicle())) {
+      const scenario s = parse_tpcap(tpcap_csv(c), c.name);
+      EXPECT_EQ(reach(s), reachability::connected) << c.name << ", aisle " << lot.aisle;
+    }
   }
 }
 

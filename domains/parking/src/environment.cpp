@@ -37,6 +37,14 @@ environment::environment(scenario lot, const vehicle& car, const map_options& op
       checker_(car_, lot_, grid_),
       axle_(rasterise_axle_cells(grid_, car_, options.heuristic_resolution)) {}
 
+resumable_grid_dijkstra axle_raster::table_to(const pose2d& target) const {
+  std::vector<std::uint8_t> open = passable;
+  const int tx = std::clamp(cell_x(target.x), 0, width - 1);
+  const int ty = std::clamp(cell_y(target.y), 0, height - 1);
+  open[static_cast<std::size_t>(ty) * width + tx] = 1;
+  return {width, height, open, tx, ty, resolution};
+}
+
 bool environment::covers(const pose2d& p) const {
   for (const point& c : footprint(car_, p))
     if (!grid_.in_bounds(grid_.cell_x(c.x), grid_.cell_y(c.y))) return false;

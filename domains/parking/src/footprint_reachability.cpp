@@ -101,8 +101,8 @@ reachability footprint_reachability(const environment& env, const pose2d& from, 
   const std::int64_t roots[2] = {cell_of(from), cell_of(to)};
   if (roots[0] == roots[1]) return reachability::connected;
   // Two searches, one from either pose, each best first toward the other's cell: the way there
-  // (distance_to_goal for the start's search, the straight distance for the goal's), plus a
-  // little for the heading. A cell that both reach joins them; a search that runs out of cells
+  // (the 2D table for the start's search, the straight distance for the goal's), plus a little
+  // for the heading. A cell that both reach joins them; a search that runs out of cells
   // has proved the other pose out of reach. The start's search takes three turns in four: a
   // pose that can be reached is mostly found by it, while a goal in a small closed place is
   // still proved out of reach at a few times the cost of its own cells. Each cell is tested
@@ -118,11 +118,16 @@ reachability footprint_reachability(const environment& env, const pose2d& from, 
     flags[static_cast<std::uint64_t>(roots[a])] |= reached_by[a] | tested | unblocked;
     open[a].push({0.0f, roots[a]});
   }
+  const axle_raster& axle = env.axle_cells();
+  resumable_grid_dijkstra to_goal = axle.table_to(to);
   const auto priority = [&](int a, const pose2d& p) {
     const pose2d& aim = aims[a];
     const double turn = std::abs(std::remainder(p.theta - aim.theta, 2 * std::numbers::pi));
-    const double way = a == 0 && o.distance_to_goal ? o.distance_to_goal(p.x, p.y)
-                                                    : std::hypot(p.x - aim.x, p.y - aim.y);
+    double way = std::hypot(p.x - aim.x, p.y - aim.y);
+    if (a == 0) {
+      const double d = to_goal(axle.cell_x(p.x), axle.cell_y(p.y));
+      way = std::isfinite(d) ? d : 1e9;
+    }
     return static_cast<float>(way + 0.5 * turn);
   };
   std::size_t count = 0;

@@ -39,15 +39,10 @@ using clock_type = std::chrono::steady_clock;
 class holonomic_heuristic {
 public:
   holonomic_heuristic(const axle_raster& cells, const pose2d& target)
-      : res_(cells.resolution), origin_(cells.origin), width_(cells.width), height_(cells.height) {
-    std::vector<std::uint8_t> passable = cells.passable;
-    const int tx = std::clamp(cells.cell_x(target.x), 0, width_ - 1);
-    const int ty = std::clamp(cells.cell_y(target.y), 0, height_ - 1);
-    passable[static_cast<std::size_t>(ty) * width_ + tx] = 1;
-    table_.emplace(width_, height_, passable, tx, ty, res_);
-  }
+      : res_(cells.resolution), origin_(cells.origin), width_(cells.width), height_(cells.height),
+        table_(cells.table_to(target)) {}
   double operator()(const car_state& s) const {
-    const double d = (*table_)(cell(s.x, origin_.x), cell(s.y, origin_.y));
+    const double d = table_(cell(s.x, origin_.x), cell(s.y, origin_.y));
     return std::isfinite(d) ? d : unreachable;
   }
   /// Alignment of heading theta with the table's steepest descent at (x, y), the direction of
@@ -55,12 +50,12 @@ public:
   /// lower (at the target).
   double alignment(double x, double y, double theta) const {
     const int cx = cell(x, origin_.x), cy = cell(y, origin_.y);
-    const double d = (*table_)(cx, cy);
+    const double d = table_(cx, cy);
     double best = 0;
     int bx = 0, by = 0;
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
-        const double n = (*table_)(cx + dx, cy + dy);
+        const double n = table_(cx + dx, cy + dy);
         const double slope = (d - n) * (dx != 0 && dy != 0 ? std::numbers::sqrt2 / 2 : 1.0);
         if (slope > best) { // false for the cell itself and for unreachable neighbours
           best = slope;
@@ -73,7 +68,7 @@ public:
     return (std::cos(theta) * bx + std::sin(theta) * by) * norm;
   }
   bool reachable(const pose2d& p) const {
-    return std::isfinite((*table_)(cell(p.x, origin_.x), cell(p.y, origin_.y)));
+    return std::isfinite(table_(cell(p.x, origin_.x), cell(p.y, origin_.y)));
   }
   static constexpr double unreachable = 1e9;
 
@@ -83,7 +78,7 @@ private:
   point origin_;
   int width_ = 0, height_ = 0;
   // Settled on demand: lookups change which cells are settled, never what a lookup returns.
-  mutable std::optional<resumable_grid_dijkstra> table_;
+  mutable resumable_grid_dijkstra table_;
 };
 
 /// The 2D cost-to-go, told which way the car faces: a car whose cheap direction of travel (ahead,
@@ -314,14 +309,7 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
   // (before the finer lattices' long searches) or a search has run long. A no is a proof, and
   // ends every leg at once.
   const auto ask_reachability = [&] {
-    if (!reach) {
-      reachability_options ro;
-      ro.deadline = deadline;
-      ro.distance_to_goal = [&](double x, double y) {
-        return h_goal(car_state{x, y, 0, 0, 0, false, 0});
-      };
-      reach = footprint_reachability(env, start_pose, goal_pose, ro);
-    }
+    if (!reach) reach = footprint_reachability(env, start_pose, goal_pose, {.deadline = deadline});
     return proven_apart();
   };
   // A search that runs long asks too: a goal the car cannot get to at all may lie beyond a lot

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "mhs/heuristics/grid_dijkstra.hpp"
 #include "mhs/parking/collision.hpp"
 #include "mhs/parking/occupancy.hpp"
 #include "mhs/parking/scenario.hpp"
@@ -34,6 +35,9 @@ struct axle_raster {
 
   int cell_x(double x) const { return floor_int((x - origin.x) / resolution); }
   int cell_y(double y) const { return floor_int((y - origin.y) / resolution); }
+  /// The 2D cost-to-go to the target's cell over these cells, with the target's own cell let in
+  /// (so a target beside an obstacle still has a table), settled only as far as it is asked.
+  resumable_grid_dijkstra table_to(const pose2d& target) const;
 };
 
 class environment {

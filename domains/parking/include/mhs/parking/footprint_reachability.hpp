@@ -10,12 +10,13 @@
 // two poses' cells, no collision-free motion joins the poses.
 // Two searches, one from each pose and best first toward the other, share the turns: when the
 // poses are joined they meet after few cells, and when they are not, the pose with fewer
-// reachable cells (a goal in a closed room, a car boxed in) runs out first.
+// reachable cells (a goal in a closed room, a car boxed in) runs out first. The start's search
+// is led by the goal's 2D table (the way round obstacles): led by the straight line, it fills
+// every cell of poses behind an island before it goes round.
 #pragma once
 
 #include <chrono>
 #include <cstddef>
-#include <functional>
 
 #include "mhs/parking/environment.hpp"
 
@@ -32,11 +33,6 @@ struct reachability_options {
   int heading_bins = 240;            ///< 1.5 degrees each
   std::size_t max_cells = 2'000'000; ///< cells tested before giving up
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
-  /// The length of the way round obstacles from (x, y) to the goal's position (the 2D table),
-  /// which orders the start's search; the straight distance when empty. In a lot, the straight
-  /// line runs into islands and parked cars, and a search led by it fills every cell of poses
-  /// behind them first.
-  std::function<double(double x, double y)> distance_to_goal;
 };
 
 /// Whether the footprint can move from `from` to `to` (both in env's local frame, both free)
