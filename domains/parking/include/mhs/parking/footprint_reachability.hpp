@@ -29,9 +29,9 @@ enum class reachability {
 };
 
 struct reachability_options {
-  double xy_cell = 0.1;              ///< metres
-  int heading_bins = 240;            ///< 1.5 degrees each
-  std::size_t max_cells = 2'000'000; ///< cells tested before giving up
+  double xy_cell = 0.1;            ///< metres
+  int heading_bins = 240;          ///< 1.5 degrees each
+  std::size_t max_cells = 500'000; ///< cells tested before giving up (about 0.25 s)
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
 
