@@ -39,8 +39,7 @@ using clock_type = std::chrono::steady_clock;
 class holonomic_heuristic {
 public:
   holonomic_heuristic(const axle_raster& cells, const pose2d& target)
-      : res_(cells.resolution), origin_(cells.origin), width_(cells.width), height_(cells.height),
-        table_(cells.table_to(target)) {}
+      : res_(cells.resolution), origin_(cells.origin), table_(cells.table_to(target)) {}
   double operator()(const car_state& s) const {
     const double d = table_(cell(s.x, origin_.x), cell(s.y, origin_.y));
     return std::isfinite(d) ? d : unreachable;
@@ -76,7 +75,6 @@ private:
   int cell(double v, double o) const { return floor_int((v - o) / res_); }
   double res_;
   point origin_;
-  int width_ = 0, height_ = 0;
   // Settled on demand: lookups change which cells are settled, never what a lookup returns.
   mutable resumable_grid_dijkstra table_;
 };
