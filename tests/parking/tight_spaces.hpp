@@ -1,5 +1,5 @@
-// Cases built for the tests where the car has almost no room: a walled box round the car, and a
-// corridor with a right-angled corner.
+// Cases built for the tests where the car has almost no room: a walled box round the car, a
+// corridor with a right-angled corner, and a room with a door round a case's goal.
 #pragma once
 
 #include <cmath>

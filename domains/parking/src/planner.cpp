@@ -312,7 +312,7 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
   };
   // A search that runs long asks too: a goal the car cannot get to at all may lie beyond a lot
   // that the coarse lattice takes far longer than the time limit to exhaust.
-  const leg_hooks hooks{rec, o.reachability_after_expansions, [&] { return ask_reachability(); }};
+  const leg_hooks hooks{rec, o.reachability_after_expansions, ask_reachability};
   // A search that ran dry when some attempt had run out of its share proves nothing: it stopped
   // (unless the footprint cannot get there at all).
   const auto unproven = [&](search_result<car_state, double>& r) {
