@@ -89,6 +89,13 @@ TEST(ReedsShepp, CheapestWordMinimisesItsCostAndEndsOnTarget) {
     ASSERT_NEAR(end.y, r.to.y, 1e-6) << "row " << i + 2;
     ASSERT_NEAR(mhs::wrap_angle(end.theta - r.to.theta), 0.0, 1e-6) << "row " << i + 2;
     cheaper += c_cheap < c_short - 1e-9;
+    // One pass over the words gives both choices, word for word.
+    const auto [shortest_too, cheapest_too] =
+        mhs::reeds_shepp_shortest_and_cheapest(r.from, r.to, r.radius, cost);
+    ASSERT_EQ(shortest_too.word(), shortest.word()) << "row " << i + 2;
+    ASSERT_EQ(shortest_too.length(), shortest.length()) << "row " << i + 2;
+    ASSERT_EQ(cheapest_too.word(), cheapest.word()) << "row " << i + 2;
+    ASSERT_EQ(cheapest_too.length(), cheapest.length()) << "row " << i + 2;
   }
   // The pricing changes the choice on a good share of the rows.
   EXPECT_GT(cheaper, rows.size() / 20);

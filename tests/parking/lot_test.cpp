@@ -157,7 +157,7 @@ TEST(Lot, EveryCaseIsPlannedAndVerified) {
 // A 3 m lane is too narrow for the coarse lattice's turns: leaving these slots backwards on it
 // runs dry after searching the lane. Slot 5 is then entered forwards on the coarse lattice,
 // with shots into the slot; slot 2 is left backwards on the medium lattice, and slot 3 entered
-// forwards on it. Before the medium lattice and this order, SMHA* took 385,335 expansions on
+// forwards on it (SMHA*, whose queues estimate the reverse factor, gets there on the coarse one). Before the medium lattice and this order, SMHA* took 385,335 expansions on
 // slot 5 (the fine lattice) and ran out of time on slots 2 and 3.
 TEST(Lot, NarrowLaneSlotsAreReachedOnTheCoarseOrMediumLattice) {
   const auto cases =
@@ -179,7 +179,7 @@ TEST(Lot, FinerAttemptsOutOfTheirShareStopTheirPlan) {
   plan_options o;
   o.bidirectional = true;
   o.tight_expansions = 50;
-  const auto r = plan(as_scenario(find_case(cases, "perpendicular_enter_3")), v, o);
+  const auto r = plan(as_scenario(find_case(cases, "perpendicular_enter_2")), v, o);
   EXPECT_EQ(r.status, "stopped");
   EXPECT_EQ(r.stopped_by, "expansion_limit");
 }

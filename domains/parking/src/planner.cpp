@@ -94,23 +94,42 @@ struct directed_heuristic {
   }
 };
 
-/// Reeds-Shepp length to the goal. SMHA*'s anchor and its max(h_rs, h_2d) queue ask about the
-/// same state one after the other, so the last answer is kept in a cache that the leg owns (and
-/// every copy of the heuristic shares): Reeds-Shepp is solved once per state.
+/// Reeds-Shepp to the goal: the shortest word's length (`by_cost` false; admissible, the anchor's
+/// heuristic) or the least cost of a word by the domain's rule (reverse factor, switch penalty
+/// after the state's own direction), which estimates the cost-to-go better but may exceed it,
+/// since the 48 words are those that can be shortest, not those that can be cheapest. SMHA*'s
+/// queues ask about the same state one after the other, so the last answers are kept in a cache
+/// that the leg owns (and every copy shares), both from one pass over the words when the leg
+/// asks for costs at all (`with_cost`).
 struct rs_heuristic {
   struct cache {
+    bool with_cost = false;
     pose2d pose{std::nan(""), 0, 0};
-    double value = 0;
+    int dir = 0;
+    double length = 0, cost = 0;
   };
-  pose2d goal;
-  double radius;
+  const hybrid_domain* domain;
   cache* last;
+  bool by_cost = false;
   double operator()(const car_state& s) const {
-    if (s.x == last->pose.x && s.y == last->pose.y && s.theta == last->pose.theta)
-      return last->value;
-    last->pose = s.pose();
-    last->value = reeds_shepp_shortest(s.pose(), goal, radius).length();
-    return last->value;
+    if (s.x != last->pose.x || s.y != last->pose.y || s.theta != last->pose.theta ||
+        s.dir != last->dir) {
+      last->pose = s.pose();
+      last->dir = s.dir;
+      if (last->with_cost) {
+        const auto cost = [&](const auto&, const std::array<double, 5>& l) {
+          return domain->path_cost(s.dir, l);
+        };
+        const auto [shortest, cheapest] = reeds_shepp_shortest_and_cheapest(
+            s.pose(), domain->goal(), domain->turning_radius(), cost);
+        last->length = shortest.length();
+        last->cost = domain->path_cost(s.dir, cheapest.lengths);
+      } else {
+        last->length =
+            reeds_shepp_shortest(s.pose(), domain->goal(), domain->turning_radius()).length();
+      }
+    }
+    return by_cost ? last->cost : last->length;
   }
 };
 
@@ -140,8 +159,9 @@ search_result<car_state, double> run_leg(const hybrid_domain& d, const car_state
                                          const Goal& goal_test, const holonomic_heuristic& h2d,
                                          const plan_options& o, clock_type::time_point deadline,
                                          std::uint64_t max_exp, const leg_hooks& hooks) {
-  rs_heuristic::cache rs_cache;
-  const rs_heuristic hrs{d.goal(), d.turning_radius(), &rs_cache};
+  rs_heuristic::cache rs_cache{.with_cost = o.planner != planner_kind::hybrid_astar};
+  const rs_heuristic hrs{&d, &rs_cache};
+  const rs_heuristic hrs_cost{&d, &rs_cache, true};
   stop_condition stop;
   stop.time_limit = std::chrono::duration<double>(
       std::max(0.0, std::chrono::duration<double>(deadline - clock_type::now()).count()));
@@ -157,7 +177,7 @@ search_result<car_state, double> run_leg(const hybrid_domain& d, const car_state
   // A U-turn costs about half a circle at full lock.
   const directed_heuristic hdir{&h2d, d.options().reverse_factor,
                                 std::numbers::pi * d.turning_radius(), d.options().time_reversed};
-  const auto inadmissible = std::tuple{hdir, max_of(hrs, hdir)};
+  const auto inadmissible = std::tuple{hdir, max_of(hrs_cost, hdir)};
   switch (o.planner) {
   case planner_kind::hybrid_astar:
     return astar(d, start, goal_test, max_of(hrs, std::cref(h2d)),

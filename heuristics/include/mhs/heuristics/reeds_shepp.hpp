@@ -11,6 +11,7 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mhs {
@@ -280,15 +281,10 @@ void with_symmetries(Best& best, const symmetric_targets& q, F formula, std::arr
   if (formula(q.both, t, u, v)) best.offer(reflected, negated(lengths(t, u, v)));
 }
 
-} // namespace detail::rs
-
-/// The Reeds-Shepp path from `from` to `to` with turning radius `radius` > 0 that costs least,
-/// by `cost(type, lengths)` (lengths in units of the radius, negative in reverse), over the 48
-/// candidate words.
-template <class Cost>
-reeds_shepp_path reeds_shepp_cheapest(const pose2d& from, const pose2d& to, double radius,
-                                      const Cost& cost) {
-  using namespace detail::rs;
+/// Offers each of the 48 candidate words from `from` to `to` (unit radius after scaling by
+/// `radius`) to `best.offer(type, lengths)`.
+template <class Best>
+void offer_every_word(Best& best, const pose2d& from, const pose2d& to, double radius) {
   const double dx = to.x - from.x, dy = to.y - from.y;
   const double c = std::cos(from.theta), s = std::sin(from.theta);
   const double x = (c * dx + s * dy) / radius, y = (-s * dx + c * dy) / radius;
@@ -299,7 +295,6 @@ reeds_shepp_path reeds_shepp_cheapest(const pose2d& from, const pose2d& to, doub
   const symmetric_targets b(
       target(x * cos_phi + y * sin_phi, x * sin_phi - y * cos_phi, phi, sin_phi, cos_phi));
 
-  best_path<Cost> best{cost, {}};
   using lens = std::array<double, 5>;
   with_symmetries(best, q, lsl, {L, S, L, N, N}, [](double t, double u, double v) {
     return lens{t, u, v, 0, 0};
@@ -334,8 +329,40 @@ reeds_shepp_path reeds_shepp_cheapest(const pose2d& from, const pose2d& to, doub
   with_symmetries(best, q, lrslr, {L, R, S, L, R}, [](double t, double u, double v) {
     return lens{t, -pi / 2, u, -pi / 2, v};
   });
+}
+} // namespace detail::rs
+
+/// The Reeds-Shepp path from `from` to `to` with turning radius `radius` > 0 that costs least,
+/// by `cost(type, lengths)` (lengths in units of the radius, negative in reverse), over the 48
+/// candidate words.
+template <class Cost>
+reeds_shepp_path reeds_shepp_cheapest(const pose2d& from, const pose2d& to, double radius,
+                                      const Cost& cost) {
+  detail::rs::best_path<Cost> best{cost, {}};
+  detail::rs::offer_every_word(best, from, to, radius);
   best.path.radius = radius;
   return best.path;
+}
+
+/// The shortest Reeds-Shepp path and the cheapest by `cost` (as reeds_shepp_cheapest), from one
+/// pass over the candidate words.
+template <class Cost>
+std::pair<reeds_shepp_path, reeds_shepp_path>
+reeds_shepp_shortest_and_cheapest(const pose2d& from, const pose2d& to, double radius,
+                                  const Cost& cost) {
+  struct both {
+    detail::rs::best_path<detail::rs::word_length> shortest;
+    detail::rs::best_path<Cost> cheapest;
+    void offer(std::array<detail::rs::seg, 5> type, std::array<double, 5> l) {
+      shortest.offer(type, l);
+      cheapest.offer(type, l);
+    }
+  };
+  const detail::rs::word_length length;
+  both best{{length, {}}, {cost, {}}};
+  detail::rs::offer_every_word(best, from, to, radius);
+  best.shortest.path.radius = best.cheapest.path.radius = radius;
+  return {best.shortest.path, best.cheapest.path};
 }
 
 /// The shortest Reeds-Shepp path from `from` to `to` with turning radius `radius` > 0.
