@@ -157,8 +157,9 @@ TEST(Lot, EveryCaseIsPlannedAndVerified) {
 // A 3 m lane is too narrow for the coarse lattice's turns: leaving these slots backwards on it
 // runs dry after searching the lane. Slot 5 is then entered forwards on the coarse lattice,
 // with shots into the slot; slot 2 is left backwards on the medium lattice, and slot 3 entered
-// forwards on it (SMHA*, whose queues estimate the reverse factor, gets there on the coarse one). Before the medium lattice and this order, SMHA* took 385,335 expansions on
-// slot 5 (the fine lattice) and ran out of time on slots 2 and 3.
+// forwards on it (SMHA*, whose queues estimate the reverse factor, gets there on the coarse one).
+// Before the medium lattice and this order, SMHA* took 385,335 expansions on slot 5 (the fine
+// lattice) and ran out of time on slots 2 and 3.
 TEST(Lot, NarrowLaneSlotsAreReachedOnTheCoarseOrMediumLattice) {
   const auto cases =
       generate_lot({.layout = lot_layout::perpendicular, .aisle = 3.0}, tpcap_vehicle());
@@ -254,8 +255,15 @@ TEST(Sweep, ImprovementsAreRatiosOfMeansOverCasesBothSolved) {
   const std::string csv = sweep_csv(t);
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "case,planner,status,stopped_by,expanded_states,"
                                            "iterations,time_ms,path_length_m,reverse_length_m,"
-                                           "direction_changes");
+                                           "direction_changes,proof");
   EXPECT_NE(sweep_markdown(t).find("| c | 5 | stopped |"), std::string::npos);
+  // A proven no says what proves it, in both outputs.
+  t.results[5] = run("no_solution", 14, 1);
+  t.results[5].proof = "footprint";
+  EXPECT_NE(sweep_csv(t).find("\nc,smha,no_solution,,14,0,1.000,10.000,0.000,0,footprint\n"),
+            std::string::npos)
+      << sweep_csv(t);
+  EXPECT_NE(sweep_markdown(t).find("| c | 5 | no_solution (footprint) |"), std::string::npos);
   EXPECT_THROW(make_sweep_planner("rrt", {}), std::invalid_argument);
   EXPECT_EQ(make_sweep_planner("weighted-hybrid-astar", {.w1 = 2, .w2 = 3}).options.hybrid_weight,
             6.0);

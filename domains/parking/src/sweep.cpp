@@ -84,6 +84,11 @@ std::string fixed(double v, int decimals) {
   return o.str();
 }
 
+/// A run's status, with what proves it when it is a proven no_solution.
+std::string status_of(const plan_result& r) {
+  return r.proof.empty() ? r.status : r.status + " (" + r.proof + ")";
+}
+
 /// Cases solved by every planner in `which`.
 std::vector<std::size_t> solved_by_all(const sweep_table& t,
                                        const std::vector<std::size_t>& which) {
@@ -110,14 +115,14 @@ std::string sweep_csv(const sweep_table& t) {
   o << "case,planner,status,stopped_by";
   for (const auto& k : kpis)
     o << ',' << k.name;
-  o << '\n';
+  o << ",proof\n";
   for (std::size_t c = 0; c < t.cases.size(); ++c)
     for (std::size_t p = 0; p < t.planners.size(); ++p) {
       const auto& r = t.at(c, p);
       o << t.cases[c] << ',' << t.planners[p] << ',' << r.status << ',' << r.stopped_by;
       for (const auto& k : kpis)
         o << ',' << fixed(k.get(r), k.decimals == 0 ? 0 : 3);
-      o << '\n';
+      o << ',' << r.proof << '\n';
     }
   return o.str();
 }
@@ -149,7 +154,7 @@ std::string sweep_markdown(const sweep_table& t) {
       o << "| " << t.cases[c] << " |";
       for (std::size_t p = 0; p < t.planners.size(); ++p) {
         const auto& r = t.at(c, p);
-        o << ' ' << (r.status == "solved" ? fixed(k.get(r), k.decimals) : r.status) << " |";
+        o << ' ' << (r.status == "solved" ? fixed(k.get(r), k.decimals) : status_of(r)) << " |";
       }
       o << '\n';
     }

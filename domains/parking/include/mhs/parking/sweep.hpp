@@ -43,7 +43,8 @@ struct sweep_table {
 };
 
 /// One row per run: case,planner,status,stopped_by,expanded_states,iterations,time_ms,
-/// path_length_m,reverse_length_m,direction_changes.
+/// path_length_m,reverse_length_m,direction_changes,proof (what proves a no_solution:
+/// plan_result::proof, empty otherwise).
 std::string sweep_csv(const sweep_table& t);
 
 /// Per KPI, a Markdown table with the planners side by side, and its mean over the cases every
