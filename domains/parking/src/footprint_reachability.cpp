@@ -120,15 +120,15 @@ reachability footprint_reachability(const environment& env, const pose2d& from, 
   }
   const axle_raster& axle = env.axle_cells();
   resumable_grid_dijkstra to_goal = axle.table_to(to);
+  // The start's search goes by the goal's 2D table, the goal's by the straight distance.
+  const auto way = [&](int a, const pose2d& p) {
+    if (a == 1) return std::hypot(p.x - aims[1].x, p.y - aims[1].y);
+    const double d = to_goal(axle.cell_x(p.x), axle.cell_y(p.y));
+    return std::isfinite(d) ? d : 1e9;
+  };
   const auto priority = [&](int a, const pose2d& p) {
-    const pose2d& aim = aims[a];
-    const double turn = std::abs(std::remainder(p.theta - aim.theta, 2 * std::numbers::pi));
-    double way = std::hypot(p.x - aim.x, p.y - aim.y);
-    if (a == 0) {
-      const double d = to_goal(axle.cell_x(p.x), axle.cell_y(p.y));
-      way = std::isfinite(d) ? d : 1e9;
-    }
-    return static_cast<float>(way + 0.5 * turn);
+    const double turn = std::abs(std::remainder(p.theta - aims[a].theta, 2 * std::numbers::pi));
+    return static_cast<float>(way(a, p) + 0.5 * turn);
   };
   std::size_t count = 0;
   for (std::size_t turn = 0;; ++turn) {
