@@ -12,6 +12,7 @@
 #include "../expect_input_error.hpp"
 #include "mhs/common/input_error.hpp"
 #include "mhs/parking/collision.hpp"
+#include "mhs/parking/hybrid_domain.hpp"
 #include "mhs/parking/occupancy.hpp"
 #include "mhs/parking/planner.hpp"
 #include "mhs/parking/scenario.hpp"
@@ -166,6 +167,39 @@ TEST(Collision, NeverCallsAnOverlappingPoseFree) {
   EXPECT_GT(hits, 1000);
   EXPECT_GT(free_poses, 1000);
   EXPECT_EQ(checked, 20000);
+}
+
+// The shot at a state's expansion takes the cheapest word from what its heuristic solved at the
+// state's generation (words_to_goal). Memory must never change an answer: with more states than
+// the memory has slots (so many are overwritten), every shot is the word solved afresh, exactly,
+// and words_to_goal's words are the shortest and the cheapest solved apart.
+TEST(Domain, RememberedShotWordsAreTheWordsSolvedAfresh) {
+  const vehicle v = tpcap_vehicle();
+  const collision_fixture f(1, v);
+  const hybrid_domain d(v, f.checker, f.s.start, f.s.goal, 0.1, {});
+  std::mt19937 rng(7);
+  std::vector<car_state> states;
+  for (int k = 0; k < 6000; ++k) {
+    const mhs::pose2d p = f.random_pose(rng);
+    states.push_back({p.x, p.y, p.theta, static_cast<std::int8_t>(k % 3 - 1), 0, false, 0});
+  }
+  const auto same = [](const mhs::reeds_shepp_path& a, const mhs::reeds_shepp_path& b) {
+    return a.type == b.type && a.lengths == b.lengths && a.radius == b.radius;
+  };
+  for (const car_state& c : states) {
+    const auto [shortest, cheapest] = d.words_to_goal(c);
+    ASSERT_TRUE(same(shortest, mhs::reeds_shepp_shortest(c.pose(), d.goal(), d.turning_radius())));
+    ASSERT_TRUE(same(cheapest, d.cheapest_between(c.pose(), d.goal(), c.dir)));
+  }
+  int reversing = 0;
+  for (auto c = states.rbegin(); c != states.rend(); ++c) {
+    const auto shot = d.cheapest_shot(*c);
+    ASSERT_TRUE(same(shot, d.cheapest_between(c->pose(), d.goal(), c->dir)));
+    reversing += shot.word().find('-') != std::string::npos;
+  }
+  // The case's goal lies among the states' headings both ways: many shots reverse, many do not.
+  EXPECT_GT(reversing, 1000);
+  EXPECT_LT(reversing, 5000);
 }
 
 // free_room's promise: when the disks prove a pose free with room r, any pose whose disk centres

@@ -1,11 +1,23 @@
 #include "mhs/parking/hybrid_domain.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 
 namespace mhs::parking {
+
+namespace {
+/// A word's cost by d's rule, entered after a motion in direction prev, as the Reeds-Shepp
+/// searches ask for it.
+auto priced_by(const hybrid_domain& d, int prev) {
+  return [&d, prev](const auto&, const std::array<double, 5>& lengths) {
+    return d.path_cost(prev, lengths);
+  };
+}
+} // namespace
 
 hybrid_domain::hybrid_domain(const vehicle& v, const collision_checker& checker, const pose2d& root,
                              const pose2d& goal, double sample_step, const domain_options& o)
@@ -122,15 +134,34 @@ double hybrid_domain::path_cost(int prev, const std::array<double, 5>& lengths) 
   return c;
 }
 
+std::size_t hybrid_domain::memo_slot(const car_state& s) {
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  const std::uint64_t h =
+      (bits(s.x) * 0x9E3779B97F4A7C15ull) ^ (bits(s.y) * 0xC2B2AE3D27D4EB4Full) ^
+      (bits(s.theta) * 0x165667B19E3779F9ull) ^ static_cast<std::uint64_t>(s.dir + 1);
+  return static_cast<std::size_t>((h * 0x9E3779B97F4A7C15ull) >> (64 - memo_bits));
+}
+
 reeds_shepp_path hybrid_domain::cheapest_shot(const car_state& from) const {
+  if (!memo_.empty()) {
+    const remembered_word& m = memo_[memo_slot(from)];
+    if (m.from.x == from.x && m.from.y == from.y && m.from.theta == from.theta && m.dir == from.dir)
+      return m.path;
+  }
   return cheapest_between(from.pose(), goal_, from.dir);
+}
+
+std::pair<reeds_shepp_path, reeds_shepp_path>
+hybrid_domain::words_to_goal(const car_state& s) const {
+  auto words = reeds_shepp_shortest_and_cheapest(s.pose(), goal_, radius_, priced_by(*this, s.dir));
+  if (memo_.empty()) memo_.resize(std::size_t{1} << memo_bits);
+  memo_[memo_slot(s)] = {s.pose(), s.dir, words.second};
+  return words;
 }
 
 reeds_shepp_path hybrid_domain::cheapest_between(const pose2d& from, const pose2d& to,
                                                  int prev) const {
-  return reeds_shepp_cheapest(
-      from, to, radius_,
-      [&](const auto&, const std::array<double, 5>& lengths) { return path_cost(prev, lengths); });
+  return reeds_shepp_cheapest(from, to, radius_, priced_by(*this, prev));
 }
 
 bool hybrid_domain::path_free(const pose2d& from, const reeds_shepp_path& path) const {

@@ -117,11 +117,7 @@ struct rs_heuristic {
       last->pose = s.pose();
       last->dir = s.dir;
       if (last->with_cost) {
-        const auto cost = [&](const auto&, const std::array<double, 5>& l) {
-          return domain->path_cost(s.dir, l);
-        };
-        const auto [shortest, cheapest] = reeds_shepp_shortest_and_cheapest(
-            s.pose(), domain->goal(), domain->turning_radius(), cost);
+        const auto [shortest, cheapest] = domain->words_to_goal(s);
         last->length = shortest.length();
         last->cost = domain->path_cost(s.dir, cheapest.lengths);
       } else {

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "mhs/heuristics/reeds_shepp.hpp"
@@ -102,6 +103,10 @@ public:
   /// The analytic shot from `from` to the goal: the Reeds-Shepp word of least cost by the
   /// domain's own rule (reverse factor, switch penalty), not merely the shortest.
   reeds_shepp_path cheapest_shot(const car_state& from) const;
+  /// The shortest Reeds-Shepp word from s to the goal and the cheapest (cheapest_shot's), from
+  /// one pass over the candidates, for a heuristic. The cheapest is remembered, so the shot
+  /// tried when s is expanded takes it from memory instead of solving the 48 words again.
+  std::pair<reeds_shepp_path, reeds_shepp_path> words_to_goal(const car_state& s) const;
   /// The Reeds-Shepp word of least cost by that rule between two poses, entered after a motion
   /// in direction prev.
   reeds_shepp_path cheapest_between(const pose2d& from, const pose2d& to, int prev) const;
@@ -181,6 +186,19 @@ private:
   };
   static arc_point arc_pose(const pose2d& p, double sin0, double cos0, int dir, double curvature,
                             double d);
+
+  /// The cheapest words to the goal from recently seen states (words_to_goal fills it,
+  /// cheapest_shot reads it). Direct-mapped: a slot keeps the last state hashed to it, so a
+  /// state generated long before its expansion may have to be solved again. It is a cache,
+  /// so the domain stays logically const; like the search that uses it, it serves one thread.
+  struct remembered_word {
+    pose2d from{std::numeric_limits<double>::quiet_NaN(), 0, 0}; // NaN: an empty slot
+    int dir = 0;
+    reeds_shepp_path path;
+  };
+  static constexpr unsigned memo_bits = 11;
+  static std::size_t memo_slot(const car_state& s);
+  mutable std::vector<remembered_word> memo_; // allocated at the first words_to_goal
 
   const vehicle* vehicle_;
   const collision_checker* checker_;
