@@ -86,14 +86,17 @@ public:
       const auto& s = expanded.first;
       const auto g = expanded.second;
 
-      problem.successors(s, [&](const state& next, cost c) {
+      // Forced inline, as relax is: g++ otherwise keeps this sink out of line, a call per
+      // successor (about a tenth of a grid expansion's instructions).
+      const auto offer = [&](const state& next, cost c) __attribute__((always_inline)) {
         const auto r = detail::offer_successor<false>(problem, table, cur, g, next, c, result.stats,
                                                       visitor, eval_h);
         if (!r.improved) return;
         const auto& n = table[r.node];
         open.push_or_update(r.node, key_of(n), static_cast<double>(n.g));
         consider_goal(r.node);
-      });
+      };
+      problem.successors(s, offer);
     }
 
     detail::finish(result, table, best_goal, table.size(), watch);
