@@ -133,10 +133,19 @@ private:
     for (;;) {
       const std::size_t first = i * Arity + 1;
       if (first >= n) break;
-      const std::size_t last = std::min(first + Arity, n);
       std::size_t best = first;
-      for (std::size_t c = first + 1; c < last; ++c)
-        best = select(before(heap_[c], heap_[best]), c, best);
+      if (Arity == 4 && first + 4 <= n) {
+        // All four children: a tournament of pairs, two compares deep instead of three, and no
+        // loop. Both ways pick the first of the least children.
+        const std::size_t a = select(before(heap_[first + 1], heap_[first]), first + 1, first);
+        const std::size_t b =
+            select(before(heap_[first + 3], heap_[first + 2]), first + 3, first + 2);
+        best = select(before(heap_[b], heap_[a]), b, a);
+      } else {
+        const std::size_t last = std::min(first + Arity, n);
+        for (std::size_t c = first + 1; c < last; ++c)
+          best = select(before(heap_[c], heap_[best]), c, best);
+      }
       if (!before(heap_[best], e)) break;
       place(i, heap_[best]);
       i = best;
