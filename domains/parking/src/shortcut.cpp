@@ -1,5 +1,6 @@
 #include "mhs/parking/shortcut.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 
@@ -26,18 +27,27 @@ running_totals totals_of(const hybrid_domain& d, const sampled_path& path) {
   return t;
 }
 
-/// The start, the end, every cusp, and a sample every `spacing` metres in between.
-std::vector<std::size_t> waypoints_of(const sampled_path& path, const std::vector<double>& arc,
-                                      double spacing) {
-  std::vector<std::size_t> out{0};
-  double next = spacing;
-  for (std::size_t i = 1; i + 1 < path.size(); ++i)
+/// The samples strictly between lo and hi that are waypoints: every cusp, and a sample every
+/// `spacing` metres of path from lo on.
+void append_waypoints_between(const sampled_path& path, const std::vector<double>& arc,
+                              std::size_t lo, std::size_t hi, double spacing,
+                              std::vector<std::size_t>& out) {
+  double next = arc[lo] + spacing;
+  for (std::size_t i = lo + 1; i < hi; ++i)
     if (path[i + 1].second != path[i].second || arc[i] >= next) {
       out.push_back(i);
       next = arc[i] + spacing;
     }
-  if (path.size() > 1) out.push_back(path.size() - 1);
-  return out;
+}
+
+/// Sample indices [lo, hi] where the path changed (new samples, or a new direction into them).
+struct index_range {
+  std::size_t lo, hi;
+};
+
+bool touches(const std::vector<index_range>& changed, std::size_t lo, std::size_t hi) {
+  return std::any_of(changed.begin(), changed.end(),
+                     [&](const index_range& r) { return r.lo <= hi && lo <= r.hi; });
 }
 
 } // namespace
@@ -50,55 +60,84 @@ shortcut_stats shortcut(const hybrid_domain& d, sampled_path& path, double step,
                         const shortcut_options& o) {
   if (path.empty()) return {};
   const double penalty = d.options().switch_penalty;
-  std::size_t a = 0; // the waypoint shortcuts start from
-  // The running totals and the waypoints change only when a piece is replaced.
+  // The running totals change only when a piece is replaced. The waypoints are edited with the
+  // path (the replaced ones out, the new piece's in), so those elsewhere stay the same poses.
   running_totals t = totals_of(d, path);
-  std::vector<std::size_t> waypoints = waypoints_of(path, t.arc, o.waypoint_spacing);
+  std::vector<std::size_t> waypoints{0};
+  append_waypoints_between(path, t.arc, 0, path.size() - 1, o.waypoint_spacing, waypoints);
+  if (path.size() > 1) waypoints.push_back(path.size() - 1);
   shortcut_stats stats;
   stats.cost_before = t.cost.back();
-  while (a + 1 < path.size() && stats.attempts < o.max_attempts) {
-    const pose2d from = path[a].first;
-    const int dir_in = a == 0 ? 0 : path[a].second;
-    bool replaced = false;
-    for (std::size_t w = waypoints.size(); w-- > 0 && stats.attempts < o.max_attempts;) {
-      const std::size_t b = waypoints[w];
-      if (b <= a) break;
-      const pose2d to = path[b].first;
-      const bool has_next = b + 1 < path.size();
-      // What the piece (a, b] costs now, the change of direction where it ends included; no
-      // curve between its ends can cost less than their distance.
-      const double old_cost = t.cost[b] - t.cost[a] +
-                              (has_next && path[b + 1].second != path[b].second ? penalty : 0.0);
-      if (std::hypot(to.x - from.x, to.y - from.y) >= old_cost - o.min_gain) continue;
-      ++stats.attempts;
-      const reeds_shepp_path word = d.cheapest_between(from, to, dir_in);
-      if (word.length() < 1e-6) continue;
-      const double new_cost =
-          d.path_cost(dir_in, word.lengths) +
-          (has_next && word.last_direction() != path[b + 1].second ? penalty : 0.0);
-      if (new_cost >= old_cost - o.min_gain || !d.path_free(from, word)) continue;
-      sampled_path piece;
-      hybrid_domain::rs_samples(from, word, step, 1).append_to(piece);
-      piece.back().first = to; // end exactly on the waypoint
-      path.erase(path.begin() + static_cast<std::ptrdiff_t>(a) + 1,
-                 path.begin() + static_cast<std::ptrdiff_t>(b) + 1);
-      path.insert(path.begin() + static_cast<std::ptrdiff_t>(a) + 1, piece.begin(), piece.end());
-      ++stats.replaced;
-      a += piece.size(); // the piece is the cheapest curve between its ends: go on from its end
-      t = totals_of(d, path);
-      waypoints = waypoints_of(path, t.arc, o.waypoint_spacing);
-      replaced = true;
-      break;
-    }
-    if (replaced) continue;
-    // Nothing cheaper from here: the next waypoint.
-    std::size_t next = path.size();
-    for (const std::size_t w : waypoints)
-      if (w > a) {
-        next = w;
+
+  // Passes from the start to the end, until one replaces nothing: a replacement gives new
+  // waypoints and new directions at its ends, and pieces from or to them are worth trying.
+  std::vector<index_range> changed, changed_now;
+  for (bool first = true; (first || !changed.empty()) && stats.attempts < o.max_attempts;
+       first = false) {
+    changed_now.clear();
+    // An attempt reads the poses at a and b, the directions into a and after b, and the cost
+    // of the piece between. When none of those samples changed since the attempt was last made,
+    // it would fail again: its word is the same, and the piece costs no more than it did (every
+    // replacement lowers the cost of the pieces over it).
+    const auto changed_since = [&](std::size_t i) {
+      return first || touches(changed, i, i) || touches(changed_now, i, i);
+    };
+    std::size_t a = 0; // the waypoint shortcuts start from
+    while (a + 1 < path.size() && stats.attempts < o.max_attempts) {
+      const pose2d from = path[a].first;
+      const int dir_in = a == 0 ? 0 : path[a].second;
+      bool replaced = false;
+      for (std::size_t w = waypoints.size(); w-- > 0 && stats.attempts < o.max_attempts;) {
+        const std::size_t b = waypoints[w];
+        if (b <= a) break;
+        const bool has_next = b + 1 < path.size();
+        if (!changed_since(a) && !changed_since(b) && !(has_next && changed_since(b + 1))) continue;
+        const pose2d to = path[b].first;
+        // What the piece (a, b] costs now, the change of direction where it ends included; no
+        // curve between its ends can cost less than their distance.
+        const double old_cost = t.cost[b] - t.cost[a] +
+                                (has_next && path[b + 1].second != path[b].second ? penalty : 0.0);
+        if (std::hypot(to.x - from.x, to.y - from.y) >= old_cost - o.min_gain) continue;
+        ++stats.attempts;
+        const reeds_shepp_path word = d.cheapest_between(from, to, dir_in);
+        if (word.length() < 1e-6) continue;
+        const double new_cost =
+            d.path_cost(dir_in, word.lengths) +
+            (has_next && word.last_direction() != path[b + 1].second ? penalty : 0.0);
+        if (new_cost >= old_cost - o.min_gain || !d.path_free(from, word)) continue;
+        sampled_path piece;
+        hybrid_domain::rs_samples(from, word, step, 1).append_to(piece);
+        piece.back().first = to; // end exactly on the waypoint
+        path.erase(path.begin() + static_cast<std::ptrdiff_t>(a) + 1,
+                   path.begin() + static_cast<std::ptrdiff_t>(b) + 1);
+        path.insert(path.begin() + static_cast<std::ptrdiff_t>(a) + 1, piece.begin(), piece.end());
+        ++stats.replaced;
+        t = totals_of(d, path);
+        // Indices after the piece move by the change in its number of samples; those inside it
+        // become its end.
+        const std::size_t end = a + piece.size();
+        const auto moved = [&](std::size_t i) { return i <= a ? i : i <= b ? end : i - b + end; };
+        std::vector<std::size_t> edited;
+        for (const std::size_t i : waypoints)
+          if (i <= a) edited.push_back(i);
+        append_waypoints_between(path, t.arc, a, end, o.waypoint_spacing, edited);
+        for (const std::size_t i : waypoints)
+          if (i >= b) edited.push_back(moved(i));
+        waypoints = std::move(edited);
+        for (auto* list : {&changed, &changed_now})
+          for (index_range& r : *list)
+            r = {moved(r.lo), moved(r.hi)};
+        changed_now.push_back({a + 1, end}); // a's pose and the direction into it stay
+        a = end; // the piece is the cheapest curve between its ends: go on from its end
+        replaced = true;
         break;
       }
-    a = next;
+      if (replaced) continue;
+      // Nothing cheaper from here: the next waypoint.
+      const auto next = std::upper_bound(waypoints.begin(), waypoints.end(), a);
+      a = next == waypoints.end() ? path.size() : *next;
+    }
+    changed.swap(changed_now);
   }
   stats.cost_after = t.cost.back();
   return stats;

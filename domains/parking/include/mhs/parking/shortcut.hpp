@@ -6,7 +6,11 @@
 // path included) and is collision-free. The search works on a lattice and stops at the first
 // path within its bound; this takes out the detours and wiggles that leaves, as path
 // simplification does for sampling planners. Waypoints are the path's cusps and points spaced
-// along it; from each one, the farthest waypoint first. Deterministic, and bounded in attempts.
+// along it; from each one, the farthest waypoint first. Passes from the start to the end repeat
+// until one replaces nothing, since a replacement brings new waypoints and new directions at its
+// ends; a later pass tries only the pieces that start or end at a sample changed since (any other
+// would fail again: the same word, against a piece that costs no more than it did).
+// Deterministic, and bounded in attempts over all passes.
 #pragma once
 
 #include <utility>
@@ -18,7 +22,7 @@ namespace mhs::parking {
 
 struct shortcut_options {
   double waypoint_spacing = 1.5; ///< metres of path between waypoints (cusps are waypoints too)
-  int max_attempts = 300;        ///< Reeds-Shepp words tried, at most
+  int max_attempts = 300;        ///< Reeds-Shepp words tried, at most, over all passes
   double min_gain = 0.01;        ///< a replacement must save at least this much cost
 };
 
