@@ -6,8 +6,10 @@
 // SMHA* runs as often, at its defaults (reversing costs 1.5x, a change of direction 2 m) and with
 // OMPL's objective (length alone); its time is the median too, both from scratch (the collision
 // map built inside the plan) and on the case's prepared environment (RRTConnect's footing: its
-// collision map is built before its clock starts). Prints one CSV row per case, then the medians
-// over the cases both solved. Built only with OMPL.
+// collision map is built before its clock starts). RRTConnect's first solution is timed before
+// its simplification, so SMHA*'s first solution (prepared, at its defaults) is timed before its
+// shortcutting too, beside the whole plan. Prints one CSV row per case, then the medians over the
+// cases both solved. Built only with OMPL.
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
@@ -119,10 +121,11 @@ int main(int argc, char** argv) {
   }
   const vehicle v = tpcap_vehicle();
   std::printf("case,smha_ms,smha_ready_ms,smha_length_m,smha_len_obj_ms,smha_len_obj_ready_ms,"
-              "smha_len_obj_m,rrtc_first_ms,rrtc_solved,rrtc_simplified_m,bitstar_m,ompl_best_m,"
-              "time_ratio,ready_time_ratio,length_ratio,len_obj_length_ratio\n");
-  std::vector<double> smha_ms, ready_ms, len_obj_ms, len_obj_ready_ms, rrtc_ms, ratios,
-      len_obj_ratios;
+              "smha_len_obj_m,smha_first_ready_ms,rrtc_first_ms,rrtc_solved,rrtc_simplified_m,"
+              "bitstar_m,ompl_best_m,time_ratio,ready_time_ratio,length_ratio,"
+              "len_obj_length_ratio\n");
+  std::vector<double> smha_ms, ready_ms, first_ready_ms, len_obj_ms, len_obj_ready_ms, rrtc_ms,
+      ratios, len_obj_ratios;
   // SMHA* `runs` times: the median time and the (deterministic) result.
   const auto smha = [&](const auto& plan_once) {
     std::vector<double> ms;
@@ -143,6 +146,9 @@ int main(int argc, char** argv) {
       o.bidirectional = true;
       const plan_result r = smha([&] { return plan(s, v, o); });
       const plan_result rr = smha([&] { return plan(env, start, goal, o); });
+      o.shortcut = false;
+      const plan_result rf = smha([&] { return plan(env, start, goal, o); });
+      o.shortcut = true;
       o.domain.reverse_factor = 1.0, o.domain.switch_penalty = 0.0;
       const plan_result l = smha([&] { return plan(s, v, o); });
       const plan_result lr = smha([&] { return plan(env, start, goal, o); });
@@ -155,16 +161,19 @@ int main(int argc, char** argv) {
       const double rt_ratio = value(rr, rr.kpis.time_ms / p.rrtc_first_ms);
       const double l_ratio = value(r, r.kpis.path_length_m / p.best_length);
       const double lo_ratio = value(l, l.kpis.path_length_m / p.best_length);
-      std::printf("%s,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%d,%.2f,%.2f,%.2f,%.3f,%.3f,%.3f,%.3f\n",
+      std::printf("%s,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%d,%.2f,%.2f,%.2f,%.3f,%.3f,%.3f,"
+                  "%.3f\n",
                   std::filesystem::path(f).stem().c_str(), value(r, r.kpis.time_ms),
                   value(rr, rr.kpis.time_ms), value(r, r.kpis.path_length_m),
                   value(l, l.kpis.time_ms), value(lr, lr.kpis.time_ms),
-                  value(l, l.kpis.path_length_m), p.rrtc_first_ms, p.rrtc_solved, p.rrtc_length,
-                  p.bitstar_length, p.best_length, t_ratio, rt_ratio, l_ratio, lo_ratio);
+                  value(l, l.kpis.path_length_m), value(rf, rf.kpis.time_ms), p.rrtc_first_ms,
+                  p.rrtc_solved, p.rrtc_length, p.bitstar_length, p.best_length, t_ratio, rt_ratio,
+                  l_ratio, lo_ratio);
       std::fflush(stdout);
       if (!both) continue;
       smha_ms.push_back(r.kpis.time_ms), len_obj_ms.push_back(l.kpis.time_ms);
       ready_ms.push_back(rr.kpis.time_ms), len_obj_ready_ms.push_back(lr.kpis.time_ms);
+      first_ready_ms.push_back(rf.kpis.time_ms);
       rrtc_ms.push_back(p.rrtc_first_ms);
       ratios.push_back(l_ratio), len_obj_ratios.push_back(lo_ratio);
     }
@@ -176,9 +185,11 @@ int main(int argc, char** argv) {
     return x.empty() ? NAN : *std::max_element(x.begin(), x.end());
   };
   std::printf("# over the %zu cases both solved: median time SMHA* %.2f ms from scratch, %.2f ms "
-              "on the prepared environment (length objective %.2f and %.2f ms), RRTConnect first "
-              "solution %.2f ms; worst length ratio %.3f (length objective %.3f)\n",
+              "on the prepared environment (length objective %.2f and %.2f ms), its first "
+              "solution %.2f ms (prepared, before shortcutting), RRTConnect first solution %.2f "
+              "ms; worst length ratio %.3f (length objective %.3f)\n",
               smha_ms.size(), median(smha_ms), median(ready_ms), median(len_obj_ms),
-              median(len_obj_ready_ms), median(rrtc_ms), worst(ratios), worst(len_obj_ratios));
+              median(len_obj_ready_ms), median(first_ready_ms), median(rrtc_ms), worst(ratios),
+              worst(len_obj_ratios));
   return 0;
 }
