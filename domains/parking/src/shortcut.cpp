@@ -45,9 +45,9 @@ struct index_range {
   std::size_t lo, hi;
 };
 
-bool touches(const std::vector<index_range>& changed, std::size_t lo, std::size_t hi) {
-  return std::any_of(changed.begin(), changed.end(),
-                     [&](const index_range& r) { return r.lo <= hi && lo <= r.hi; });
+bool in_any(const std::vector<index_range>& ranges, std::size_t i) {
+  return std::any_of(ranges.begin(), ranges.end(),
+                     [&](const index_range& r) { return r.lo <= i && i <= r.hi; });
 }
 
 } // namespace
@@ -80,7 +80,7 @@ shortcut_stats shortcut(const hybrid_domain& d, sampled_path& path, double step,
     // it would fail again: its word is the same, and the piece costs no more than it did (every
     // replacement lowers the cost of the pieces over it).
     const auto changed_since = [&](std::size_t i) {
-      return first || touches(changed, i, i) || touches(changed_now, i, i);
+      return first || in_any(changed, i) || in_any(changed_now, i);
     };
     std::size_t a = 0; // the waypoint shortcuts start from
     while (a + 1 < path.size() && stats.attempts < o.max_attempts) {
