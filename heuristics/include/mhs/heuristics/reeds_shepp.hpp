@@ -14,6 +14,8 @@
 #include <utility>
 #include <vector>
 
+#include "mhs/heuristics/fast_atan2.hpp"
+
 namespace mhs {
 
 struct pose2d {
@@ -24,9 +26,8 @@ struct pose2d {
 /// subtraction (exact there, so the result equals the fmod path's).
 inline double wrap_angle(double a) {
   constexpr double pi = std::numbers::pi;
-  if (a > -pi && a <= pi) return a;
-  if (a > pi && a < 3 * pi) return a - 2 * pi;
-  if (a <= -pi && a > -3 * pi) return a + 2 * pi;
+  if (a > -3 * pi && a < 3 * pi) [[likely]]
+    return a > pi ? a - 2 * pi : a <= -pi ? a + 2 * pi : a;
   a = std::fmod(a, 2 * pi);
   if (a <= -std::numbers::pi) a += 2 * std::numbers::pi;
   if (a > std::numbers::pi) a -= 2 * std::numbers::pi;
@@ -122,7 +123,7 @@ constexpr seg L = seg::left, R = seg::right, S = seg::straight, N = seg::none;
 
 inline void polar(double x, double y, double& r, double& theta) {
   r = std::sqrt(x * x + y * y);
-  theta = std::atan2(y, x);
+  theta = fast_atan2(y, x);
 }
 
 /// The target (x, y, phi) in the start's frame, unit radius, with what several formulas share
@@ -191,7 +192,7 @@ inline bool lsr(const target& q, double& t, double& u, double& v) { // 8.2
   const double u1 = q.rho_b * q.rho_b;
   if (u1 < 4) return false;
   u = std::sqrt(u1 - 4);
-  t = wrap_angle(std::atan2(q.eta_b, q.xi_b) + std::atan2(2, u));
+  t = wrap_angle(fast_atan2(q.eta_b, q.xi_b) + fast_atan2(2, u));
   v = wrap_angle(t - q.phi);
   return t >= -eps && v >= -eps;
 }
@@ -208,7 +209,7 @@ inline void tau_omega(double u, double v, double xi, double eta, double phi, dou
                       double& omega) {
   const double delta = wrap_angle(u - v);
   const double a = std::sin(u) - std::sin(delta), b = std::cos(u) - std::cos(delta) - 1;
-  const double t1 = std::atan2(eta * a - xi * b, xi * a + eta * b);
+  const double t1 = fast_atan2(eta * a - xi * b, xi * a + eta * b);
   const double t2 = 2 * (std::cos(delta) - std::cos(v) - std::cos(u)) + 3;
   tau = t2 < 0 ? wrap_angle(t1 + pi) : wrap_angle(t1);
   omega = wrap_angle(tau - u + v - phi);
@@ -235,7 +236,7 @@ inline bool lrsl(const target& q, double& t, double& u, double& v) { // 8.9
   if (q.rho_a < 2) return false;
   const double r = std::sqrt(q.rho_a * q.rho_a - 4);
   u = 2 - r;
-  t = wrap_angle(q.theta_a + std::atan2(r, -2));
+  t = wrap_angle(q.theta_a + fast_atan2(r, -2));
   v = wrap_angle(q.phi - pi / 2 - t);
   return t >= -eps && u <= eps && v <= eps;
 }
@@ -243,7 +244,7 @@ inline bool lrsl(const target& q, double& t, double& u, double& v) { // 8.9
 inline bool lrsr(const target& q, double& t, double& u, double& v) { // 8.10
   // The polar form of b turned a quarter left: the length of b, its own angle.
   if (q.rho_b < 2) return false;
-  t = std::atan2(q.xi_b, -q.eta_b);
+  t = fast_atan2(q.xi_b, -q.eta_b);
   u = 2 - q.rho_b;
   v = wrap_angle(t + pi / 2 - q.phi);
   return t >= -eps && u <= eps && v <= eps;
@@ -254,7 +255,7 @@ inline bool lrslr(const target& q, double& t, double& u, double& v) { // 8.11
   if (rho < 2) return false;
   u = 4 - std::sqrt(rho * rho - 4);
   if (u > eps) return false;
-  t = wrap_angle(std::atan2((4 - u) * xi - 2 * eta, -2 * xi + (u - 4) * eta));
+  t = wrap_angle(fast_atan2((4 - u) * xi - 2 * eta, -2 * xi + (u - 4) * eta));
   v = wrap_angle(t - q.phi);
   return t >= -eps && v >= -eps;
 }
@@ -264,9 +265,10 @@ constexpr seg flip(seg s) {
 }
 
 /// Tries a base formula with its time-flip, reflection and both.
-template <class Best, class F>
-void with_symmetries(Best& best, const symmetric_targets& q, F formula, std::array<seg, 5> type,
-                     std::array<double, 5> (*lengths)(double, double, double)) {
+/// The formula and the lengths' order are template arguments, so that both are inlined.
+template <auto formula, class Best, class Lengths>
+void with_symmetries(Best& best, const symmetric_targets& q, std::array<seg, 5> type,
+                     Lengths lengths) {
   const std::array<seg, 5> reflected{flip(type[0]), flip(type[1]), flip(type[2]), flip(type[3]),
                                      flip(type[4])};
   const auto negated = [](std::array<double, 5> l) {
@@ -296,37 +298,37 @@ void offer_every_word(Best& best, const pose2d& from, const pose2d& to, double r
       target(x * cos_phi + y * sin_phi, x * sin_phi - y * cos_phi, phi, sin_phi, cos_phi));
 
   using lens = std::array<double, 5>;
-  with_symmetries(best, q, lsl, {L, S, L, N, N}, [](double t, double u, double v) {
+  with_symmetries<lsl>(best, q, {L, S, L, N, N}, [](double t, double u, double v) {
     return lens{t, u, v, 0, 0};
   });
-  with_symmetries(best, q, lsr, {L, S, R, N, N}, [](double t, double u, double v) {
+  with_symmetries<lsr>(best, q, {L, S, R, N, N}, [](double t, double u, double v) {
     return lens{t, u, v, 0, 0};
   });
-  with_symmetries(best, q, lrl, {L, R, L, N, N}, [](double t, double u, double v) {
+  with_symmetries<lrl>(best, q, {L, R, L, N, N}, [](double t, double u, double v) {
     return lens{t, u, v, 0, 0};
   });
-  with_symmetries(best, b, lrl, {L, R, L, N, N}, [](double t, double u, double v) {
+  with_symmetries<lrl>(best, b, {L, R, L, N, N}, [](double t, double u, double v) {
     return lens{v, u, t, 0, 0};
   });
-  with_symmetries(best, q, lrlr_same, {L, R, L, R, N}, [](double t, double u, double v) {
+  with_symmetries<lrlr_same>(best, q, {L, R, L, R, N}, [](double t, double u, double v) {
     return lens{t, u, -u, v, 0};
   });
-  with_symmetries(best, q, lrlr_opposite, {L, R, L, R, N}, [](double t, double u, double v) {
+  with_symmetries<lrlr_opposite>(best, q, {L, R, L, R, N}, [](double t, double u, double v) {
     return lens{t, u, u, v, 0};
   });
-  with_symmetries(best, q, lrsl, {L, R, S, L, N}, [](double t, double u, double v) {
+  with_symmetries<lrsl>(best, q, {L, R, S, L, N}, [](double t, double u, double v) {
     return lens{t, -pi / 2, u, v, 0};
   });
-  with_symmetries(best, q, lrsr, {L, R, S, R, N}, [](double t, double u, double v) {
+  with_symmetries<lrsr>(best, q, {L, R, S, R, N}, [](double t, double u, double v) {
     return lens{t, -pi / 2, u, v, 0};
   });
-  with_symmetries(best, b, lrsl, {L, S, R, L, N}, [](double t, double u, double v) {
+  with_symmetries<lrsl>(best, b, {L, S, R, L, N}, [](double t, double u, double v) {
     return lens{v, u, -pi / 2, t, 0};
   });
-  with_symmetries(best, b, lrsr, {R, S, R, L, N}, [](double t, double u, double v) {
+  with_symmetries<lrsr>(best, b, {R, S, R, L, N}, [](double t, double u, double v) {
     return lens{v, u, -pi / 2, t, 0};
   });
-  with_symmetries(best, q, lrslr, {L, R, S, L, R}, [](double t, double u, double v) {
+  with_symmetries<lrslr>(best, q, {L, R, S, L, R}, [](double t, double u, double v) {
     return lens{t, -pi / 2, u, -pi / 2, v};
   });
 }
