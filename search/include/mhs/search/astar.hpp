@@ -11,6 +11,7 @@
 
 #include "mhs/search/concepts.hpp"
 #include "mhs/search/detail_relax.hpp"
+#include "mhs/search/monotone_open_list.hpp"
 #include "mhs/search/node_table.hpp"
 #include "mhs/search/open_list.hpp"
 #include "mhs/search/result.hpp"
@@ -24,7 +25,9 @@ struct astar_options {
 
 /// A* with memory kept between queries: the node table and open list are cleared, not freed,
 /// so repeated queries on one problem (a benchmark, a planner in a loop) allocate once.
-template <search_problem P> class astar_engine {
+/// Open is the open list: open_list<> (any heuristic, any weight) or monotone_open_list (weight
+/// 1 with a consistent heuristic, faster when millions of nodes are open).
+template <search_problem P, class Open = open_list<>> class astar_engine {
 public:
   using state = typename P::state_type;
   using cost = typename P::cost_type;
@@ -106,11 +109,12 @@ public:
 private:
   const P* problem_;
   node_table<P, 1> table_;
-  open_list<> open_;
+  Open open_;
 };
 
-/// One A* query (see astar_engine to reuse memory across queries).
-template <class P, class Goal, class H, class Visitor = null_visitor>
+/// One A* query (see astar_engine to reuse memory across queries); astar<monotone_open_list>(...)
+/// picks the open list.
+template <class Open = open_list<>, class P, class Goal, class H, class Visitor = null_visitor>
 search_result<typename P::state_type, typename P::cost_type>
 astar(const P& problem, const typename P::state_type& start, const Goal& is_goal, const H& h,
       const astar_options& options = {}, Visitor&& visitor = {}) {
@@ -118,7 +122,7 @@ astar(const P& problem, const typename P::state_type& start, const Goal& is_goal
   MHS_CHECK_HEURISTIC(H, P);
   MHS_CHECK_GOAL(Goal, P);
   if constexpr (search_problem<P>) {
-    return astar_engine<P>(problem).solve(start, is_goal, h, options,
+    return astar_engine<P, Open>(problem).solve(start, is_goal, h, options,
                                           std::forward<Visitor>(visitor));
   } else {
     return {};
