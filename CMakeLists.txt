@@ -88,16 +88,53 @@ target_compile_options(mhs_parking PRIVATE ${MHS_WARNINGS})
 set_target_properties(mhs_parking PROPERTIES EXPORT_NAME parking POSITION_INDEPENDENT_CODE ON)
 add_library(mhs::parking ALIAS mhs_parking)
 
+add_library(mhs_robot domains/robot/src/costmap.cpp domains/robot/src/swept_cells.cpp
+            domains/robot/src/footprint.cpp domains/robot/src/svg_map.cpp)
+target_include_directories(mhs_robot PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/domains/robot/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(mhs_robot PUBLIC mhs_common PRIVATE mhs_grid)
+target_compile_options(mhs_robot PRIVATE ${MHS_WARNINGS})
+set_target_properties(mhs_robot PROPERTIES EXPORT_NAME robot POSITION_INDEPENDENT_CODE ON)
+add_library(mhs::robot ALIAS mhs_robot)
+
+add_library(mhs_lattice domains/lattice/src/primitives.cpp domains/lattice/src/environment.cpp
+            domains/lattice/src/lattice_domain.cpp domains/lattice/src/lattice_heuristics.cpp
+            domains/lattice/src/planner.cpp domains/lattice/src/report.cpp)
+target_include_directories(mhs_lattice PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/domains/lattice/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(mhs_lattice PUBLIC mhs_search mhs_robot mhs_common
+                      PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(mhs_lattice PRIVATE ${MHS_WARNINGS})
+set_target_properties(mhs_lattice PROPERTIES EXPORT_NAME lattice POSITION_INDEPENDENT_CODE ON)
+add_library(mhs::lattice ALIAS mhs_lattice)
+
+
+
+add_library(mhs_arm domains/arm/src/robarm.cpp domains/arm/src/arm_domain.cpp
+            domains/arm/src/arm_planner.cpp domains/arm/src/report.cpp)
+target_include_directories(mhs_arm PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/domains/arm/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(mhs_arm PUBLIC mhs_search mhs_heuristics mhs_robot mhs_common
+                      PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(mhs_arm PRIVATE ${MHS_WARNINGS})
+set_target_properties(mhs_arm PROPERTIES EXPORT_NAME arm POSITION_INDEPENDENT_CODE ON)
+add_library(mhs::arm ALIAS mhs_arm)
+
 if(MHS_BUILD_APPS)
   add_subdirectory(apps/mhs)
 endif()
 
 # Install and export
-install(TARGETS mhs_search mhs_heuristics mhs_common mhs_grid mhs_puzzle mhs_parking EXPORT mhsTargets
+install(TARGETS mhs_search mhs_heuristics mhs_common mhs_grid mhs_puzzle mhs_parking mhs_robot
+                mhs_lattice mhs_arm EXPORT mhsTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY search/include/ heuristics/include/ domains/common/include/
                   domains/grid/include/ domains/puzzle/include/ domains/parking/include/
+                  domains/robot/include/ domains/lattice/include/ domains/arm/include/
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT mhsTargets NAMESPACE mhs:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mhs)
 include(CMakePackageConfigHelpers)

@@ -1,6 +1,7 @@
 find_package(benchmark REQUIRED)
-add_executable(mhs_bench bench_grid.cpp bench_puzzle.cpp bench_parking.cpp)
-target_link_libraries(mhs_bench PRIVATE mhs_grid mhs_puzzle mhs_parking benchmark::benchmark_main)
+add_executable(mhs_bench bench_grid.cpp bench_puzzle.cpp bench_parking.cpp bench_robots.cpp)
+target_link_libraries(mhs_bench PRIVATE mhs_grid mhs_puzzle mhs_parking mhs_lattice mhs_arm
+                      benchmark::benchmark_main)
 target_compile_definitions(mhs_bench PRIVATE MHS_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 
 # Peers: OMPL, only when it is installed (libompl-dev); the core never depends on it.

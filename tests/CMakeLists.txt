@@ -4,7 +4,7 @@ set(MHS_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 function(mhs_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE mhs_grid mhs_puzzle mhs_parking GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE mhs_grid mhs_puzzle mhs_parking mhs_lattice mhs_arm GTest::gtest_main)
   target_compile_options(${name} PRIVATE ${MHS_WARNINGS})
   target_compile_definitions(${name} PRIVATE MHS_DATA_DIR="${MHS_TEST_DATA}")
   # Suites named Large/* or Slow* are exhaustive: they carry the "slow" label, the rest "unit".
@@ -20,6 +20,8 @@ mhs_test(puzzle_tests puzzle/puzzle_test.cpp)
 mhs_test(heuristics_tests heuristics/reeds_shepp_test.cpp heuristics/fast_atan2_test.cpp)
 mhs_test(parking_tests parking/parking_test.cpp parking/lot_test.cpp parking/shortcut_test.cpp
          parking/environment_test.cpp parking/footprint_reachability_test.cpp)
+mhs_test(lattice_tests lattice/lattice_test.cpp)
+mhs_test(arm_tests arm/arm_test.cpp)
 
 # A type that does not model the concept must fail with the readable message.
 add_executable(compile_fail_not_a_problem EXCLUDE_FROM_ALL compile_fail/not_a_problem.cpp)

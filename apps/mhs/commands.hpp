@@ -23,6 +23,8 @@ command add_puzzle_command(CLI::App& app);
 command add_plan_command(CLI::App& app);
 command add_lot_command(CLI::App& app);
 command add_bench_command(CLI::App& app);
+command add_lattice_command(CLI::App& app);
+command add_arm_command(CLI::App& app);
 
 /// The tuning options of a parking plan (weights, limits, lattice, costs, --bidirectional) and of
 /// its maps (--margin), shared by `mhs plan` and `mhs bench sweep`.

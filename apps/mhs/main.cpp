@@ -74,6 +74,8 @@ int main(int argc, char** argv) {
   const auto plan = mhs::app::add_plan_command(app);
   const auto lot = mhs::app::add_lot_command(app);
   const auto bench = mhs::app::add_bench_command(app);
+  const auto lattice = mhs::app::add_lattice_command(app);
+  const auto arm = mhs::app::add_arm_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -87,6 +89,8 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("plan")) return plan();
     if (app.got_subcommand("lot")) return lot();
     if (app.got_subcommand("bench")) return bench();
+    if (app.got_subcommand("lattice")) return lattice();
+    if (app.got_subcommand("arm")) return arm();
   } catch (const mhs::input_error& e) {
     std::cerr << "mhs: " << e.what() << "\n";
     return 2;

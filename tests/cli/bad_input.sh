@@ -46,5 +46,35 @@ grep -q '"status": "solved"' "$tmp/ok.json" && grep -q '<svg' "$tmp/ok.svg" || {
 "$mhs" plan --help >/dev/null || { echo "FAIL: plan --help"; fail=1; }
 "$mhs" grid --help >/dev/null || { echo "FAIL: grid --help"; fail=1; }
 "$mhs" puzzle --help >/dev/null || { echo "FAIL: puzzle --help"; fail=1; }
+# The robots: lattice and arm files.
+sbpl=$data/sbpl; nav2=$data/nav2
+expect 2 "cannot open file" -- "$mhs" lattice "$tmp/none.cfg" --primitives "$sbpl/mprim/pr2.mprim"
+printf 'resolution_m: 0.025\nnumberofangles: 2\ntotalnumberofprimitives: 1\nprimID: 0\nstartangle_c: 0\nendpose_c: 1 0 0\nadditionalactioncostmult: 1\nintermediateposes: 2\n0 0 0\n0.025 0 0\n' >"$tmp/half.mprim"
+expect 2 "half.mprim: no primitive starts at heading 1" -- "$mhs" lattice "$sbpl/nav3d/env1.cfg" --primitives "$tmp/half.mprim"
+head -c 300 "$sbpl/mprim/pr2.mprim" >"$tmp/cut.mprim"
+expect 2 "cut.mprim: line" -- "$mhs" lattice "$sbpl/nav3d/env1.cfg" --primitives "$tmp/cut.mprim"
+head -c 2000 "$nav2/lattice/diff_5cm_0.5m.json" >"$tmp/cut.json"
+expect 2 "cut.json: line" -- "$mhs" lattice "$nav2/maps/depot.yaml" --primitives "$tmp/cut.json" --start 2,2,0 --goal 3,3,0
+head -n 12 "$sbpl/nav3d/env1.cfg" >"$tmp/cut.cfg"
+expect 2 "cut.cfg: line" -- "$mhs" lattice "$tmp/cut.cfg" --primitives "$sbpl/mprim/pr2.mprim"
+printf 'image: depot.pgm\nresolution: 0.05\n' >"$tmp/nokeys.yaml"
+expect 2 "nokeys.yaml: missing key 'origin'" -- "$mhs" lattice "$tmp/nokeys.yaml" --primitives "$nav2/lattice/diff_5cm_0.5m.json" --start 1,1,0 --goal 2,2,0
+printf 'P6\n1 1\n255\n.' >"$tmp/rgb.pgm"; printf 'image: rgb.pgm\nresolution: 0.05\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.2\n' >"$tmp/rgb.yaml"
+expect 2 "rgb.pgm: not a PGM image" -- "$mhs" lattice "$tmp/rgb.yaml" --primitives "$nav2/lattice/diff_5cm_0.5m.json" --start 1,1,0 --goal 2,2,0
+expect 2 "off the map" -- "$mhs" lattice "$sbpl/nav3d/env1.cfg" --primitives "$sbpl/mprim/pr2.mprim" --start 9,9,0
+expect 2 "is blocked" -- "$mhs" lattice "$sbpl/nav3d/env1.cfg" --primitives "$sbpl/mprim/pr2.mprim" --goal 0.16,0.01,0
+expect 2 "has no start" -- "$mhs" lattice "$nav2/maps/depot.yaml" --primitives "$nav2/lattice/diff_5cm_0.5m.json"
+expect 2 "footprint" -- "$mhs" lattice "$sbpl/nav3d/env1.cfg" --primitives "$sbpl/mprim/pr2.mprim" --footprint 1,2,3
+expect 2 "give one robot shape" -- "$mhs" lattice "$sbpl/nav3d/env1.cfg" --primitives "$sbpl/mprim/pr2.mprim" --footprint 1,0,0,1,-1,0 --radius 0.1
+sed 's/^linkstartangles(degrees): 90.0 0.0 90.0 90.0 0.0 90.0/linkstartangles(degrees): 90.0 0.0/' "$sbpl/robarm/env1_6d.cfg" >"$tmp/arm.cfg"
+expect 2 "arm.cfg: line 5: 2 start angles for 6 links" -- "$mhs" arm "$tmp/arm.cfg"
+head -n 20 "$sbpl/robarm/env1_6d.cfg" >"$tmp/cutarm.cfg"
+expect 2 "cutarm.cfg: line" -- "$mhs" arm "$tmp/cutarm.cfg"
+"$mhs" lattice "$sbpl/nav3d/env1.cfg" --primitives "$sbpl/mprim/pr2.mprim" --json "$tmp/l.json" --svg "$tmp/l.svg" 2>/dev/null || { echo "FAIL: lattice env1"; fail=1; }
+grep -q '"cost": 8348' "$tmp/l.json" && grep -q '<svg' "$tmp/l.svg" || { echo "FAIL: lattice outputs"; fail=1; }
+"$mhs" lattice "$sbpl/nav3d/env1.cfg" --primitives "$sbpl/mprim/pr2.mprim" --start 9,9,0 --json "$tmp/bad.json" 2>/dev/null
+grep -q '"status": "invalid_input"' "$tmp/bad.json" || { echo "FAIL: lattice invalid_input JSON"; fail=1; }
+"$mhs" arm "$sbpl/robarm/env2_6d.cfg" --json "$tmp/a.json" --svg "$tmp/a.svg" 2>/dev/null || { echo "FAIL: arm env2_6d"; fail=1; }
+grep -q '"status": "solved"' "$tmp/a.json" && grep -q '<svg' "$tmp/a.svg" || { echo "FAIL: arm outputs"; fail=1; }
 [ $fail = 0 ] && echo "cli bad-input checks passed"
 exit $fail

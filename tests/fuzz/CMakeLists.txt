@@ -1,10 +1,10 @@
 # libFuzzer targets (clang only): configure with -DCMAKE_CXX_COMPILER=clang++ -DMHS_FUZZ=ON.
-set(targets tpcap movingai puzzle vehicle)
+set(targets tpcap movingai puzzle vehicle mprim nav2 sbplcfg rosmap robarm)
 set(id 1)
 foreach(t IN LISTS targets)
   add_executable(fuzz_${t} fuzz_parsers.cpp)
   target_compile_definitions(fuzz_${t} PRIVATE MHS_FUZZ_TARGET=${id})
-  target_link_libraries(fuzz_${t} PRIVATE mhs_grid mhs_puzzle mhs_parking)
+  target_link_libraries(fuzz_${t} PRIVATE mhs_grid mhs_puzzle mhs_parking mhs_lattice mhs_arm)
   target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
   math(EXPR id "${id} + 1")
 endforeach()

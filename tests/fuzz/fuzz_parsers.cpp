@@ -5,10 +5,14 @@
 #include <string>
 
 #include "mhs/common/input_error.hpp"
+#include "mhs/arm/robarm.hpp"
 #include "mhs/grid/movingai.hpp"
+#include "mhs/lattice/environment.hpp"
+#include "mhs/lattice/primitives.hpp"
 #include "mhs/parking/scenario.hpp"
 #include "mhs/parking/vehicle.hpp"
 #include "mhs/puzzle/instances.hpp"
+#include "mhs/robot/costmap.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
@@ -25,6 +29,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)mhs::puzzle::parse_instances(text, "fuzz.txt");
 #elif MHS_FUZZ_TARGET == 4
     (void)mhs::parking::parse_vehicle_json(text, "fuzz.json");
+#elif MHS_FUZZ_TARGET == 5
+    (void)mhs::lattice::parse_mprim(text, "fuzz.mprim");
+#elif MHS_FUZZ_TARGET == 6
+    (void)mhs::lattice::parse_nav2_lattice(text, "fuzz.json");
+#elif MHS_FUZZ_TARGET == 7
+    (void)mhs::lattice::parse_sbpl_environment(text, "fuzz.cfg");
+#elif MHS_FUZZ_TARGET == 8
+    // A map_server YAML, "---pgm---", then the image's bytes.
+    const auto cut = text.find("---pgm---");
+    if (cut != std::string::npos)
+      (void)mhs::robot::parse_ros_map(text.substr(0, cut), "fuzz.yaml", text.substr(cut + 9), "fuzz.pgm");
+#elif MHS_FUZZ_TARGET == 9
+    (void)mhs::arm::parse_robarm(text, "fuzz.cfg");
 #endif
   } catch (const mhs::input_error&) {
   }

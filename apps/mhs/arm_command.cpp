@@ -1,0 +1,60 @@
+// mhs arm ENV.cfg: plans a planar N-link arm (SBPL robarm files) to its end-effector goal cell.
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "mhs/arm/arm_planner.hpp"
+#include "mhs/arm/report.hpp"
+#include "mhs/common/input_error.hpp"
+#include "run_planner.hpp"
+
+namespace mhs::app {
+
+namespace {
+
+struct arm_args {
+  std::string env_path, json_path, svg_path;
+  planner_options planner{.which = planner::smha, .w1 = 2.0, .w2 = 2.0};
+};
+
+int run_arm(const arm_args& a) {
+  for (const auto& p : {a.json_path, a.svg_path})
+    if (!p.empty() && !std::ofstream(p, std::ios::app))
+      throw make_input_error(p, 0, "cannot open output file for writing");
+  const arm::arm_environment env = arm::load_robarm(a.env_path);
+  static const arm::planner_kind kinds[] = {arm::planner_kind::astar, arm::planner_kind::wastar,
+                                            arm::planner_kind::smha, arm::planner_kind::imha};
+  static const char* names[] = {"astar", "wastar", "smha", "imha"};
+  const int which = static_cast<int>(a.planner.which);
+  arm::plan_request req{kinds[which], a.planner.w1, a.planner.w2, stop_for(a.planner, 96 + 2 * env.link_lengths.size())};
+  const arm::plan_result r = arm::plan(env, req);
+  if (!a.json_path.empty()) write_file(a.json_path, arm::plan_json(r, env, names[which]));
+  if (r.status == "invalid_input") {
+    std::cerr << "mhs: " << r.error << "\n";
+    return 2;
+  }
+  if (!a.svg_path.empty()) write_file(a.svg_path, arm::plan_svg(r, env, names[which]));
+  std::cerr << std::fixed << std::setprecision(2) << "mhs arm: " << a.env_path << ": " << r.status
+            << " with " << names[which] << "; " << env.link_lengths.size() << " links, cost "
+            << std::setprecision(0) << r.cost << std::setprecision(2) << " steps; "
+            << r.expanded_states << " expansions; " << r.time_ms << " ms"
+            << (r.stopped_by.empty() ? "" : " (stopped by " + r.stopped_by + ")") << "\n";
+  return r.status == "solved" ? 0 : 1;
+}
+
+} // namespace
+
+command add_arm_command(CLI::App& app) {
+  auto a = std::make_shared<arm_args>();
+  CLI::App* cmd = app.add_subcommand("arm", "plan a planar N-link arm (SBPL robarm .cfg files)");
+  cmd->add_option("ENV", a->env_path, "SBPL EnvironmentROBARM .cfg file")->required();
+  add_planner_options(*cmd, a->planner, false);
+  cmd->add_option("--json", a->json_path, "write the plan as JSON");
+  cmd->add_option("--svg", a->svg_path, "write a picture of the plan");
+  cmd->footer("Defaults: --planner smha --w1 2 --w2 2.");
+  return [a] { return run_arm(*a); };
+}
+
+} // namespace mhs::app

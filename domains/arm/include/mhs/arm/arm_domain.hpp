@@ -1,0 +1,90 @@
+// A planar N-link arm as a search problem, with SBPL's geometry: absolute link angles, the base
+// at the centre of cell (basex, H - 1), y growing down the rows (a positive angle points up the
+// file). Joint i turns in steps of delta_i = 2 asin(cell / (2 L_i)), so one step moves link i's
+// tip, and so the end effector, by exactly one cell. A state is each joint's step count from its
+// start angle, within +-floor(pi / delta_i); every step costs 1.
+// A configuration is valid when every link stays inside the world and touches no blocked cell
+// (closed squares: a link that clips a corner is blocked). A step is valid when the whole motion
+// is: the arm is checked at the middle of the step with every link grown by the farthest any of
+// its points moves in that half (L_i * delta_i / 2 of the interval), and an interval whose
+// check fails is halved until it passes, or until it touches, or is shorter than 1e-4 cells
+// (counted as a collision). So an accepted motion is collision-free over its whole sweep.
+// Costs O(N * cells along the links) per step checked.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "mhs/arm/robarm.hpp"
+#include "mhs/robot/swept_cells.hpp"
+
+namespace mhs::arm {
+
+struct arm_state {
+  std::vector<std::int16_t> steps; ///< per joint, from its start angle
+  friend bool operator==(const arm_state&, const arm_state&) = default;
+};
+
+struct arm_state_hash {
+  std::size_t operator()(const arm_state& s) const {
+    std::uint64_t h = 1469598103934665603ull;
+    for (const std::int16_t k : s.steps)
+      h = (h ^ static_cast<std::uint16_t>(k)) * 1099511628211ull;
+    return static_cast<std::size_t>(h);
+  }
+};
+
+class arm_domain {
+public:
+  using state_type = arm_state;
+  using key_type = arm_state;
+  using key_hash = arm_state_hash;
+  using cost_type = double;
+
+  explicit arm_domain(const arm_environment& env);
+
+  const arm_state& key(const arm_state& s) const { return s; }
+  template <class Sink> void successors(const arm_state& s, Sink&& sink) const {
+    arm_state next = s;
+    for (std::size_t i = 0; i < links(); ++i)
+      for (const int dir : {1, -1}) {
+        const int k = s.steps[i] + dir;
+        if (k > limit_[i] || k < -limit_[i]) continue;
+        if (!motion_free(s, i, dir)) continue;
+        next.steps[i] = static_cast<std::int16_t>(k);
+        sink(next, 1.0);
+        next.steps[i] = s.steps[i];
+      }
+  }
+
+  std::size_t links() const { return lengths_.size(); }
+  arm_state start() const { return {std::vector<std::int16_t>(links(), 0)}; }
+  /// Joint angles (radians, absolute) of a state.
+  std::vector<double> angles(const arm_state& s) const;
+  /// The joint positions (cell units, base first, end effector last) of given angles.
+  std::vector<robot::point2> joints(const std::vector<double>& angles) const;
+  robot::point2 end_effector(const arm_state& s) const;
+  /// The end effector's cell (floor of its position).
+  std::pair<int, int> end_cell(const arm_state& s) const;
+  bool at_goal(const arm_state& s) const;
+  /// No link leaves the world or touches a blocked cell.
+  bool valid(const std::vector<double>& angles) const;
+  /// The step of joint i by dir from s is free over its whole motion (s itself valid).
+  bool motion_free(const arm_state& s, std::size_t i, int dir) const;
+  double step(std::size_t i) const { return delta_[i]; }
+  const arm_environment& env() const { return *env_; }
+
+private:
+  /// True when links from..N-1 at these angles stay farther than r from every blocked cell and
+  /// the world's edge; `touch` is set when they touch one (r = 0 distance).
+  bool clear_by(const std::vector<double>& angles, std::size_t from, double r, bool& touch) const;
+  bool interval_free(std::vector<double>& angles, std::size_t i, double q0, double q1) const;
+
+  const arm_environment* env_;
+  std::vector<double> lengths_, delta_, start_; ///< lengths in cells
+  std::vector<int> limit_;
+  robot::point2 base_;
+};
+
+} // namespace mhs::arm

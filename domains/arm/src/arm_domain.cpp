@@ -1,0 +1,101 @@
+#include "mhs/arm/arm_domain.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace mhs::arm {
+
+arm_domain::arm_domain(const arm_environment& env)
+    : env_(&env), start_(env.start_angles), base_{env.base_x + 0.5, env.height - 1 + 0.5} {
+  for (const double l : env.link_lengths) {
+    const double cells = l / env.cell;
+    const double d = 2.0 * std::asin(1.0 / (2.0 * cells));
+    lengths_.push_back(cells);
+    delta_.push_back(d);
+    limit_.push_back(static_cast<int>(std::floor(std::numbers::pi / d)));
+  }
+}
+
+std::vector<double> arm_domain::angles(const arm_state& s) const {
+  std::vector<double> q(links());
+  for (std::size_t i = 0; i < links(); ++i)
+    q[i] = start_[i] + s.steps[i] * delta_[i];
+  return q;
+}
+
+std::vector<robot::point2> arm_domain::joints(const std::vector<double>& q) const {
+  std::vector<robot::point2> p{base_};
+  for (std::size_t i = 0; i < q.size(); ++i)
+    p.push_back({p.back().x + lengths_[i] * std::cos(q[i]), p.back().y - lengths_[i] * std::sin(q[i])});
+  return p;
+}
+
+robot::point2 arm_domain::end_effector(const arm_state& s) const { return joints(angles(s)).back(); }
+
+std::pair<int, int> arm_domain::end_cell(const arm_state& s) const {
+  // The cell whose closed square holds the end effector (on the world's far edge: the last one).
+  const robot::point2 e = end_effector(s);
+  return {std::clamp(static_cast<int>(std::floor(e.x)), 0, env_->width - 1),
+          std::clamp(static_cast<int>(std::floor(e.y)), 0, env_->height - 1)};
+}
+
+bool arm_domain::at_goal(const arm_state& s) const {
+  return end_cell(s) == std::pair{env_->goal_x, env_->goal_y};
+}
+
+bool arm_domain::clear_by(const std::vector<double>& q, std::size_t from, double r, bool& touch) const {
+  touch = false;
+  const auto p = joints(q);
+  const double w = env_->width, h = env_->height;
+  bool clear = true;
+  std::vector<robot::cell2> near;
+  for (std::size_t i = from; i < q.size(); ++i) {
+    const robot::point2 a = p[i], b = p[i + 1];
+    for (const robot::point2 e : {a, b}) {
+      if (e.x < 0 || e.y < 0 || e.x > w || e.y > h) {
+        touch = true;
+        return false;
+      }
+      if (e.x < r || e.y < r || e.x > w - r || e.y > h - r) clear = false;
+    }
+    near.clear();
+    robot::cells_within(a, b, r, near);
+    for (const robot::cell2 c : near) {
+      if (c.x < 0 || c.y < 0 || c.x >= env_->width || c.y >= env_->height) continue;
+      if (!env_->is_blocked(c.x, c.y)) continue;
+      clear = false;
+      if (robot::segment_square_distance(a, b, c) <= 0.0) {
+        touch = true;
+        return false;
+      }
+    }
+  }
+  return clear;
+}
+
+bool arm_domain::valid(const std::vector<double>& q) const {
+  bool touch = false;
+  clear_by(q, 0, 0.0, touch);
+  return !touch;
+}
+
+bool arm_domain::interval_free(std::vector<double>& q, std::size_t i, double q0, double q1) const {
+  // Over [q0, q1] no point of links i.. moves farther from its place at the middle than the
+  // arc its link-i tip sweeps in half the interval.
+  const double mid = 0.5 * (q0 + q1);
+  const double r = lengths_[i] * std::fabs(q1 - q0) / 2.0;
+  q[i] = mid;
+  bool touch = false;
+  if (clear_by(q, i, r, touch)) return true;
+  if (touch || r < 1e-4) return false;
+  return interval_free(q, i, q0, mid) && interval_free(q, i, mid, q1);
+}
+
+bool arm_domain::motion_free(const arm_state& s, std::size_t i, int dir) const {
+  std::vector<double> q = angles(s);
+  const double q0 = q[i];
+  return interval_free(q, i, q0, q0 + dir * delta_[i]);
+}
+
+} // namespace mhs::arm

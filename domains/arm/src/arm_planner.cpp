@@ -1,0 +1,124 @@
+#include "mhs/arm/arm_planner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <tuple>
+
+#include "mhs/heuristics/grid_dijkstra.hpp"
+#include "mhs/search/astar.hpp"
+#include "mhs/search/mha_star.hpp"
+
+namespace mhs::arm {
+
+namespace {
+
+constexpr double infinite = std::numeric_limits<double>::infinity();
+
+/// King moves (all 8 neighbours, cost 1, corners may be cut) from the goal over free cells.
+std::vector<double> king_distances(const arm_environment& env) {
+  std::vector<double> d(env.blocked.size(), infinite);
+  std::deque<int> queue;
+  const auto at = [&](int x, int y) { return static_cast<std::size_t>(y) * env.width + x; };
+  if (env.is_blocked(env.goal_x, env.goal_y)) return d;
+  d[at(env.goal_x, env.goal_y)] = 0;
+  queue.push_back(static_cast<int>(at(env.goal_x, env.goal_y)));
+  while (!queue.empty()) {
+    const int c = queue.front();
+    queue.pop_front();
+    const int x = c % env.width, y = c / env.width;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int nx = x + dx, ny = y + dy;
+        if ((dx == 0 && dy == 0) || env.is_blocked(nx, ny) || d[at(nx, ny)] < infinite) continue;
+        d[at(nx, ny)] = d[static_cast<std::size_t>(c)] + 1;
+        queue.push_back(static_cast<int>(at(nx, ny)));
+      }
+  }
+  return d;
+}
+
+struct heuristics {
+  const arm_domain& d;
+  std::vector<double> king;
+  grid_dijkstra octile;
+
+  heuristics(const arm_domain& domain, const arm_environment& env, const std::vector<std::uint8_t>& free)
+      : d(domain), king(king_distances(env)),
+        octile(env.width, env.height, free, env.goal_x, env.goal_y) {}
+
+  double king_at(const arm_state& s) const {
+    const auto [x, y] = d.end_cell(s);
+    return king[static_cast<std::size_t>(y) * d.env().width + x];
+  }
+  double to_goal_square(const arm_state& s) const {
+    const robot::point2 e = d.end_effector(s);
+    return robot::segment_square_distance(e, e, {d.env().goal_x, d.env().goal_y});
+  }
+};
+
+template <class Result> void take(const Result& r, const arm_domain& d, plan_result& out) {
+  out.status = std::string(to_string(r.status));
+  out.stopped_by = std::string(to_string(r.stats.stopped_by));
+  out.expanded_states = r.stats.expansions;
+  out.generated = r.stats.generated;
+  out.expansions_per_queue = r.stats.expansions_per_queue;
+  out.nodes = r.stats.nodes;
+  if (!r.solved()) return;
+  out.cost = r.cost;
+  for (const arm_state& s : r.path)
+    out.path.push_back(d.angles(s));
+}
+
+} // namespace
+
+plan_result plan(const arm_environment& env, const plan_request& req) {
+  const auto t0 = std::chrono::steady_clock::now();
+  plan_result out;
+  out.bound = req.planner == planner_kind::astar ? 1.0 : req.w1 * req.w2;
+  const arm_domain d(env);
+  const arm_state start = d.start();
+  if (!d.valid(d.angles(start))) {
+    out.status = "invalid_input";
+    out.error = env.source + ": the start configuration (linkstartangles) leaves the world or touches a blocked cell";
+    return out;
+  }
+  if (env.is_blocked(env.goal_x, env.goal_y)) {
+    out.status = "invalid_input";
+    out.error = env.source + ": the end effector's goal cell (" + std::to_string(env.goal_x) + ", " +
+                std::to_string(env.goal_y) + ") is blocked";
+    return out;
+  }
+  std::vector<std::uint8_t> free(env.blocked.size());
+  for (std::size_t i = 0; i < free.size(); ++i)
+    free[i] = env.blocked[i] ? 0 : 1;
+  const heuristics h(d, env, free);
+  const auto anchor = [&h](const arm_state& s) { return std::max(h.king_at(s), h.to_goal_square(s)); };
+  const auto sbpl_2d = [&h](const arm_state& s) {
+    const auto [x, y] = h.d.end_cell(s);
+    return h.octile(x, y);
+  };
+  const auto king = [&h](const arm_state& s) { return h.king_at(s); };
+  const auto is_goal = [&d](const arm_state& s) { return d.at_goal(s); };
+  switch (req.planner) {
+  case planner_kind::astar:
+  case planner_kind::wastar: {
+    const double w = req.planner == planner_kind::astar ? 1.0 : req.w1 * req.w2;
+    take(astar(d, start, is_goal, anchor, {.weight = w, .stop = req.stop}), d, out);
+    break;
+  }
+  case planner_kind::smha:
+  case planner_kind::imha: {
+    const mha_options o{.w1 = req.w1, .w2 = req.w2, .stop = req.stop};
+    const auto queues = std::tuple{sbpl_2d, king};
+    if (req.planner == planner_kind::smha) take(smha_star(d, start, is_goal, anchor, queues, o), d, out);
+    else take(imha_star(d, start, is_goal, anchor, queues, o), d, out);
+    break;
+  }
+  }
+  out.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+} // namespace mhs::arm

@@ -1,0 +1,115 @@
+// Heuristics for the state lattice, each a callable state -> cost:
+// - relaxed_cost_to_go: SBPL's 2D cost-to-go, made exact for this lattice. A Dijkstra from the
+//   goal cell over the cells, where a move by (dx, dy) stands for every action with that
+//   displacement: it costs their least base cost times 1 + the largest cost among the centre
+//   cells they all read, and needs free only the cells they all need free. Every lattice move
+//   projects onto such a move that costs no more and is allowed whenever it is, so the table is
+//   a lower bound on the cost-to-go and consistent (h(s) <= c(s, s') + h(s')).
+//   The table also takes the Euclidean bound below where that is larger (a max of consistent
+//   heuristics is consistent), so one lookup gives both.
+// - euclidean_cost_to_go: the straight-line distance times the least base cost per metre of any
+//   moving action; consistent for the same reason.
+// - free_space_cost_to_go: the exact lattice cost-to-go with no obstacles and no cell costs, in
+//   a window around the goal (heading aware), 0 outside it; with a 2D table, the extra queues'.
+// - turn_aware_cost_to_go: the 2D table plus the turn to face its best move (inadmissible).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "mhs/lattice/lattice_domain.hpp"
+#include "mhs/search/radix_heap.hpp"
+
+namespace mhs::lattice {
+
+struct relaxed_move;
+
+class euclidean_cost_to_go {
+public:
+  euclidean_cost_to_go(const lattice_domain& d, int x, int y);
+  double operator()(lattice_domain::state_type s) const;
+
+private:
+  const lattice_domain* domain_;
+  int gx_, gy_;
+  double per_cell_ = 0; ///< least base cost per cell of displacement
+};
+
+/// The relaxed table is settled lazily, nearest cell first, only as far as lookups need: a
+/// lookup settles cells until its own is. The values are those of the whole table, so the
+/// heuristic is the same function, consistent, whatever order the lookups come in. One object
+/// serves one search at a time (lookups change its internals).
+class relaxed_cost_to_go {
+public:
+  /// The cost from every cell to (x, y); with from_source, the cost from (x, y) to every cell
+  /// (the backward search's heuristic).
+  relaxed_cost_to_go(const lattice_domain& d, int x, int y, bool from_source = false);
+  ~relaxed_cost_to_go();
+  relaxed_cost_to_go(const relaxed_cost_to_go&) = delete;
+  relaxed_cost_to_go& operator=(const relaxed_cost_to_go&) = delete;
+
+  double operator()(lattice_domain::state_type s) const { return at(domain_->cell_of(s)); }
+  /// The value at a padded cell (+infinity where the relaxed graph cannot reach).
+  double at(std::uint32_t padded_cell) const;
+  double at_cell(int x, int y) const;
+  /// The direction (radians, map frame) of the cheapest relaxed move at a settled cell: towards
+  /// the target for a cost-to-go, arriving for a cost-from-source.
+  double travel(std::uint32_t padded_cell) const { return travel_[padded_cell]; }
+  /// Settles every cell (for pictures and tests).
+  void settle_all() const;
+
+private:
+  bool step() const;
+  double move_cost(const relaxed_move& m, std::int32_t u) const;
+
+  const lattice_domain* domain_;
+  std::vector<relaxed_move> moves_;
+  euclidean_cost_to_go straight_;
+  bool from_source_;
+  mutable std::vector<double> dist_; ///< by padded cell
+  mutable std::vector<float> travel_;
+  mutable std::vector<std::uint8_t> settled_;
+  mutable radix_heap<std::int32_t> open_;
+};
+
+/// For the extra queues: the 2D table plus the least cost of turning from the state's heading to
+/// the table's best move there (or to backing along it). Not admissible: it guides, the anchor
+/// bounds.
+/// The least base cost per radian of heading change over the actions.
+double least_cost_per_radian(const lattice_domain& d);
+/// The smaller turn from s's heading to face `direction` or to back along it.
+double turn_to_face(const lattice_domain& d, lattice_domain::state_type s, double direction);
+
+template <class Table> class turn_aware_cost_to_go {
+public:
+  turn_aware_cost_to_go(const lattice_domain& d, const Table& table)
+      : domain_(&d), table_(&table), per_radian_(least_cost_per_radian(d)) {}
+  double operator()(lattice_domain::state_type s) const {
+    const std::uint32_t c = domain_->cell_of(s);
+    const double h = table_->at(c); // settles c, so its direction is known
+    if (!(h < lattice_domain::infinite) || h == 0) return h;
+    return h + per_radian_ * turn_to_face(*domain_, s, table_->travel(c));
+  }
+
+private:
+  const lattice_domain* domain_;
+  const Table* table_;
+  double per_radian_ = 0; ///< least base cost per radian of heading change
+};
+
+
+
+class free_space_cost_to_go {
+public:
+  /// The cost to (x, y, heading), or with from_source the cost from it; 0 outside the window.
+  free_space_cost_to_go(const lattice_domain& d, int x, int y, int heading, bool from_source = false,
+                        int radius_cells = 32);
+  double operator()(lattice_domain::state_type s) const;
+
+private:
+  const lattice_domain* domain_;
+  int gx_, gy_, r_, side_;
+  std::vector<double> table_;
+};
+
+} // namespace mhs::lattice

@@ -1,0 +1,56 @@
+// Plans one lattice query end to end: checks the start and goal, builds the domain and its
+// heuristics, runs the chosen engine (A*, weighted A*, SMHA*, IMHA* or bidirectional A*) and
+// turns the states into world poses along the primitives. The anchor is the larger of the
+// relaxed 2D table and the Euclidean bound, both consistent, so A* returns the optimum under the
+// cost model (SBPL's own optimum under `sbpl`); SMHA* and IMHA* add the heading-aware free-space
+// table and the 2D table as inadmissible queues and stay within w1 * w2 of it.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mhs/lattice/environment.hpp"
+#include "mhs/lattice/lattice_domain.hpp"
+#include "mhs/lattice/primitives.hpp"
+#include "mhs/robot/footprint.hpp"
+#include "mhs/search/result.hpp"
+
+namespace mhs::lattice {
+
+enum class planner_kind { astar, wastar, smha, imha, bidirectional };
+
+struct plan_request {
+  pose2 start, goal;                  ///< map frame, metres and radians
+  robot::footprint shape;
+  cost_options costs;
+  planner_kind planner = planner_kind::astar;
+  double w1 = 1.0, w2 = 1.0;
+  stop_condition stop{};
+  bool record_expanded = false;       ///< keep the expanded cells, for pictures
+  bool backward = false;              ///< search from the goal over predecessors (one-way planners)
+};
+
+struct plan_result {
+  std::string status = "no_solution"; ///< solved | no_solution | stopped | invalid_input
+  std::string stopped_by, error;
+  double cost = 0.0;                  ///< SBPL's integer cost under sbpl, metres under length
+  double bound = 1.0;                 ///< the planner's suboptimality bound
+  std::vector<pose2> path;            ///< world poses along the primitives, <= 1 cell apart
+  std::vector<std::uint32_t> states;  ///< lattice states, start first
+  std::uint64_t expanded_states = 0, generated = 0;
+  std::vector<std::uint64_t> expansions_per_queue;
+  std::size_t nodes = 0;
+  double time_ms = 0.0, path_length_m = 0.0;
+  bool reversible = false;            ///< the primitive set can be driven backwards
+  std::vector<std::pair<int, int>> expanded; ///< cells, when recorded
+};
+
+/// Plans on `env` (already at the primitives' resolution, see match_resolution). Bad starts or
+/// goals (off the map, blocked) give status invalid_input with a one-line error.
+plan_result plan(const environment& env, const primitive_set& prims, const plan_request& req);
+
+/// The suboptimality bound of a planner with these weights.
+double bound_of(planner_kind p, double w1, double w2);
+
+} // namespace mhs::lattice

@@ -1,0 +1,185 @@
+#include "mhs/lattice/planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <tuple>
+
+#include "mhs/lattice/lattice_heuristics.hpp"
+#include "mhs/search/astar.hpp"
+#include "mhs/search/bidirectional.hpp"
+#include "mhs/search/mha_star.hpp"
+
+namespace mhs::lattice {
+
+namespace {
+
+/// The lattice run backwards: successors are the forward problem's predecessors.
+struct reversed_lattice {
+  using state_type = lattice_domain::state_type;
+  using key_type = lattice_domain::key_type;
+  using cost_type = lattice_domain::cost_type;
+  const lattice_domain* d;
+  key_type key(state_type s) const { return s; }
+  std::size_t key_bound() const { return d->key_bound(); }
+  template <class Sink> void successors(state_type s, Sink&& sink) const { d->predecessors(s, sink); }
+};
+
+/// Records the expanded cells for the picture.
+struct expansion_recorder {
+  const lattice_domain* d;
+  std::vector<std::pair<int, int>>* out;
+  void on_expand(lattice_domain::state_type s, double, std::size_t) const {
+    if (out) out->push_back({d->x_of(s), d->y_of(s)});
+  }
+};
+
+std::string where(const char* what, const pose2& p) {
+  std::ostringstream s;
+  s << what << " (" << p.x << ", " << p.y << ", " << p.theta << ")";
+  return s.str();
+}
+
+/// The world poses along the path's actions, with points added so that none is more than a
+/// cell from the next.
+void fill_path(const lattice_domain& d, plan_result& out) {
+  const double cell = d.cell_size();
+  for (std::size_t i = 0; i + 1 < out.states.size(); ++i) {
+    const auto* a = d.edge(out.states[i], out.states[i + 1]);
+    if (!a) continue; // cannot happen: every path edge is an action
+    for (const pose2& q : d.motion(out.states[i], *a)) {
+      if (!out.path.empty()) {
+        const pose2 p = out.path.back();
+        const double len = std::hypot(q.x - p.x, q.y - p.y);
+        out.path_length_m += len;
+        const int pieces = static_cast<int>(std::ceil(len / cell));
+        const double turn = std::remainder(q.theta - p.theta, 2 * 3.14159265358979323846);
+        for (int k = 1; k < pieces; ++k) {
+          const double t = static_cast<double>(k) / pieces;
+          out.path.push_back({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y), p.theta + t * turn});
+        }
+        if (len == 0 && std::fabs(turn) < 1e-12) continue;
+      }
+      out.path.push_back(q);
+    }
+  }
+  if (out.path.empty() && !out.states.empty()) {
+    const auto s = out.states.front();
+    out.path.push_back({d.env().map.center_x(d.x_of(s)), d.env().map.center_y(d.y_of(s)),
+                        d.primitives().heading_angles[static_cast<std::size_t>(d.heading_of(s))]});
+  }
+}
+
+template <class Result> void take(const Result& r, plan_result& out) {
+  out.status = std::string(to_string(r.status));
+  out.stopped_by = std::string(to_string(r.stats.stopped_by));
+  out.expanded_states = r.stats.expansions;
+  out.generated = r.stats.generated;
+  out.expansions_per_queue = r.stats.expansions_per_queue;
+  out.nodes = r.stats.nodes;
+  if (r.solved()) {
+    out.cost = r.cost;
+    out.states = r.path;
+  }
+}
+
+/// What every planner of one query shares: the domain, the endpoints and the output.
+struct query {
+  const lattice_domain& d;
+  const plan_request& req;
+  lattice_domain::state_type start, goal;
+  int sx, sy, sh, gx, gy, gh;
+  expansion_recorder rec;
+};
+
+/// SMHA* or IMHA* anchored by `table`; the extra queues add the turn to face the table's best move,
+/// and the heading-aware free-space table near the target.
+template <class Problem, class Goal, class Table>
+void multi_heuristic(const query& q, const Problem& problem, lattice_domain::state_type from,
+                     const Goal& is_goal, const Table& table, int th, int tx, int ty, bool from_source,
+                     plan_result& out) {
+  const turn_aware_cost_to_go<Table> turning(q.d, table);
+  const free_space_cost_to_go near(q.d, tx, ty, th, from_source);
+  const auto heading_aware = [&](lattice_domain::state_type s) { return std::max(table(s), near(s)); };
+  const mha_options o{.w1 = q.req.w1, .w2 = q.req.w2, .stop = q.req.stop};
+  const auto queues = std::tuple{std::cref(turning), heading_aware};
+  if (q.req.planner == planner_kind::smha) take(smha_star(problem, from, is_goal, table, queues, o, q.rec), out);
+  else take(imha_star(problem, from, is_goal, table, queues, o, q.rec), out);
+}
+
+/// A*, weighted A*, SMHA* or IMHA* in one direction: on `problem` from `from` to `to`, whose
+/// cell and heading are (tx, ty, th). The tables measure the cost to `to`, or, searching
+/// backwards (from_source), the cost from it.
+template <class Problem>
+void one_way(const query& q, const Problem& problem, lattice_domain::state_type from,
+             lattice_domain::state_type to, int tx, int ty, int th, bool from_source, plan_result& out) {
+  const relaxed_cost_to_go anchor(q.d, tx, ty, from_source);
+  const auto is_goal = [to](lattice_domain::state_type s) { return s == to; };
+  const auto& req = q.req;
+  if (req.planner == planner_kind::astar) {
+    // The table is consistent, so A*'s keys never fall: the radix-heap open list serves.
+    take(astar<monotone_open_list>(problem, from, is_goal, anchor, {.stop = req.stop}, q.rec), out);
+    return;
+  }
+  if (req.planner == planner_kind::wastar) {
+    take(astar(problem, from, is_goal, anchor, {.weight = req.w1 * req.w2, .stop = req.stop}, q.rec), out);
+    return;
+  }
+  multi_heuristic(q, problem, from, is_goal, anchor, th, tx, ty, from_source, out);
+}
+
+/// Bidirectional A*: forward from the start and backward from the goal, met on equal states.
+void bidirectional(const query& q, plan_result& out) {
+  const relaxed_cost_to_go to_goal(q.d, q.gx, q.gy);
+  const relaxed_cost_to_go from_start(q.d, q.sx, q.sy, true);
+  take(bidirectional_search(q.d, reversed_lattice{&q.d}, q.start, q.goal, to_goal, from_start,
+                            same_key_connector<lattice_domain>{&q.d},
+                            {.weight = q.req.w1, .stop = q.req.stop}, q.rec),
+       out);
+}
+
+} // namespace
+
+double bound_of(planner_kind p, double w1, double w2) {
+  switch (p) {
+  case planner_kind::astar: return 1.0;
+  case planner_kind::bidirectional: return w1;
+  default: return w1 * w2;
+  }
+}
+
+plan_result plan(const environment& env, const primitive_set& prims, const plan_request& req) {
+  const auto t0 = std::chrono::steady_clock::now();
+  plan_result out;
+  out.bound = bound_of(req.planner, req.w1, req.w2);
+  out.reversible = prims.reversible();
+  const auto invalid = [&](const std::string& msg) {
+    out.status = "invalid_input";
+    out.error = env.source + ": " + msg;
+    return out;
+  };
+  const lattice_domain d(env, prims, req.shape, req.costs);
+  const auto& m = env.map;
+  const int sx = m.cell_x(req.start.x), sy = m.cell_y(req.start.y), sh = prims.heading_of(req.start.theta);
+  const int gx = m.cell_x(req.goal.x), gy = m.cell_y(req.goal.y), gh = prims.heading_of(req.goal.theta);
+  if (!m.inside(sx, sy)) return invalid(where("start", req.start) + " is off the map");
+  if (!m.inside(gx, gy)) return invalid(where("goal", req.goal) + " is off the map");
+  if (!d.pose_free(sx, sy, sh)) return invalid(where("start", req.start) + " is blocked");
+  if (!d.pose_free(gx, gy, gh)) return invalid(where("goal", req.goal) + " is blocked");
+  const query q{d, req, d.state(sx, sy, sh), d.state(gx, gy, gh), sx, sy, sh, gx, gy, gh,
+                {&d, req.record_expanded ? &out.expanded : nullptr}};
+  if (req.planner == planner_kind::bidirectional) {
+    bidirectional(q, out);
+  } else if (req.backward) {
+    one_way(q, reversed_lattice{&d}, q.goal, q.start, sx, sy, sh, true, out);
+    std::reverse(out.states.begin(), out.states.end());
+  } else {
+    one_way(q, d, q.start, q.goal, gx, gy, gh, false, out);
+  }
+  fill_path(d, out);
+  out.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+} // namespace mhs::lattice

@@ -1,0 +1,96 @@
+// The planar arm: SBPL's robarm files parse with any link count, SMHA* and IMHA* solve every
+// shipped arm and stay within w1 * w2 of A*, every path passes the independent verifier, the
+// anchor never exceeds the cost-to-go, and bad files get one-line errors.
+#include <gtest/gtest.h>
+
+#include "../expect_input_error.hpp"
+#include "arm_verifier.hpp"
+#include "mhs/arm/arm_domain.hpp"
+#include "mhs/arm/arm_planner.hpp"
+#include "mhs/arm/robarm.hpp"
+
+namespace {
+
+using namespace mhs::arm;
+const std::string data = std::string(MHS_DATA_DIR) + "/sbpl/robarm/";
+
+TEST(ArmFiles, EveryShippedArmParses) {
+  for (const auto& [f, links] : {std::pair{"env1_6d", 6}, std::pair{"env2_6d", 6}, std::pair{"env1_20d", 20}}) {
+    const auto env = load_robarm(data + f + ".cfg");
+    EXPECT_EQ(env.link_lengths.size(), static_cast<std::size_t>(links)) << f;
+    EXPECT_EQ(env.width, 50);
+    EXPECT_DOUBLE_EQ(env.cell, 1.0);
+  }
+}
+
+TEST(ArmGeometry, SbplConventions) {
+  const auto env = load_robarm(data + "env1_6d.cfg");
+  const arm_domain d(env);
+  const auto p = d.joints(env.start_angles);
+  // Base at the centre of cell (25, 49); the first link (20 m at 90 degrees) points up the file.
+  EXPECT_DOUBLE_EQ(p[0].x, 25.5);
+  EXPECT_DOUBLE_EQ(p[0].y, 49.5);
+  EXPECT_NEAR(p[1].x, 25.5, 1e-9);
+  EXPECT_NEAR(p[1].y, 29.5, 1e-9);
+  // One step of any joint moves the end effector by exactly one cell.
+  for (std::size_t i = 0; i < d.links(); ++i) {
+    auto s = d.start();
+    s.steps[i] = 1;
+    const auto e0 = d.end_effector(d.start()), e1 = d.end_effector(s);
+    EXPECT_NEAR(std::hypot(e1.x - e0.x, e1.y - e0.y), 1.0, 1e-9);
+  }
+}
+
+TEST(ArmPlans, SmhaAndImhaSolveEveryArmAndPassTheVerifier) {
+  for (const char* f : {"env1_6d", "env2_6d", "env1_20d"})
+    for (const auto p : {planner_kind::smha, planner_kind::imha}) {
+      const auto env = load_robarm(data + f + ".cfg");
+      const auto r = plan(env, {.planner = p, .w1 = 2, .w2 = 2, .stop = {.time_limit = std::chrono::seconds(10)}});
+      ASSERT_EQ(r.status, "solved") << f;
+      EXPECT_EQ(arm_test::check_arm_path(env, r.path), "") << f;
+      EXPECT_DOUBLE_EQ(r.cost, static_cast<double>(r.path.size() - 1));
+    }
+}
+
+TEST(ArmPlans, WithinBoundOfAStar) {
+  // Three links round a wall, small enough for A* to prove its optimum.
+  const auto env = parse_robarm("environmentsize(meters): 12.0 12.0\ndiscretization(cells): 12 12\n"
+                                "basex(cells): 6\nlinklengths(meters): 3.0 2.0 2.0\n"
+                                "linkstartangles(degrees): 90 90 0\nendeffectorgoal(cells): 1 6\nenvironment:\n"
+                                "0 0 0 0 0 0 0 0 0 0 0 0\n0 0 0 0 0 0 0 0 0 0 0 0\n0 0 0 0 0 0 0 0 0 0 0 0\n"
+                                "0 0 0 1 0 0 0 0 0 0 0 0\n0 0 0 1 0 0 0 0 0 0 0 0\n0 0 0 1 0 0 0 0 0 0 0 0\n"
+                                "0 0 0 1 0 0 0 0 0 0 0 0\n0 0 0 1 0 0 0 0 0 0 0 0\n0 0 0 0 0 0 0 0 0 0 0 0\n"
+                                "0 0 0 0 0 0 0 0 0 0 0 0\n0 0 0 0 0 0 0 0 0 0 0 0\n0 0 0 0 0 0 0 0 0 0 0 0\n",
+                                "wall.cfg");
+  const auto opt = plan(env, {.planner = planner_kind::astar});
+  ASSERT_EQ(opt.status, "solved");
+  EXPECT_EQ(arm_test::check_arm_path(env, opt.path), "");
+  for (const auto p : {planner_kind::smha, planner_kind::imha, planner_kind::wastar}) {
+    const auto r = plan(env, {.planner = p, .w1 = 2, .w2 = 1.5});
+    ASSERT_EQ(r.status, "solved");
+    EXPECT_GE(r.cost, opt.cost);
+    EXPECT_LE(r.cost, 3 * opt.cost);
+  }
+  // The anchor at the start is a lower bound: at least the king-move distance, never above.
+  const arm_domain d(env);
+  const auto [x, y] = d.end_cell(d.start());
+  EXPECT_LE(std::max(std::abs(x - env.goal_x), std::abs(y - env.goal_y)), opt.cost);
+}
+
+TEST(ArmInput, BadFiles) {
+  const std::string head = "environmentsize(meters): 4.0 4.0\ndiscretization(cells): 4 4\nbasex(cells): 1\n";
+  expect_input_error([&] { parse_robarm(head + "linklengths(meters): 1.0 1.0\nlinkstartangles(degrees): 90\n", "a.cfg"); },
+                     {"a.cfg: line 5", "1 start angles for 2 links"});
+  const std::string arm = head + "linklengths(meters): 1.0\nlinkstartangles(degrees): 90\nendeffectorgoal(cells): 1 1\nenvironment:\n";
+  expect_input_error([&] { parse_robarm(arm + "0 0 0 0\n0 0\n", "b.cfg"); }, {"b.cfg", "truncated grid"});
+  expect_input_error([&] { parse_robarm(arm + "0 0 0 0\n0 0 0 0\n0 0 0 0\n0 0 0 0\n0\n", "c.cfg"); },
+                     {"c.cfg: line 12", "more cells"});
+  expect_input_error([&] { parse_robarm("environmentsize(meters): 4.0\n", "d.cfg"); }, {"d.cfg", "2 values"});
+  // A start that touches a blocked cell is invalid input, said in one line.
+  auto env = parse_robarm(arm + "0 0 0 0\n0 0 0 0\n0 1 0 0\n0 0 0 0\n", "e.cfg");
+  const auto r = plan(env, {});
+  EXPECT_EQ(r.status, "invalid_input");
+  EXPECT_NE(r.error.find("e.cfg: the start configuration"), std::string::npos) << r.error;
+}
+
+} // namespace

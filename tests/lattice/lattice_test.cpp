@@ -1,0 +1,333 @@
+// The state lattice against SBPL's own results: every shipped file parses, A* returns SBPL's
+// optimal cost exactly (reference_costs.csv, read here, not copied into code), SMHA*, IMHA*,
+// weighted A* and bidirectional search stay within their bounds, and every path passes the
+// independent verifier. Also: Nav2 primitives on ROS maps, resampling, and bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "../expect_input_error.hpp"
+#include "lattice_verifier.hpp"
+#include "mhs/common/input_error.hpp"
+#include "mhs/lattice/environment.hpp"
+#include "mhs/lattice/lattice_heuristics.hpp"
+#include "mhs/lattice/planner.hpp"
+#include "mhs/robot/costmap.hpp"
+
+namespace {
+
+using namespace mhs::lattice;
+const std::string data = std::string(MHS_DATA_DIR) + "/";
+
+/// SBPL's cost at eps = 1 for (environment, primitives), from reference_costs.csv.
+long long sbpl_optimum(const std::string& env, const std::string& mprim) {
+  std::ifstream in(data + "sbpl/reference_costs.csv");
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');)
+      f.push_back(x);
+    if (f.size() >= 5 && f[0] == env && f[1] == mprim && f[2] == "1") return std::stoll(f[4]);
+  }
+  ADD_FAILURE() << "no eps = 1 row for " << env << " " << mprim;
+  return -1;
+}
+
+struct query {
+  environment env;
+  primitive_set prims;
+};
+
+query load(const std::string& env, const std::string& mprim) {
+  query q{load_environment(data + env, 0.05), load_primitives(data + mprim)};
+  match_resolution(q.env, q.prims.resolution);
+  return q;
+}
+
+plan_result run(const query& q, planner_kind p, double w1 = 1, double w2 = 1, bool backward = false,
+                mhs::robot::footprint shape = {}) {
+  plan_request r;
+  r.start = *q.env.start;
+  r.goal = *q.env.goal;
+  r.planner = p;
+  r.w1 = w1;
+  r.w2 = w2;
+  r.backward = backward;
+  r.shape = shape;
+  return plan(q.env, q.prims, r);
+}
+
+void expect_verified(const query& q, const plan_result& r, const pose2& start, const pose2& goal,
+                     const mhs::robot::footprint& shape = {}) {
+  ASSERT_EQ(r.status, "solved");
+  const lattice_test::lattice_verifier v(q.env.map, q.env.center_threshold, q.env.body_threshold, shape);
+  const auto& m = q.env.map;
+  const auto verdict = v.check(r.path, m.cell_x(start.x), m.cell_y(start.y), m.cell_x(goal.x),
+                               m.cell_y(goal.y),
+                               q.prims.heading_angles[static_cast<std::size_t>(q.prims.heading_of(goal.theta))]);
+  EXPECT_TRUE(verdict.ok) << verdict.why;
+}
+
+TEST(LatticeFiles, EveryShippedPrimitiveSetParses) {
+  for (const char* f : {"pr2", "pr2_10cm", "pr2_all_2.5cm_20turncost", "unicycle_noturninplace",
+                        "non_uniform_res01_rad3_err005"}) {
+    const auto s = load_primitives(data + "sbpl/mprim/" + f + ".mprim");
+    EXPECT_EQ(s.num_headings, 16) << f;
+    EXPECT_FALSE(s.primitives.empty()) << f;
+  }
+  const auto nonuniform = load_primitives(data + "sbpl/mprim/non_uniform_res01_rad3_err005.mprim");
+  EXPECT_FALSE(nonuniform.uniform_headings);
+  ASSERT_TRUE(nonuniform.min_turning_radius);
+  EXPECT_DOUBLE_EQ(*nonuniform.min_turning_radius, 3.0);
+  EXPECT_NEAR(nonuniform.heading_angles[1], std::atan2(1.0, 2.0), 1e-7);
+  for (const char* f : {"diff_5cm_0.5m", "omni_5cm_0.5m", "ackermann_5cm_0.5m", "ackermann_5cm_1m"}) {
+    const auto s = load_primitives(data + "nav2/lattice/" + f + ".json");
+    EXPECT_EQ(s.num_headings, 16) << f;
+    EXPECT_DOUBLE_EQ(s.resolution, 0.05) << f;
+  }
+  EXPECT_EQ(load_primitives(data + "nav2/lattice/diff_5cm_0.5m.json").motion_model, "diff");
+}
+
+TEST(LatticeFiles, EveryShippedMapParses) {
+  const auto env1 = load_environment(data + "sbpl/nav3d/env1.cfg", 0);
+  EXPECT_EQ(env1.map.width, 15);
+  EXPECT_EQ(env1.map.at(6, 0), 1);
+  const auto cubicle = load_environment(data + "sbpl/nav3d/cubicle-25mm-inflated-env.cfg", 0);
+  EXPECT_EQ(cubicle.map.width, 436);
+  EXPECT_EQ(cubicle.map.height, 473);
+  EXPECT_EQ(cubicle.center_threshold, 253);
+  EXPECT_EQ(cubicle.body_threshold, 254);
+  for (const char* f : {"depot", "tb3_sandbox"}) {
+    const auto m = load_environment(data + "nav2/maps/" + f + ".yaml", 0);
+    EXPECT_EQ(m.format, "ros");
+    EXPECT_DOUBLE_EQ(m.map.cell_size, 0.05);
+  }
+  const auto tb3 = load_environment(data + "nav2/maps/tb3_sandbox.yaml", 0);
+  EXPECT_DOUBLE_EQ(tb3.map.origin_x, -10.0);
+  const auto grid = load_environment(data + "movingai/arena.map", 0.1);
+  EXPECT_EQ(grid.format, "movingai");
+  EXPECT_DOUBLE_EQ(grid.map.cell_size, 0.1);
+}
+
+TEST(LatticeFiles, Reversibility) {
+  // One heading: forward by a cell, and (in the second set) back by a cell.
+  const std::string head = "resolution_m: 0.025\nnumberofangles: 1\ntotalnumberofprimitives: ";
+  const std::string forward = "primID: 0\nstartangle_c: 0\nendpose_c: 1 0 0\nadditionalactioncostmult: 1\n"
+                              "intermediateposes: 2\n0 0 0\n0.025 0 0\n";
+  const std::string back = "primID: 1\nstartangle_c: 0\nendpose_c: -1 0 0\nadditionalactioncostmult: 5\n"
+                           "intermediateposes: 2\n0 0 0\n-0.025 0 0\n";
+  EXPECT_FALSE(parse_mprim(head + "1\n" + forward, "f.mprim").reversible());
+  const auto both = parse_mprim(head + "2\n" + forward + back, "b.mprim");
+  EXPECT_TRUE(both.reversible());
+  EXPECT_FALSE(both.primitives[0].reverse);
+  EXPECT_TRUE(both.primitives[1].reverse);
+  // Nav2's forward-only sets are not; driving them backwards adds a reverse twin of each.
+  auto ackermann = load_primitives(data + "nav2/lattice/ackermann_5cm_0.5m.json");
+  EXPECT_FALSE(ackermann.reversible());
+  const std::size_t n = ackermann.primitives.size();
+  add_reverse_primitives(ackermann);
+  ASSERT_EQ(ackermann.primitives.size(), 2 * n);
+  EXPECT_TRUE(ackermann.primitives[n].reverse);
+  EXPECT_EQ(ackermann.primitives[n].dx, ackermann.primitives[0].dx);
+  EXPECT_EQ(ackermann.primitives[n].start_heading, (ackermann.primitives[0].start_heading + 8) % 16);
+}
+
+TEST(LatticeSbpl, AStarReturnsSbplOptimumOnEnv1BothWays) {
+  const auto q = load("sbpl/nav3d/env1.cfg", "sbpl/mprim/pr2.mprim");
+  const long long opt = sbpl_optimum("nav3d/env1.cfg", "pr2.mprim");
+  for (const bool backward : {false, true}) {
+    const auto r = run(q, planner_kind::astar, 1, 1, backward);
+    EXPECT_EQ(std::llround(r.cost), opt) << (backward ? "backward" : "forward");
+    expect_verified(q, r, *q.env.start, *q.env.goal);
+  }
+}
+
+TEST(LatticeSbpl, AStarReturnsSbplOptimumOnCubicle) {
+  for (const char* m : {"pr2.mprim", "unicycle_noturninplace.mprim", "pr2_all_2.5cm_20turncost.mprim"}) {
+    const auto q = load("sbpl/nav3d/cubicle-25mm-inflated-env.cfg", std::string("sbpl/mprim/") + m);
+    const auto r = run(q, planner_kind::astar, 1, 1, true);
+    EXPECT_EQ(std::llround(r.cost), sbpl_optimum("nav3d/cubicle-25mm-inflated-env.cfg", m)) << m;
+    expect_verified(q, r, *q.env.start, *q.env.goal);
+  }
+}
+
+TEST(LatticeSbpl, EveryPlannerWithinItsBound) {
+  const auto q = load("sbpl/nav3d/cubicle-25mm-inflated-env.cfg", "sbpl/mprim/unicycle_noturninplace.mprim");
+  const double opt = static_cast<double>(sbpl_optimum("nav3d/cubicle-25mm-inflated-env.cfg", "unicycle_noturninplace.mprim"));
+  struct variant {
+    planner_kind p;
+    double w1, w2;
+    bool backward;
+  };
+  for (const variant v : {variant{planner_kind::smha, 2, 1.5, true}, variant{planner_kind::imha, 2, 1.5, true},
+                          variant{planner_kind::wastar, 3, 1, true}, variant{planner_kind::bidirectional, 1, 1, false}}) {
+    const auto r = run(q, v.p, v.w1, v.w2, v.backward);
+    EXPECT_GE(r.cost, opt - 1e-9);
+    EXPECT_LE(r.cost, bound_of(v.p, v.w1, v.w2) * opt + 1e-9);
+    expect_verified(q, r, *q.env.start, *q.env.goal);
+  }
+  const auto smha = run(load("sbpl/nav3d/env1.cfg", "sbpl/mprim/pr2.mprim"), planner_kind::smha, 2, 2);
+  EXPECT_LE(smha.cost, 4 * static_cast<double>(sbpl_optimum("nav3d/env1.cfg", "pr2.mprim")));
+}
+
+TEST(LatticeHeuristics, AnchorIsConsistentAndAdmissible) {
+  // Consistency on every edge out of a sample of states, and admissibility against A*'s costs.
+  const auto q = load("sbpl/nav3d/env1.cfg", "sbpl/mprim/pr2.mprim");
+  const lattice_domain d(q.env, q.prims, {}, {});
+  const int gx = q.env.map.cell_x(q.env.goal->x), gy = q.env.map.cell_y(q.env.goal->y);
+  const relaxed_cost_to_go h(d, gx, gy);
+  int edges = 0;
+  for (int y = 0; y < 15; ++y)
+    for (int x = 0; x < 15; ++x)
+      for (int t = 0; t < 16; ++t) {
+        const auto s = d.state(x, y, t);
+        if (!d.pose_free(x, y, t) || !(h(s) < 1e300)) continue;
+        d.successors(s, [&](auto next, double c) {
+          ++edges;
+          EXPECT_LE(h(s), c + h(next) + 1e-9);
+        });
+      }
+  EXPECT_GT(edges, 500);
+  const auto r = run(q, planner_kind::astar);
+  EXPECT_LE(h(d.state(q.env.map.cell_x(q.env.start->x), q.env.map.cell_y(q.env.start->y), 0)), r.cost);
+}
+
+TEST(LatticeNav2, RosMapsWithDiffAndAckermannPrimitives) {
+  struct ros_query {
+    const char* map;
+    pose2 start, goal;
+  };
+  for (const ros_query rq : {ros_query{"depot", {2, 2, 0}, {10, 10, 0}},
+                             ros_query{"tb3_sandbox", {-2, -0.5, 0}, {1.5, 0.5, 0}}})
+    for (const char* p : {"diff_5cm_0.5m", "ackermann_5cm_0.5m"}) {
+      query q{load_environment(data + "nav2/maps/" + rq.map + ".yaml", 0),
+              load_primitives(data + "nav2/lattice/" + p + ".json")};
+      match_resolution(q.env, q.prims.resolution);
+      plan_request r;
+      r.start = rq.start;
+      r.goal = rq.goal;
+      r.shape = mhs::robot::footprint::make_circle(0.15);
+      r.costs.model = cost_model::length;
+      const auto out = plan(q.env, q.prims, r);
+      SCOPED_TRACE(std::string(rq.map) + " " + p);
+      expect_verified(q, out, rq.start, rq.goal, r.shape);
+      EXPECT_NEAR(out.cost, out.path_length_m, 1e-6); // no reverse, no rotation in place used
+    }
+}
+
+TEST(LatticeNav2, PolygonFootprintIsCheckedAlongTheMotion) {
+  query q{load_environment(data + "nav2/maps/depot.yaml", 0),
+          load_primitives(data + "nav2/lattice/ackermann_5cm_0.5m.json")};
+  plan_request r;
+  r.start = {2, 2, 0};
+  r.goal = {6, 4, 0};
+  r.shape = mhs::robot::footprint::make_polygon({{0.3, 0.15}, {-0.1, 0.15}, {-0.1, -0.15}, {0.3, -0.15}});
+  r.costs.model = cost_model::length;
+  const auto out = plan(q.env, q.prims, r);
+  expect_verified(q, out, r.start, r.goal, r.shape);
+}
+
+TEST(LatticeMaps, ResamplingIsConservative) {
+  mhs::robot::costmap m;
+  m.width = 4;
+  m.height = 2;
+  m.cell_size = 0.025;
+  m.cost = {0, 0, 0, 7, 0, 254, 0, 0};
+  const auto coarse = mhs::robot::resample_max(m, 0.05);
+  ASSERT_EQ(coarse.width, 2);
+  ASSERT_EQ(coarse.height, 1);
+  EXPECT_EQ(coarse.at(0, 0), 254); // one lethal pixel blocks the whole cell
+  EXPECT_EQ(coarse.at(1, 0), 7);
+  const auto odd = mhs::robot::resample_max(m, 0.075); // 3 pixels a cell: the last reaches outside
+  ASSERT_EQ(odd.width, 2);
+  EXPECT_EQ(odd.at(1, 0), mhs::robot::unknown_cost);
+  environment env = load_environment(data + "nav2/maps/depot.yaml", 0);
+  match_resolution(env, 0.1);
+  EXPECT_TRUE(env.resampled);
+  EXPECT_EQ(env.map.width, 302);
+}
+
+TEST(LatticeInput, BadFilesNameTheFileAndLine) {
+  const auto mprim = [](const std::string& text) { return [text] { parse_mprim(text, "bad.mprim"); }; };
+  expect_input_error(mprim("resolution_m: 0.025\nnumberofangles: 2\ntotalnumberofprimitives: 1\n"
+                           "primID: 0\nstartangle_c: 0\nendpose_c: 1 0 0\nadditionalactioncostmult: 1\n"
+                           "intermediateposes: 2\n0 0 0\n0.025 0 0\n"),
+                     {"bad.mprim", "no primitive starts at heading 1"});
+  expect_input_error(mprim("resolution_m: 0.025\nnumberofangles: 1\ntotalnumberofprimitives: 1\n"
+                           "primID: 0\nstartangle_c: 0\nendpose_c: 2 0 0\nadditionalactioncostmult: 1\n"
+                           "intermediateposes: 2\n0 0 0\n0.025 0 0\n"),
+                     {"bad.mprim: line", "does not match endpose_c"});
+  expect_input_error(mprim("resolution_m: 0.025\nnumberofangles: 1\ntotalnumberofprimitives: 2\n"
+                           "primID: 0\nstartangle_c: 0\nendpose_c: 1 0 0\nadditionalactioncostmult: 1\n"
+                           "intermediateposes: 2\n0 0 0\n0.025 0 0\n"),
+                     {"bad.mprim: line", "truncated file"});
+  expect_input_error([] { parse_nav2_lattice("{\"lattice_metadata\": {", "bad.json"); }, {"bad.json: line 1", "not valid JSON"});
+  expect_input_error([] { parse_nav2_lattice("{\"primitives\": []}", "bad.json"); }, {"bad.json", "lattice_metadata"});
+  expect_input_error([] { parse_sbpl_environment("discretization(cells): 2 2\nobsthresh: 1\n", "bad.cfg"); },
+                     {"bad.cfg", "truncated file"});
+  const std::string header = "discretization(cells): 2 2\nobsthresh: 1\ncost_inscribed_thresh: 1\n"
+                             "cost_possibly_circumscribed_thresh: 0\ncellsize(meters): 0.025\n"
+                             "nominalvel(mpersecs): 1.0\ntimetoturn45degsinplace(secs): 2.0\n"
+                             "start(meters,rads): 0.01 0.01 0\nend(meters,rads): 0.04 0.04 0\nenvironment:\n";
+  expect_input_error([&] { parse_sbpl_environment(header + "0 0\n0\n", "bad.cfg"); }, {"bad.cfg: line", "truncated map"});
+  expect_input_error([&] { parse_sbpl_environment(header + "0 0\n0 x\n", "bad.cfg"); }, {"bad.cfg: line 12", "'x'"});
+}
+
+TEST(LatticeInput, BadRosMaps) {
+  const std::string dir = ::testing::TempDir();
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir + name, std::ios::binary) << text;
+    return dir + name;
+  };
+  const std::string pgm = write("ok.pgm", std::string("P5\n2 2\n255\n") + std::string(4, '\xfe'));
+  expect_input_error([&] { mhs::robot::load_ros_map(write("a.yaml", "image: ok.pgm\nresolution: 0.05\n")); },
+                     {"a.yaml", "missing key 'origin'"});
+  expect_input_error([&] {
+    mhs::robot::load_ros_map(write("b.yaml", "image: ok.pgm\nresolution: 0.05\norigin: [0, 0]\n"));
+  }, {"b.yaml: line 3", "origin must be [x, y, yaw]"});
+  const std::string yaml = "resolution: 0.05\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.2\n";
+  write("magic.pgm", "P6\n2 2\n255\n....");
+  expect_input_error([&] { mhs::robot::load_ros_map(write("c.yaml", "image: magic.pgm\n" + yaml)); },
+                     {"magic.pgm", "magic must be P5 or P2"});
+  write("short.pgm", "P5\n2 2\n255\n\x01");
+  expect_input_error([&] { mhs::robot::load_ros_map(write("d.yaml", "image: short.pgm\n" + yaml)); },
+                     {"short.pgm", "truncated PGM"});
+  const auto m = mhs::robot::load_ros_map(write("e.yaml", "image: ok.pgm\n" + yaml + "mode: scale\n"));
+  EXPECT_EQ(m.at(0, 0), mhs::robot::free_cost);
+  (void)pgm;
+}
+
+TEST(LatticeInput, StartOrGoalOffTheMapOrBlocked) {
+  auto q = load("sbpl/nav3d/env1.cfg", "sbpl/mprim/pr2.mprim");
+  plan_request r;
+  r.start = {5, 5, 0};
+  r.goal = *q.env.goal;
+  auto out = plan(q.env, q.prims, r);
+  EXPECT_EQ(out.status, "invalid_input");
+  EXPECT_NE(out.error.find("off the map"), std::string::npos) << out.error;
+  r.start = {0.16, 0.01, 0}; // cell (6, 0) is blocked
+  out = plan(q.env, q.prims, r);
+  EXPECT_EQ(out.status, "invalid_input");
+  EXPECT_NE(out.error.find("blocked"), std::string::npos) << out.error;
+}
+
+TEST(SlowLatticeSbpl, AStarReturnsSbplOptimumOnWillow) {
+  const std::string dir = ::testing::TempDir() + "/willow";
+  const std::string cmd = "mkdir -p " + dir + " && cd " + dir + " && cmake -E tar xf " + data +
+                          "sbpl/nav3d/willow-25mm-inflated-env.zip";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  query q{load_environment(dir + "/willow-25mm-inflated-env.cfg", 0), load_primitives(data + "sbpl/mprim/pr2.mprim")};
+  const auto r = run(q, planner_kind::astar);
+  EXPECT_EQ(std::llround(r.cost), sbpl_optimum("nav3d/willow-25mm-inflated-env.cfg", "pr2.mprim"));
+  expect_verified(q, r, *q.env.start, *q.env.goal);
+  const auto s = run(q, planner_kind::smha, 2, 1.5);
+  EXPECT_LE(s.cost, 3 * r.cost);
+  expect_verified(q, s, *q.env.start, *q.env.goal);
+}
+
+} // namespace
