@@ -53,75 +53,45 @@ target_compile_features(mhs_common INTERFACE cxx_std_20)
 set_target_properties(mhs_common PROPERTIES EXPORT_NAME common)
 add_library(mhs::common ALIAS mhs_common)
 
-# Domains
-add_library(mhs_grid domains/grid/src/movingai.cpp)
-target_include_directories(mhs_grid PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/domains/grid/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(mhs_grid PUBLIC mhs_search mhs_heuristics mhs_common)
-target_compile_options(mhs_grid PRIVATE ${MHS_WARNINGS})
-set_target_properties(mhs_grid PROPERTIES EXPORT_NAME grid POSITION_INDEPENDENT_CODE ON)
-add_library(mhs::grid ALIAS mhs_grid)
-
-add_library(mhs_puzzle domains/puzzle/src/instances.cpp)
-target_include_directories(mhs_puzzle PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/domains/puzzle/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(mhs_puzzle PUBLIC mhs_search mhs_heuristics mhs_common)
-target_compile_options(mhs_puzzle PRIVATE ${MHS_WARNINGS})
-set_target_properties(mhs_puzzle PROPERTIES EXPORT_NAME puzzle POSITION_INDEPENDENT_CODE ON)
-add_library(mhs::puzzle ALIAS mhs_puzzle)
-
+# Domains: one library each, named mhs::NAME, with its headers in domains/NAME/include.
+# mhs_domain(NAME SOURCES... LINKS public-deps... [PRIVATE_LINKS private-deps...])
 find_package(nlohmann_json 3 REQUIRED)
-add_library(mhs_parking domains/parking/src/vehicle.cpp domains/parking/src/scenario.cpp
-            domains/parking/src/occupancy.cpp domains/parking/src/collision.cpp
-            domains/parking/src/environment.cpp domains/parking/src/footprint_reachability.cpp
-            domains/parking/src/hybrid_domain.cpp domains/parking/src/shortcut.cpp
-            domains/parking/src/planner.cpp domains/parking/src/report.cpp domains/parking/src/lot.cpp
-            domains/parking/src/sweep.cpp)
-target_include_directories(mhs_parking PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/domains/parking/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(mhs_parking PUBLIC mhs_search mhs_heuristics mhs_common
-                      PRIVATE nlohmann_json::nlohmann_json)
-target_compile_options(mhs_parking PRIVATE ${MHS_WARNINGS})
-set_target_properties(mhs_parking PROPERTIES EXPORT_NAME parking POSITION_INDEPENDENT_CODE ON)
-add_library(mhs::parking ALIAS mhs_parking)
+function(mhs_domain name)
+  cmake_parse_arguments(D "" "" "SOURCES;LINKS;PRIVATE_LINKS" ${ARGN})
+  add_library(mhs_${name} ${D_SOURCES})
+  target_include_directories(mhs_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/domains/${name}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(mhs_${name} PUBLIC ${D_LINKS} PRIVATE ${D_PRIVATE_LINKS})
+  target_compile_options(mhs_${name} PRIVATE ${MHS_WARNINGS})
+  set_target_properties(mhs_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  add_library(mhs::${name} ALIAS mhs_${name})
+endfunction()
 
-add_library(mhs_robot domains/robot/src/costmap.cpp domains/robot/src/swept_cells.cpp
-            domains/robot/src/footprint.cpp domains/robot/src/svg_map.cpp)
-target_include_directories(mhs_robot PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/domains/robot/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(mhs_robot PUBLIC mhs_common PRIVATE mhs_grid)
-target_compile_options(mhs_robot PRIVATE ${MHS_WARNINGS})
-set_target_properties(mhs_robot PROPERTIES EXPORT_NAME robot POSITION_INDEPENDENT_CODE ON)
-add_library(mhs::robot ALIAS mhs_robot)
-
-add_library(mhs_lattice domains/lattice/src/primitives.cpp domains/lattice/src/environment.cpp
-            domains/lattice/src/lattice_domain.cpp domains/lattice/src/lattice_heuristics.cpp
-            domains/lattice/src/planner.cpp domains/lattice/src/report.cpp)
-target_include_directories(mhs_lattice PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/domains/lattice/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(mhs_lattice PUBLIC mhs_search mhs_robot mhs_common
-                      PRIVATE nlohmann_json::nlohmann_json)
-target_compile_options(mhs_lattice PRIVATE ${MHS_WARNINGS})
-set_target_properties(mhs_lattice PROPERTIES EXPORT_NAME lattice POSITION_INDEPENDENT_CODE ON)
-add_library(mhs::lattice ALIAS mhs_lattice)
-
-
-
-add_library(mhs_arm domains/arm/src/robarm.cpp domains/arm/src/arm_domain.cpp
-            domains/arm/src/arm_planner.cpp domains/arm/src/report.cpp)
-target_include_directories(mhs_arm PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/domains/arm/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(mhs_arm PUBLIC mhs_search mhs_heuristics mhs_robot mhs_common
-                      PRIVATE nlohmann_json::nlohmann_json)
-target_compile_options(mhs_arm PRIVATE ${MHS_WARNINGS})
-set_target_properties(mhs_arm PROPERTIES EXPORT_NAME arm POSITION_INDEPENDENT_CODE ON)
-add_library(mhs::arm ALIAS mhs_arm)
+mhs_domain(grid SOURCES domains/grid/src/movingai.cpp LINKS mhs_search mhs_heuristics mhs_common)
+mhs_domain(puzzle SOURCES domains/puzzle/src/instances.cpp LINKS mhs_search mhs_heuristics mhs_common)
+mhs_domain(parking
+  SOURCES domains/parking/src/vehicle.cpp domains/parking/src/scenario.cpp
+          domains/parking/src/occupancy.cpp domains/parking/src/collision.cpp
+          domains/parking/src/environment.cpp domains/parking/src/footprint_reachability.cpp
+          domains/parking/src/hybrid_domain.cpp domains/parking/src/shortcut.cpp
+          domains/parking/src/planner.cpp domains/parking/src/report.cpp domains/parking/src/lot.cpp
+          domains/parking/src/sweep.cpp
+  LINKS mhs_search mhs_heuristics mhs_common PRIVATE_LINKS nlohmann_json::nlohmann_json)
+# What every robot domain shares: costmap, swept cells, footprints, pictures, plan outcome.
+mhs_domain(robot
+  SOURCES domains/robot/src/costmap.cpp domains/robot/src/swept_cells.cpp
+          domains/robot/src/footprint.cpp domains/robot/src/svg_map.cpp
+  LINKS mhs_search mhs_common PRIVATE_LINKS mhs_grid)
+mhs_domain(lattice
+  SOURCES domains/lattice/src/primitives.cpp domains/lattice/src/environment.cpp
+          domains/lattice/src/lattice_domain.cpp domains/lattice/src/lattice_heuristics.cpp
+          domains/lattice/src/planner.cpp domains/lattice/src/report.cpp
+  LINKS mhs_search mhs_robot mhs_common PRIVATE_LINKS nlohmann_json::nlohmann_json)
+mhs_domain(arm
+  SOURCES domains/arm/src/robarm.cpp domains/arm/src/arm_domain.cpp
+          domains/arm/src/arm_planner.cpp domains/arm/src/report.cpp
+  LINKS mhs_search mhs_heuristics mhs_robot mhs_common PRIVATE_LINKS nlohmann_json::nlohmann_json)
 
 if(MHS_BUILD_APPS)
   add_subdirectory(apps/mhs)

@@ -85,7 +85,7 @@ TEST(ArmInput, BadFiles) {
   expect_input_error([&] { parse_robarm(arm + "0 0 0 0\n0 0\n", "b.cfg"); }, {"b.cfg", "truncated grid"});
   expect_input_error([&] { parse_robarm(arm + "0 0 0 0\n0 0 0 0\n0 0 0 0\n0 0 0 0\n0\n", "c.cfg"); },
                      {"c.cfg: line 12", "more cells"});
-  expect_input_error([&] { parse_robarm("environmentsize(meters): 4.0\n", "d.cfg"); }, {"d.cfg", "2 values"});
+  expect_input_error([&] { parse_robarm("environmentsize(meters): 4.0\n", "d.cfg"); }, {"d.cfg: line 1", "needs 2 value"});
   // A start that touches a blocked cell is invalid input, said in one line.
   auto env = parse_robarm(arm + "0 0 0 0\n0 0 0 0\n0 1 0 0\n0 0 0 0\n", "e.cfg");
   const auto r = plan(env, {});

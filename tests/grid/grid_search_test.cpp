@@ -60,36 +60,28 @@ protected:
   }
 };
 
-TEST_P(MovingAiMap, AStarMatchesPublishedOptimum) {
-  const loaded l(GetParam());
+/// A* on `Open` against every `stride`-th line's published optimum, with the path's cost checked.
+template <class Open> void expect_astar_optimal(const std::string& name, std::size_t stride) {
+  const loaded l(name);
   const grid_problem problem(l.map);
-  mhs::astar_engine engine(problem);
-  for (const auto& s : l.scen) {
-    const auto goal = problem.cell(s.goal_x, s.goal_y);
-    const auto r = engine.solve(
-        problem.cell(s.start_x, s.start_y), [goal](std::uint32_t c) { return c == goal; },
-        octile_distance{{problem.layout(), s.goal_x, s.goal_y}});
-    ASSERT_TRUE(r.solved()) << "line " << s.line;
-    EXPECT_NEAR(r.cost, s.optimal, tolerance(s.optimal)) << GetParam() << " line " << s.line;
-    EXPECT_NEAR(path_cost_checked(problem, r.path), r.cost, 1e-6);
-  }
-}
-
-TEST_P(MovingAiMap, AStarOnTheMonotoneOpenListMatchesPublishedOptimum) {
-  // Octile distance is consistent, so A*'s keys never fall: the radix-heap open list applies.
-  const loaded l(GetParam());
-  const grid_problem problem(l.map);
-  mhs::astar_engine<std::remove_const_t<decltype(problem)>, mhs::monotone_open_list> engine(problem);
-  for (std::size_t i = 0; i < l.scen.size(); i += stride()) {
+  mhs::astar_engine<grid_problem<connectivity::eight>, Open> engine(problem);
+  for (std::size_t i = 0; i < l.scen.size(); i += stride) {
     const auto& s = l.scen[i];
     const auto goal = problem.cell(s.goal_x, s.goal_y);
     const auto r = engine.solve(
         problem.cell(s.start_x, s.start_y), [goal](std::uint32_t c) { return c == goal; },
         octile_distance{{problem.layout(), s.goal_x, s.goal_y}});
     ASSERT_TRUE(r.solved()) << "line " << s.line;
-    EXPECT_NEAR(r.cost, s.optimal, tolerance(s.optimal)) << GetParam() << " line " << s.line;
+    EXPECT_NEAR(r.cost, s.optimal, tolerance(s.optimal)) << name << " line " << s.line;
     EXPECT_NEAR(path_cost_checked(problem, r.path), r.cost, 1e-6);
   }
+}
+
+TEST_P(MovingAiMap, AStarMatchesPublishedOptimum) { expect_astar_optimal<mhs::open_list<>>(GetParam(), 1); }
+
+TEST_P(MovingAiMap, AStarOnTheMonotoneOpenListMatchesPublishedOptimum) {
+  // Octile distance is consistent, so A*'s keys never fall: the radix-heap open list applies.
+  expect_astar_optimal<mhs::monotone_open_list>(GetParam(), stride());
 }
 
 TEST_P(MovingAiMap, BoundedEnginesStayWithinBound) {

@@ -59,14 +59,7 @@ struct heuristics {
 };
 
 template <class Result> void take(const Result& r, const arm_domain& d, plan_result& out) {
-  out.status = std::string(to_string(r.status));
-  out.stopped_by = std::string(to_string(r.stats.stopped_by));
-  out.expanded_states = r.stats.expansions;
-  out.generated = r.stats.generated;
-  out.expansions_per_queue = r.stats.expansions_per_queue;
-  out.nodes = r.stats.nodes;
-  if (!r.solved()) return;
-  out.cost = r.cost;
+  out.take_search(r);
   for (const arm_state& s : r.path)
     out.path.push_back(d.angles(s));
 }
@@ -80,20 +73,20 @@ plan_result plan(const arm_environment& env, const plan_request& req) {
   const arm_domain d(env);
   const arm_state start = d.start();
   if (!d.valid(d.angles(start))) {
-    out.status = "invalid_input";
-    out.error = env.source + ": the start configuration (linkstartangles) leaves the world or touches a blocked cell";
+    out.invalid(env.source + ": the start configuration (linkstartangles) leaves the world or touches a blocked cell");
     return out;
   }
   if (env.is_blocked(env.goal_x, env.goal_y)) {
-    out.status = "invalid_input";
-    out.error = env.source + ": the end effector's goal cell (" + std::to_string(env.goal_x) + ", " +
-                std::to_string(env.goal_y) + ") is blocked";
+    out.invalid(env.source + ": the end effector's goal cell (" + std::to_string(env.goal_x) + ", " +
+                std::to_string(env.goal_y) + ") is blocked");
     return out;
   }
   std::vector<std::uint8_t> free(env.blocked.size());
   for (std::size_t i = 0; i < free.size(); ++i)
     free[i] = env.blocked[i] ? 0 : 1;
   const heuristics h(d, env, free);
+  // The limit covers the whole plan: the search gets what the set-up left.
+  const stop_condition stop = remaining(req.stop, std::chrono::steady_clock::now() - t0);
   const auto anchor = [&h](const arm_state& s) { return std::max(h.king_at(s), h.to_goal_square(s)); };
   const auto sbpl_2d = [&h](const arm_state& s) {
     const auto [x, y] = h.d.end_cell(s);
@@ -105,12 +98,12 @@ plan_result plan(const arm_environment& env, const plan_request& req) {
   case planner_kind::astar:
   case planner_kind::wastar: {
     const double w = req.planner == planner_kind::astar ? 1.0 : req.w1 * req.w2;
-    take(astar(d, start, is_goal, anchor, {.weight = w, .stop = req.stop}), d, out);
+    take(astar(d, start, is_goal, anchor, {.weight = w, .stop = stop}), d, out);
     break;
   }
   case planner_kind::smha:
   case planner_kind::imha: {
-    const mha_options o{.w1 = req.w1, .w2 = req.w2, .stop = req.stop};
+    const mha_options o{.w1 = req.w1, .w2 = req.w2, .stop = stop};
     const auto queues = std::tuple{sbpl_2d, king};
     if (req.planner == planner_kind::smha) take(smha_star(d, start, is_goal, anchor, queues, o), d, out);
     else take(imha_star(d, start, is_goal, anchor, queues, o), d, out);

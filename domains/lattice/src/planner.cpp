@@ -72,16 +72,8 @@ void fill_path(const lattice_domain& d, plan_result& out) {
 }
 
 template <class Result> void take(const Result& r, plan_result& out) {
-  out.status = std::string(to_string(r.status));
-  out.stopped_by = std::string(to_string(r.stats.stopped_by));
-  out.expanded_states = r.stats.expansions;
-  out.generated = r.stats.generated;
-  out.expansions_per_queue = r.stats.expansions_per_queue;
-  out.nodes = r.stats.nodes;
-  if (r.solved()) {
-    out.cost = r.cost;
-    out.states = r.path;
-  }
+  out.take_search(r);
+  if (r.solved()) out.states = r.path;
 }
 
 /// What every planner of one query shares: the domain, the endpoints and the output.
@@ -155,8 +147,7 @@ plan_result plan(const environment& env, const primitive_set& prims, const plan_
   out.bound = bound_of(req.planner, req.w1, req.w2);
   out.reversible = prims.reversible();
   const auto invalid = [&](const std::string& msg) {
-    out.status = "invalid_input";
-    out.error = env.source + ": " + msg;
+    out.invalid(env.source + ": " + msg);
     return out;
   };
   const lattice_domain d(env, prims, req.shape, req.costs);
@@ -167,7 +158,10 @@ plan_result plan(const environment& env, const primitive_set& prims, const plan_
   if (!m.inside(gx, gy)) return invalid(where("goal", req.goal) + " is off the map");
   if (!d.pose_free(sx, sy, sh)) return invalid(where("start", req.start) + " is blocked");
   if (!d.pose_free(gx, gy, gh)) return invalid(where("goal", req.goal) + " is blocked");
-  const query q{d, req, d.state(sx, sy, sh), d.state(gx, gy, gh), sx, sy, sh, gx, gy, gh,
+  // The limit covers the whole plan: the search gets what the set-up left.
+  plan_request rest = req;
+  rest.stop = remaining(req.stop, std::chrono::steady_clock::now() - t0);
+  const query q{d, rest, d.state(sx, sy, sh), d.state(gx, gy, gh), sx, sy, sh, gx, gy, gh,
                 {&d, req.record_expanded ? &out.expanded : nullptr}};
   if (req.planner == planner_kind::bidirectional) {
     bidirectional(q, out);

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "mhs/common/input_error.hpp"
+#include "mhs/common/line_reader.hpp"
 
 namespace mhs::lattice {
 
@@ -106,36 +107,35 @@ void check_coverage(const primitive_set& s) {
                                  std::to_string(s.num_headings) + ": the set must cover every heading");
 }
 
-/// Reads an SBPL .mprim file line by line.
+/// Reads an SBPL .mprim file: the header, then each primitive.
 class mprim_reader {
 public:
-  mprim_reader(const std::string& text, const std::string& name)
-      : name_(name), lines_(split_lines(text)) {}
+  mprim_reader(const std::string& text, const std::string& name) : name_(name), in_(text, name) {}
 
   primitive_set read() {
     primitive_set s;
     s.source = name_;
-    s.resolution = positive(number(field("resolution_m")), "resolution_m");
-    if (peek_key() == "min_turning_radius_m") s.min_turning_radius = number(field("min_turning_radius_m"));
-    s.num_headings = static_cast<int>(count(field("numberofangles"), 1, 1024));
-    if (peek_key().starts_with("angle")) {
-      s.uniform_headings = false;
-      for (int k = 0; k < s.num_headings; ++k) {
-        const auto f = split_fields(next("angle:" + std::to_string(k)), ":");
-        if (f.size() != 3 || f[0] != "angle" || f[1] != std::to_string(k))
-          fail("expected 'angle:" + std::to_string(k) + " RADIANS'");
-        s.heading_angles.push_back(number(f[2]));
-      }
-    } else {
-      for (int k = 0; k < s.num_headings; ++k)
+    s.resolution = in_.number(in_.value("resolution_m"));
+    if (!(s.resolution > 0)) in_.fail("resolution_m must be positive");
+    if (in_.peek_key() == "min_turning_radius_m") s.min_turning_radius = in_.number(in_.value("min_turning_radius_m"));
+    s.num_headings = static_cast<int>(in_.whole(in_.value("numberofangles"), 1, 1024));
+    s.uniform_headings = in_.peek_key() != "angle";
+    for (int k = 0; k < s.num_headings; ++k) {
+      if (s.uniform_headings) {
         s.heading_angles.push_back(k * (2.0 * pi / s.num_headings));
+        continue;
+      }
+      const auto v = in_.values("angle", 2); // "angle:K RADIANS"
+      if (in_.whole(v[0], 0, s.num_headings - 1) != k) in_.fail("expected 'angle:" + std::to_string(k) + "'");
+      s.heading_angles.push_back(in_.number(v[1]));
     }
-    const long long total = count(field("totalnumberofprimitives"), 1, 1 << 20);
+    const long long total = in_.whole(in_.value("totalnumberofprimitives"), 1, 1 << 20);
     for (long long i = 0; i < total; ++i)
       s.primitives.push_back(read_primitive(s, i));
-    while (line_ < lines_.size() && split_fields(lines_[line_]).empty())
-      ++line_;
-    if (line_ < lines_.size()) fail("text after the last primitive");
+    if (!in_.at_end()) {
+      in_.fields("");
+      in_.fail("text after the last primitive");
+    }
     check_coverage(s);
     for (auto& p : s.primitives)
       p.reverse = moves_backwards(p);
@@ -145,93 +145,34 @@ public:
 private:
   primitive read_primitive(const primitive_set& s, long long id) {
     primitive p;
-    p.line = line_ + 1;
-    if (count(field("primID"), 0, 1 << 20) < 0) fail("bad primID");
-    p.start_heading = static_cast<int>(count(field("startangle_c"), 0, s.num_headings - 1));
-    const auto end = fields("endpose_c", 3);
-    p.dx = integer(end[0]);
-    p.dy = integer(end[1]);
+    in_.whole(in_.value("primID"), 0, 1 << 20);
+    p.line = in_.line();
+    p.start_heading = static_cast<int>(in_.whole(in_.value("startangle_c"), 0, s.num_headings - 1));
+    const auto end = in_.values("endpose_c", 3);
+    p.dx = static_cast<int>(in_.integer(end[0], 1 << 20));
+    p.dy = static_cast<int>(in_.integer(end[1], 1 << 20));
     const int n = s.num_headings;
-    p.end_heading = ((integer(end[2]) % n) + n) % n;
-    p.cost_mult = static_cast<int>(count(field("additionalactioncostmult"), 1, 1000000));
-    if (peek_key() == "turning_radius") number(field("turning_radius"));
-    const long long poses = count(field("intermediateposes"), 1, 100000);
+    p.end_heading = static_cast<int>(((in_.integer(end[2], 1 << 20) % n) + n) % n);
+    p.cost_mult = static_cast<int>(in_.whole(in_.value("additionalactioncostmult"), 1, 1000000));
+    if (in_.peek_key() == "turning_radius") in_.number(in_.value("turning_radius"));
+    const long long poses = in_.whole(in_.value("intermediateposes"), 1, 100000);
     for (long long k = 0; k < poses; ++k) {
-      const auto f = split_fields(next("an intermediate pose"));
-      if (f.size() != 3) fail("an intermediate pose needs x y theta");
-      p.poses.push_back({number(f[0]), number(f[1]), number(f[2])});
+      const auto f = in_.fields("an intermediate pose");
+      if (f.size() != 3) in_.fail("an intermediate pose needs x y theta");
+      p.poses.push_back({in_.number(f[0]), in_.number(f[1]), in_.number(f[2])});
     }
     // SBPL's own check: the last pose, placed at the start cell's centre, lies in the end cell
     // with the end heading.
     const double half = s.resolution / 2.0;
     const pose2& last = p.poses.back();
     if (cont_to_disc(half + last.x, s.resolution) != p.dx ||
-        cont_to_disc(half + last.y, s.resolution) != p.dy ||
-        s.heading_of(last.theta) != p.end_heading)
-      throw make_input_error(name_, line_, "primitive " + std::to_string(id) +
-                                               ": its last pose does not match endpose_c");
+        cont_to_disc(half + last.y, s.resolution) != p.dy || s.heading_of(last.theta) != p.end_heading)
+      in_.fail("primitive " + std::to_string(id) + ": its last pose does not match endpose_c");
     return p;
   }
 
-  [[noreturn]] void fail(const std::string& msg) const {
-    throw make_input_error(name_, std::min(line_, lines_.size()), msg);
-  }
-  std::string_view next(const std::string& what) {
-    while (line_ < lines_.size() && split_fields(lines_[line_]).empty())
-      ++line_;
-    if (line_ >= lines_.size()) {
-      line_ = lines_.size();
-      fail("truncated file: expected " + what);
-    }
-    return lines_[line_++];
-  }
-  std::string_view peek_key() const {
-    std::size_t i = line_;
-    while (i < lines_.size() && split_fields(lines_[i]).empty())
-      ++i;
-    if (i >= lines_.size()) return {};
-    const auto f = split_fields(lines_[i], ":");
-    return f.empty() ? std::string_view{} : f[0];
-  }
-  std::vector<std::string_view> fields(const std::string& key, std::size_t n) {
-    const std::string_view line = next("'" + key + ":'");
-    const auto colon = line.find(':');
-    const auto k = split_fields(line.substr(0, colon));
-    if (colon == std::string_view::npos || k.size() != 1 || k[0] != key)
-      fail("expected '" + key + ":'");
-    auto f = split_fields(line.substr(colon + 1));
-    if (f.size() != n) fail("'" + key + ":' needs " + std::to_string(n) + " value(s)");
-    return f;
-  }
-  std::string_view field(const std::string& key) { return fields(key, 1)[0]; }
-  double number(std::string_view t) {
-    const auto v = parse_double(t);
-    if (!v) fail("'" + std::string(t) + "' is not a finite number");
-    return *v;
-  }
-  double positive(double v, const char* what) {
-    if (!(v > 0)) fail(std::string(what) + " must be positive");
-    return v;
-  }
-  int integer(std::string_view t) {
-    long long v = 0;
-    const bool neg = !t.empty() && t[0] == '-';
-    const auto c = parse_count(neg ? t.substr(1) : t);
-    if (!c || *c > 1000000) fail("'" + std::string(t) + "' is not an integer");
-    v = neg ? -*c : *c;
-    return static_cast<int>(v);
-  }
-  long long count(std::string_view t, long long lo, long long hi) {
-    const auto c = parse_count(t);
-    if (!c || *c < lo || *c > hi)
-      fail("'" + std::string(t) + "' must be a whole number in [" + std::to_string(lo) + ", " +
-           std::to_string(hi) + "]");
-    return *c;
-  }
-
   std::string name_;
-  std::vector<std::string_view> lines_;
-  std::size_t line_ = 0;
+  line_reader in_;
 };
 
 std::size_t line_of_offset(const std::string& text, std::size_t offset) {

@@ -3,6 +3,7 @@
 // Stopping is never an exception: an engine checks the condition and returns status::stopped.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstddef>
@@ -58,6 +59,15 @@ struct stop_condition {
   const std::atomic<bool>* cancel = nullptr;
   std::uint32_t check_every = 64;
 };
+
+/// What is left of a stop condition once `spent` has gone by (a planner's set-up before its
+/// search): the time limit shrinks by it, down to zero; the other limits stay.
+inline stop_condition remaining(stop_condition c, std::chrono::steady_clock::duration spent) {
+  if (c.time_limit)
+    c.time_limit = std::max(std::chrono::duration<double>(0),
+                            *c.time_limit - std::chrono::duration<double>(spent));
+  return c;
+}
 
 /// Tracks elapsed time and evaluates a stop_condition.
 class stop_watch {

@@ -14,6 +14,7 @@
 
 #include "mhs/arm/arm_domain.hpp"
 #include "mhs/arm/robarm.hpp"
+#include "mhs/robot/plan_outcome.hpp"
 #include "mhs/search/result.hpp"
 
 namespace mhs::arm {
@@ -26,16 +27,9 @@ struct plan_request {
   stop_condition stop{};
 };
 
-struct plan_result {
-  std::string status = "no_solution"; ///< solved | no_solution | stopped | invalid_input
-  std::string stopped_by, error;
-  double cost = 0;                    ///< joint steps
-  double bound = 1.0;
+/// cost counts joint steps.
+struct plan_result : robot::plan_outcome {
   std::vector<std::vector<double>> path; ///< joint angles (radians), start first
-  std::uint64_t expanded_states = 0, generated = 0;
-  std::vector<std::uint64_t> expansions_per_queue;
-  std::size_t nodes = 0;
-  double time_ms = 0.0;
 };
 
 plan_result plan(const arm_environment& env, const plan_request& req);

@@ -14,6 +14,7 @@
 #include "mhs/lattice/lattice_domain.hpp"
 #include "mhs/lattice/primitives.hpp"
 #include "mhs/robot/footprint.hpp"
+#include "mhs/robot/plan_outcome.hpp"
 #include "mhs/search/result.hpp"
 
 namespace mhs::lattice {
@@ -31,17 +32,11 @@ struct plan_request {
   bool backward = false;              ///< search from the goal over predecessors (one-way planners)
 };
 
-struct plan_result {
-  std::string status = "no_solution"; ///< solved | no_solution | stopped | invalid_input
-  std::string stopped_by, error;
-  double cost = 0.0;                  ///< SBPL's integer cost under sbpl, metres under length
-  double bound = 1.0;                 ///< the planner's suboptimality bound
+/// cost is SBPL's integer cost under sbpl, metres under length.
+struct plan_result : robot::plan_outcome {
   std::vector<pose2> path;            ///< world poses along the primitives, <= 1 cell apart
   std::vector<std::uint32_t> states;  ///< lattice states, start first
-  std::uint64_t expanded_states = 0, generated = 0;
-  std::vector<std::uint64_t> expansions_per_queue;
-  std::size_t nodes = 0;
-  double time_ms = 0.0, path_length_m = 0.0;
+  double path_length_m = 0.0;
   bool reversible = false;            ///< the primitive set can be driven backwards
   std::vector<std::pair<int, int>> expanded; ///< cells, when recorded
 };

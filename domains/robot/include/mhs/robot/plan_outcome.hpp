@@ -1,0 +1,42 @@
+// What every robot plan reports, whatever the robot: the status (as the CLI prints it), why a
+// search stopped, the cost and its bound, and the search's counters. A domain's plan result
+// extends it with its own path.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mhs/search/result.hpp"
+
+namespace mhs::robot {
+
+struct plan_outcome {
+  std::string status = "no_solution"; ///< solved | no_solution | stopped | invalid_input
+  std::string stopped_by, error;
+  double cost = 0.0;
+  double bound = 1.0; ///< the planner's suboptimality bound
+  std::uint64_t expanded_states = 0, generated = 0;
+  std::vector<std::uint64_t> expansions_per_queue;
+  std::size_t nodes = 0;
+  double time_ms = 0.0; ///< all work after the files are read
+
+  /// Copies a finished search's status, reason and counters (and its cost, when solved).
+  template <class State, class Cost> void take_search(const search_result<State, Cost>& r) {
+    status = std::string(to_string(r.status));
+    stopped_by = std::string(to_string(r.stats.stopped_by));
+    expanded_states = r.stats.expansions;
+    generated = r.stats.generated;
+    expansions_per_queue = r.stats.expansions_per_queue;
+    nodes = r.stats.nodes;
+    if (r.solved()) cost = static_cast<double>(r.cost);
+  }
+  /// Marks the plan invalid input, with a one-line message.
+  void invalid(std::string message) {
+    status = "invalid_input";
+    error = std::move(message);
+  }
+};
+
+} // namespace mhs::robot
