@@ -1,5 +1,6 @@
 #include "mhs/arm/report.hpp"
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "mhs/robot/svg_map.hpp"
@@ -14,7 +15,7 @@ std::string plan_json(const plan_result& r, const arm_environment& env, const st
   j["planner"] = planner;
   j["environment"] = env.source;
   j["links"] = env.link_lengths.size();
-  j["cost"] = r.cost;
+  j["cost"] = static_cast<long long>(std::llround(r.cost)); // joint steps
   j["bound"] = r.bound;
   j["goal_cell"] = {env.goal_x, env.goal_y};
   j["path"] = r.path;

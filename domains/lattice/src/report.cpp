@@ -84,7 +84,8 @@ std::string plan_svg(const plan_result& r, const report_context& c, bool show_ex
       svg.circle({p.x, p.y}, f.shape == robot::footprint::kind::circle ? f.radius : 2 * cell, colour, "none");
     }
   };
-  if (!r.path.empty()) {
+  const bool point = f.shape == robot::footprint::kind::point;
+  if (!r.path.empty() && !point) {
     const double every = std::max(r.path_length_m / 10, 1.0);
     double since = every;
     for (std::size_t i = 0; i < r.path.size(); ++i) {
@@ -94,10 +95,12 @@ std::string plan_svg(const plan_result& r, const report_context& c, bool show_ex
         since = 0;
       }
     }
-    svg.polyline(line, "#d62728", 2);
   }
-  draw_robot(c.request->start, "#2ca02c");
-  draw_robot(c.request->goal, "#1f77b4");
+  if (!line.empty()) svg.polyline(line, "#d62728", 2);
+  if (!point) {
+    draw_robot(c.request->start, "#2ca02c");
+    draw_robot(c.request->goal, "#1f77b4");
+  }
   svg.dot({c.request->start.x, c.request->start.y}, 3, "#2ca02c");
   svg.dot({c.request->goal.x, c.request->goal.y}, 3, "#1f77b4");
   std::string title = c.planner + " on " + env.source.substr(env.source.find_last_of('/') + 1) + ": " +
@@ -107,8 +110,10 @@ std::string plan_svg(const plan_result& r, const report_context& c, bool show_ex
              robot::rounded(r.path_length_m, 1) + " m, " + std::to_string(r.expanded_states) +
              " expansions, " + robot::rounded(r.time_ms, 1) + " ms";
   std::vector<std::pair<std::string, std::string>> legend{
-      {"#2ca02c", "start"}, {"#1f77b4", "goal"}, {"#d62728", "path"},
-      {"#fd8d3c", "footprint along the path"}, {"rgb(60,60,60)", "blocked cell"}};
+      {"#2ca02c", "start"}, {"#1f77b4", "goal"}, {"#d62728", "path"}};
+  if (!point) legend.push_back({"#fd8d3c", "footprint along the path"});
+  legend.push_back({"rgb(60,60,60)", "blocked cell"});
+  legend.push_back({"rgb(215,215,215)", "passable cell with a cost"});
   if (show_expanded) legend.push_back({"#9ecae1", "expanded state (cell)"});
   return svg.finish(title, legend);
 }

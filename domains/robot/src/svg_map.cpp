@@ -22,7 +22,9 @@ svg_canvas::svg_canvas(const costmap& m, std::uint8_t blocked_from, bool y_down,
   h_ = m.height * m.cell_size * scale_;
   body_ << std::fixed << std::setprecision(1);
   body_ << "<rect x=\"0\" y=\"0\" width=\"" << w_ << "\" height=\"" << h_ << "\" fill=\"#ffffff\"/>\n";
-  // Blocks of block x block cells, runs along each row merged into one rectangle.
+  // Blocks of block x block cells; runs along each row become one subpath of their shade's
+  // path (a few bytes a run, so a large map stays a small file).
+  std::ostringstream shade_paths[2];
   for (int by = 0; by < m.height; by += block) {
     int run_start = -1, run_shade = -1;
     const auto flush = [&](int bx_end) {
@@ -31,18 +33,18 @@ svg_canvas::svg_canvas(const costmap& m, std::uint8_t blocked_from, bool y_down,
       const double x1 = px(m.origin_x + bx_end * m.cell_size);
       const double ya = py(m.origin_y + by * m.cell_size);
       const double yb = py(m.origin_y + std::min(by + block, m.height) * m.cell_size);
-      const int g = run_shade;
-      body_ << "<rect x=\"" << x0 << "\" y=\"" << std::min(ya, yb) << "\" width=\"" << x1 - x0
-            << "\" height=\"" << std::fabs(yb - ya) << "\" fill=\"rgb(" << g << ',' << g << ',' << g
-            << ")\"/>\n";
+      auto& out = shade_paths[run_shade];
+      out << std::fixed << std::setprecision(1) << 'M' << x0 << ' ' << std::min(ya, yb) << 'h'
+          << x1 - x0 << 'v' << std::fabs(yb - ya) << 'h' << x0 - x1 << 'z';
     };
     for (int bx = 0; bx < m.width; bx += block) {
       int worst = 0;
       for (int y = by; y < std::min(by + block, m.height); ++y)
         for (int x = bx; x < std::min(bx + block, m.width); ++x)
           worst = std::max<int>(worst, m.at(x, y));
-      // Blocked: dark grey; costly but passable: a light grey by cost; free: nothing.
-      const int shade = worst >= blocked_from ? 60 : worst > 0 ? 235 - worst * 60 / 255 : -1;
+      // Blocked (0): dark grey; costly but passable, an inflated map's margin (1): light grey;
+      // free: nothing.
+      const int shade = worst >= blocked_from ? 0 : worst > 0 ? 1 : -1;
       if (shade != run_shade) {
         flush(bx);
         run_start = bx;
@@ -51,6 +53,10 @@ svg_canvas::svg_canvas(const costmap& m, std::uint8_t blocked_from, bool y_down,
     }
     flush(m.width);
   }
+  const char* fills[2] = {"rgb(60,60,60)", "rgb(215,215,215)"};
+  for (int k : {1, 0})
+    if (!shade_paths[k].str().empty())
+      body_ << "<path fill=\"" << fills[k] << "\" d=\"" << shade_paths[k].str() << "\"/>\n";
 }
 
 double svg_canvas::px(double wx) const { return (wx - map_->origin_x) * scale_; }
