@@ -77,6 +77,27 @@ TEST(ArmPlans, WithinBoundOfAStar) {
   EXPECT_LE(std::max(std::abs(x - env.goal_x), std::abs(y - env.goal_y)), opt.cost);
 }
 
+TEST(ArmPlans, UnreachableGoalsAreProvedAtOnce) {
+  const std::string head = "environmentsize(meters): 10.0 10.0\ndiscretization(cells): 10 10\nbasex(cells): 5\n"
+                           "linklengths(meters): 2.0 1.0\nlinkstartangles(degrees): 90 0\n";
+  std::string rows;
+  for (int y = 0; y < 10; ++y)
+    rows += "0 0 0 0 0 0 0 0 0 0\n";
+  // Three cells of arm cannot reach a cell nine rows up.
+  const auto far = plan(parse_robarm(head + "endeffectorgoal(cells): 5 0\nenvironment:\n" + rows, "far.cfg"), {});
+  EXPECT_EQ(far.status, "no_solution");
+  EXPECT_EQ(far.proof, "reach");
+  // A goal cell inside a ring of blocked cells, within reach of a longer arm.
+  std::string ring = rows;
+  for (const auto& [x, y] : {std::pair{1, 1}, {2, 1}, {3, 1}, {1, 2}, {3, 2}, {1, 3}, {2, 3}, {3, 3}})
+    ring[static_cast<std::size_t>(y) * 20 + 2 * x] = '1';
+  const std::string longer = "environmentsize(meters): 10.0 10.0\ndiscretization(cells): 10 10\nbasex(cells): 5\n"
+                             "linklengths(meters): 4.0 4.0\nlinkstartangles(degrees): 90 0\n";
+  const auto walled = plan(parse_robarm(longer + "endeffectorgoal(cells): 2 2\nenvironment:\n" + ring, "ring.cfg"), {});
+  EXPECT_EQ(walled.status, "no_solution");
+  EXPECT_EQ(walled.proof, "walled_off");
+}
+
 TEST(ArmInput, BadFiles) {
   const std::string head = "environmentsize(meters): 4.0 4.0\ndiscretization(cells): 4 4\nbasex(cells): 1\n";
   expect_input_error([&] { parse_robarm(head + "linklengths(meters): 1.0 1.0\nlinkstartangles(degrees): 90\n", "a.cfg"); },

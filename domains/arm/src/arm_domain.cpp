@@ -49,7 +49,6 @@ bool arm_domain::clear_by(const std::vector<double>& q, std::size_t from, double
   const auto p = joints(q);
   const double w = env_->width, h = env_->height;
   bool clear = true;
-  std::vector<robot::cell2> near;
   for (std::size_t i = from; i < q.size(); ++i) {
     const robot::point2 a = p[i], b = p[i + 1];
     for (const robot::point2 e : {a, b}) {
@@ -59,17 +58,21 @@ bool arm_domain::clear_by(const std::vector<double>& q, std::size_t from, double
       }
       if (e.x < r || e.y < r || e.x > w - r || e.y > h - r) clear = false;
     }
-    near.clear();
-    robot::cells_within(a, b, r, near);
-    for (const robot::cell2 c : near) {
-      if (c.x < 0 || c.y < 0 || c.x >= env_->width || c.y >= env_->height) continue;
-      if (!env_->is_blocked(c.x, c.y)) continue;
-      clear = false;
-      if (robot::segment_square_distance(a, b, c) <= 0.0) {
-        touch = true;
-        return false;
+    // Only blocked cells near the link need a distance: free ones are skipped unmeasured.
+    const int x0 = std::max(0, static_cast<int>(std::floor(std::min(a.x, b.x) - r)) - 1);
+    const int x1 = std::min(env_->width - 1, static_cast<int>(std::floor(std::max(a.x, b.x) + r)) + 1);
+    const int y0 = std::max(0, static_cast<int>(std::floor(std::min(a.y, b.y) - r)) - 1);
+    const int y1 = std::min(env_->height - 1, static_cast<int>(std::floor(std::max(a.y, b.y) + r)) + 1);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        if (!env_->blocked[static_cast<std::size_t>(y) * env_->width + x]) continue;
+        const double d = robot::segment_square_distance(a, b, {x, y});
+        if (d <= 0.0) {
+          touch = true;
+          return false;
+        }
+        if (d <= r) clear = false;
       }
-    }
   }
   return clear;
 }
@@ -88,7 +91,7 @@ bool arm_domain::interval_free(std::vector<double>& q, std::size_t i, double q0,
   q[i] = mid;
   bool touch = false;
   if (clear_by(q, i, r, touch)) return true;
-  if (touch || r < 1e-4) return false;
+  if (touch || r < min_clearance) return false;
   return interval_free(q, i, q0, mid) && interval_free(q, i, mid, q1);
 }
 

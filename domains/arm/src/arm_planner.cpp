@@ -85,8 +85,24 @@ plan_result plan(const arm_environment& env, const plan_request& req) {
   for (std::size_t i = 0; i < free.size(); ++i)
     free[i] = env.blocked[i] ? 0 : 1;
   const heuristics h(d, env, free);
+  // No search can succeed when the goal cell is beyond the arm's reach, or walled off from the
+  // end effector's cell (the end effector moves a cell at a time through free cells).
+  double reach = 0;
+  for (const double l : env.link_lengths)
+    reach += l / env.cell;
+  const robot::point2 base{env.base_x + 0.5, env.height - 0.5};
+  if (robot::segment_square_distance(base, base, {env.goal_x, env.goal_y}) > reach) {
+    out.proved_unsolvable("reach");
+    return out;
+  }
+  if (!(h.king_at(start) < infinite)) {
+    out.proved_unsolvable("walled_off");
+    return out;
+  }
   // The limit covers the whole plan: the search gets what the set-up left.
-  const stop_condition stop = remaining(req.stop, std::chrono::steady_clock::now() - t0);
+  // An arm expansion costs up to milliseconds: read the clock at every one, not every 64th.
+  stop_condition stop = remaining(req.stop, std::chrono::steady_clock::now() - t0);
+  stop.check_every = 1;
   const auto anchor = [&h](const arm_state& s) { return std::max(h.king_at(s), h.to_goal_square(s)); };
   const auto sbpl_2d = [&h](const arm_state& s) {
     const auto [x, y] = h.d.end_cell(s);

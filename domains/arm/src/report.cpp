@@ -12,6 +12,7 @@ std::string plan_json(const plan_result& r, const arm_environment& env, const st
   j["status"] = r.status;
   if (!r.error.empty()) j["error"] = r.error;
   if (!r.stopped_by.empty()) j["stopped_by"] = r.stopped_by;
+  if (!r.proof.empty()) j["proof"] = r.proof;
   j["planner"] = planner;
   j["environment"] = env.source;
   j["links"] = env.link_lengths.size();

@@ -107,6 +107,8 @@ lattice_domain::lattice_domain(const environment& env, const primitive_set& prim
     for (int x = 0; x < env.map.width; ++x)
       cost_[static_cast<std::size_t>(padded(x, y))] = env.map.at(x, y);
 
+  quiet_ = center_threshold_ > 0 && body_threshold_ > 0 ? robot::quiet_distance(cost_, pw_, ph_)
+                                                        : std::vector<std::uint8_t>(cost_.size(), 0);
   actions_.assign(static_cast<std::size_t>(headings_), {});
   into_.assign(static_cast<std::size_t>(headings_), {});
   for (std::size_t i = 0; i < prims.primitives.size(); ++i) {
@@ -127,9 +129,12 @@ lattice_domain::lattice_domain(const environment& env, const primitive_set& prim
       a.base_cost = len * (p.reverse ? costs.reverse_penalty : 1.0) +
                     (len < 1e-9 ? costs.rotation_penalty * turn : 0.0);
     }
+    int reach = 0;
     const auto append = [&](const std::vector<robot::cell2>& list) {
-      for (const robot::cell2 c : list)
+      for (const robot::cell2 c : list) {
         offsets_.push_back(c.y * pw_ + c.x);
+        reach = std::max({reach, std::abs(c.x), std::abs(c.y)});
+      }
     };
     a.cost_begin = static_cast<std::uint32_t>(offsets_.size());
     append(cells[i].cost);
@@ -138,6 +143,7 @@ lattice_domain::lattice_domain(const environment& env, const primitive_set& prim
     a.body_begin = static_cast<std::uint32_t>(offsets_.size());
     append(cells[i].body);
     a.body_end = static_cast<std::uint32_t>(offsets_.size());
+    a.reach = static_cast<std::uint8_t>(std::min(reach, 255));
     into_[a.end_heading].push_back(a);
     all_.push_back(a);
     actions_[a.start_heading].push_back(a);

@@ -12,6 +12,7 @@ namespace mhs::lattice {
 /// One move of the relaxed 2D graph: what every action with this displacement shares.
 struct relaxed_move {
   std::int32_t target = 0;
+  std::uint8_t reach = 0; ///< the largest |dx| or |dy| of its cells
   int dx = 0, dy = 0;
   float direction = 0; ///< atan2(dy, dx)
   double base = lattice_domain::infinite;
@@ -101,6 +102,7 @@ std::vector<relaxed_move> relaxed_moves(const lattice_domain& d) {
     if (!seen[key]) {
       seen[key] = true;
       m.target = a.target;
+      m.reach = a.reach;
       m.dx = a.dx;
       m.dy = a.dy;
       m.direction = static_cast<float>(std::atan2(a.dy, a.dx));
@@ -149,6 +151,7 @@ relaxed_cost_to_go::relaxed_cost_to_go(const lattice_domain& d, int gx, int gy, 
 }
 
 double relaxed_cost_to_go::move_cost(const relaxed_move& m, std::int32_t u) const {
+  if (domain_->quiet()[static_cast<std::size_t>(u)] > m.reach) return m.base; // nothing to test
   const std::uint8_t* c = domain_->padded_costs().data() + u;
   const std::uint8_t ct = domain_->center_threshold(), bt = domain_->body_threshold();
   std::uint8_t worst = 0;
@@ -239,7 +242,8 @@ euclidean_cost_to_go::euclidean_cost_to_go(const lattice_domain& d, int gx, int 
 }
 
 double euclidean_cost_to_go::operator()(lattice_domain::state_type s) const {
-  return per_cell_ * std::hypot(domain_->x_of(s) - gx_, domain_->y_of(s) - gy_);
+  const int dx = domain_->x_of(s) - gx_, dy = domain_->y_of(s) - gy_;
+  return per_cell_ * std::sqrt(static_cast<double>(dx * dx + dy * dy)); // exact squares: no hypot
 }
 
 free_space_cost_to_go::free_space_cost_to_go(const lattice_domain& d, int gx, int gy, int gh,

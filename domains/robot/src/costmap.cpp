@@ -10,6 +10,30 @@
 
 namespace mhs::robot {
 
+std::vector<std::uint8_t> quiet_distance(const std::vector<std::uint8_t>& cost, int width, int height) {
+  std::vector<std::uint8_t> d(cost.size());
+  const auto at = [&](int x, int y) -> std::uint8_t& { return d[static_cast<std::size_t>(y) * width + x]; };
+  // Outside the grid counts as not free, so the border cells read 0 or 1.
+  const auto get = [&](int x, int y) -> int {
+    return x < 0 || y < 0 || x >= width || y >= height ? 0 : at(x, y);
+  };
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      if (cost[static_cast<std::size_t>(y) * width + x] != 0) {
+        at(x, y) = 0;
+        continue;
+      }
+      const int v = 1 + std::min({get(x - 1, y), get(x - 1, y - 1), get(x, y - 1), get(x + 1, y - 1)});
+      at(x, y) = static_cast<std::uint8_t>(std::min(v, 255));
+    }
+  for (int y = height - 1; y >= 0; --y)
+    for (int x = width - 1; x >= 0; --x) {
+      const int v = 1 + std::min({get(x + 1, y), get(x + 1, y + 1), get(x, y + 1), get(x - 1, y + 1)});
+      at(x, y) = static_cast<std::uint8_t>(std::min<int>(at(x, y), std::min(v, 255)));
+    }
+  return d;
+}
+
 costmap resample_max(const costmap& m, double new_cell_size) {
   costmap r;
   r.cell_size = new_cell_size;

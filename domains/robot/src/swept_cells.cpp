@@ -14,13 +14,14 @@ double point_segment_distance(point2 p, point2 a, point2 b) {
   const double len2 = dx * dx + dy * dy;
   double t = len2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
   t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
+  const double ex = p.x - (a.x + t * dx), ey = p.y - (a.y + t * dy);
+  return std::sqrt(ex * ex + ey * ey); // not hypot: no overflow to guard against, 5x cheaper
 }
 
 double point_square_distance(point2 p, cell2 c) {
   const double dx = std::max({c.x - p.x, 0.0, p.x - (c.x + 1.0)});
   const double dy = std::max({c.y - p.y, 0.0, p.y - (c.y + 1.0)});
-  return std::hypot(dx, dy);
+  return std::sqrt(dx * dx + dy * dy);
 }
 
 /// Clips segment [a, b] to the closed square of c (Liang-Barsky): the parameter range [t0, t1],

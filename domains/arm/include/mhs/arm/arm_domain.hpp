@@ -7,8 +7,10 @@
 // (closed squares: a link that clips a corner is blocked). A step is valid when the whole motion
 // is: the arm is checked at the middle of the step with every link grown by the farthest any of
 // its points moves in that half (L_i * delta_i / 2 of the interval), and an interval whose
-// check fails is halved until it passes, or until it touches, or is shorter than 1e-4 cells
-// (counted as a collision). So an accepted motion is collision-free over its whole sweep.
+// check fails is halved until it passes, or until it touches, or until that growth is under
+// min_clearance (counted as a collision: a step that passes closer than 1/100 cell to a blocked
+// cell without touching it is refused). So an accepted motion is collision-free over its whole
+// sweep.
 // Costs O(N * cells along the links) per step checked.
 #pragma once
 
@@ -41,6 +43,8 @@ public:
   using key_type = arm_state;
   using key_hash = arm_state_hash;
   using cost_type = double;
+
+  static constexpr double min_clearance = 0.01; ///< cells; see the header comment
 
   explicit arm_domain(const arm_environment& env);
 

@@ -49,6 +49,7 @@ public:
     double base_cost = 0;        ///< the cost before the map's multiplier
     std::uint32_t cost_begin = 0, center_begin = 0, body_begin = 0, body_end = 0; ///< into offsets
     std::uint32_t primitive = 0; ///< index in the primitive set
+    std::uint8_t reach = 0;      ///< the largest |dx| or |dy| of any cell it checks
   };
 
   lattice_domain(const environment& env, const primitive_set& prims, const robot::footprint& shape,
@@ -80,6 +81,8 @@ public:
 
   /// The cost of action a from padded cell c, or infinite when a cell it needs is blocked.
   double cost_from(const action& a, std::int32_t c) const {
+    // Every cell within the action's reach is free and costs nothing: no cell to test.
+    if (quiet_[static_cast<std::size_t>(c)] > a.reach) return a.base_cost;
     std::uint8_t worst = 0;
     const std::uint8_t* m = cost_.data() + c;
     for (std::uint32_t i = a.cost_begin; i < a.center_begin; ++i) {
@@ -117,6 +120,8 @@ public:
   const std::vector<action>& all_actions() const { return all_; }
   const std::vector<std::int32_t>& offsets() const { return offsets_; }
   const std::vector<std::uint8_t>& padded_costs() const { return cost_; }
+  /// robot::quiet_distance of the padded map (0 wherever a threshold is 0: nothing is free).
+  const std::vector<std::uint8_t>& quiet() const { return quiet_; }
   bool multiplied() const { return multiplied_; }
   std::uint8_t center_threshold() const { return center_threshold_; }
   std::uint8_t body_threshold() const { return body_threshold_; }
@@ -140,6 +145,7 @@ private:
   std::uint8_t center_threshold_ = 0, body_threshold_ = 0;
   bool multiplied_ = true;
   std::vector<std::uint8_t> cost_; ///< padded map
+  std::vector<std::uint8_t> quiet_;
   std::vector<std::int32_t> offsets_;
   std::vector<action> all_;
   std::vector<std::vector<action>> actions_;        ///< by start heading

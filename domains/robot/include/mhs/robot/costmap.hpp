@@ -36,6 +36,12 @@ struct costmap {
   double center_y(int y) const { return origin_y + (y + 0.5) * cell_size; }
 };
 
+/// The chessboard distance transform of a row-major grid: for each cell, the Chebyshev distance
+/// (in cells, saturating at 255) to the nearest cell whose cost is not 0; 0 on such cells. A value
+/// above r says every cell within r of it (on both axes) is free and costs nothing, which lets a
+/// motion of reach r skip its cell tests. Two passes, O(cells).
+std::vector<std::uint8_t> quiet_distance(const std::vector<std::uint8_t>& cost, int width, int height);
+
 /// The map at another cell size: each new cell takes the largest cost of the old cells it
 /// overlaps (by positive area); a new cell that reaches past the old map counts what lies outside
 /// as unknown. The new map has the same origin.

@@ -15,6 +15,7 @@ namespace mhs::robot {
 struct plan_outcome {
   std::string status = "no_solution"; ///< solved | no_solution | stopped | invalid_input
   std::string stopped_by, error;
+  std::string proof; ///< what proves a no_solution without a search (empty otherwise)
   double cost = 0.0;
   double bound = 1.0; ///< the planner's suboptimality bound
   std::uint64_t expanded_states = 0, generated = 0;
@@ -31,6 +32,11 @@ struct plan_outcome {
     expansions_per_queue = r.stats.expansions_per_queue;
     nodes = r.stats.nodes;
     if (r.solved()) cost = static_cast<double>(r.cost);
+  }
+  /// Marks the plan unsolvable, proved by `why` before any search.
+  void proved_unsolvable(std::string why) {
+    status = "no_solution";
+    proof = std::move(why);
   }
   /// Marks the plan invalid input, with a one-line message.
   void invalid(std::string message) {
