@@ -14,7 +14,7 @@ function(mhs_test name)
                        PROPERTIES LABELS "slow")
 endfunction()
 
-mhs_test(search_tests search/open_list_test.cpp search/engines_test.cpp)
+mhs_test(search_tests search/open_list_test.cpp search/engines_test.cpp search/node_table_test.cpp)
 mhs_test(grid_tests grid/movingai_test.cpp grid/grid_search_test.cpp grid/bgl_test.cpp)
 mhs_test(puzzle_tests puzzle/puzzle_test.cpp)
 mhs_test(heuristics_tests heuristics/reeds_shepp_test.cpp heuristics/fast_atan2_test.cpp)

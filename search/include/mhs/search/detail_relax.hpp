@@ -44,11 +44,14 @@ relax(Table& table, const typename Table::key_type& k, const typename Table::sta
   if (!(g < old.g)) return {existing, false, false};
   constexpr bool same_state = std::same_as<typename Table::state_type, typename Table::key_type>;
   if (old.flags & flag_expanded) {
-    if constexpr (!Reopen) return {existing, false, false};
-    node n{s, g, old.h, parent, old.flags};
-    n.flags &= static_cast<std::uint8_t>(~flag_expanded);
-    if constexpr (!same_state) eval_h(s, n.h);
-    return {table.add(k, std::move(n)), true, false};
+    if constexpr (!Reopen) {
+      return {existing, false, false};
+    } else {
+      node n{s, g, old.h, parent, old.flags};
+      n.flags &= static_cast<std::uint8_t>(~flag_expanded);
+      if constexpr (!same_state) eval_h(s, n.h);
+      return {table.replace(k, std::move(n)), true, false};
+    }
   }
   old.g = g;
   old.parent = parent;

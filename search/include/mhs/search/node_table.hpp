@@ -69,24 +69,39 @@ private:
 
 /// Key -> index map for arbitrary hashable keys. Keys are read back from the owner's key vector;
 /// each slot keeps the node index and 32 bits of the key's mixed hash, so a probe compares keys
-/// only when the hashes agree, and growing re-places slots without reading a single key (the
-/// rehash is a sequential pass, which keeps a time limit from being overshot by a big table).
+/// only when the hashes agree. Growing is incremental: a table twice the size takes new keys at
+/// once, and every later assignment moves a few slots of the old one across (a moved slot
+/// becomes a tombstone, so probes of the old table still pass it). The old table is empty well
+/// before the new one fills, so no single assignment pauses for a whole rehash, which a time
+/// limit would feel as an overshoot of tens of milliseconds.
 template <class Key, class Hash> class hashed_key_index {
 public:
   template <class Keys> node_index find(const Key& k, const Keys& keys) const {
     if (slots_.empty()) return no_node;
     const std::uint32_t tag = tag_of(k);
+    // The new table has no tombstones: its probe is the plain one.
     for (std::size_t i = tag & mask_;; i = (i + 1) & mask_) {
       const slot& s = slots_[i];
-      if (s.node == no_node) return no_node;
+      if (s.node == no_node) break;
       if (s.tag == tag && keys[s.node] == k) return s.node;
     }
+    return old_.empty() ? no_node : probe_old(tag, k, keys);
+  }
+
+  /// Adds k -> n for a key known to be absent: no key is compared, no old slot searched.
+  void insert_absent(const Key& k, node_index n) {
+    if ((count_ + 1) * 4 > slots_.size() * 3) grow();
+    migrate(moves_per_assignment);
+    place({n, tag_of(k)});
+    ++count_;
   }
 
   /// Points k at node n (k may or may not be present already).
   template <class Keys> void assign(const Key& k, node_index n, const Keys& keys) {
     if ((count_ + 1) * 4 > slots_.size() * 3) grow();
+    migrate(moves_per_assignment);
     const std::uint32_t tag = tag_of(k);
+    if (!old_.empty()) take_from_old(tag, k, keys);
     for (std::size_t i = tag & mask_;; i = (i + 1) & mask_) {
       slot& s = slots_[i];
       if (s.node == no_node) {
@@ -106,6 +121,11 @@ private:
     node_index node = no_node;
     std::uint32_t tag = 0;
   };
+  static constexpr node_index moved = no_node - 1; ///< a migrated slot of the old table
+  /// The old table has 3/4 of its slots' worth of keys when the new one (twice its size) opens,
+  /// and the new one takes 3/4 of its own before the next growth: 2 moves an assignment would
+  /// just empty the old table in time; 4 leave room.
+  static constexpr std::size_t moves_per_assignment = 4;
 
   static std::uint32_t tag_of(const Key& k) {
     // Fibonacci mixing guards against weak std::hash implementations (identity on integers).
@@ -113,22 +133,61 @@ private:
     return static_cast<std::uint32_t>(h >> 32 ^ h);
   }
 
-  void grow() {
-    std::vector<slot> old = std::move(slots_);
-    slots_.assign(old.empty() ? 1024 : old.size() * 2, slot{});
-    mask_ = slots_.size() - 1;
-    for (const slot& s : old) {
-      if (s.node == no_node) continue;
-      std::size_t i = s.tag & mask_;
-      while (slots_[i].node != no_node)
-        i = (i + 1) & mask_;
-      slots_[i] = s;
+  template <class Keys> node_index probe_old(std::uint32_t tag, const Key& k, const Keys& keys) const {
+    const std::size_t mask = old_.size() - 1;
+    for (std::size_t i = tag & mask;; i = (i + 1) & mask) {
+      const slot& s = old_[i];
+      if (s.node == no_node) return no_node;
+      if (s.node != moved && s.tag == tag && keys[s.node] == k) return s.node;
     }
   }
 
-  std::vector<slot> slots_;
+  void place(slot s) {
+    std::size_t i = s.tag & mask_;
+    while (slots_[i].node != no_node)
+      i = (i + 1) & mask_;
+    slots_[i] = s;
+  }
+
+  /// Moves key k from the old table into the new one, if it is still in the old one.
+  template <class Keys> void take_from_old(std::uint32_t tag, const Key& k, const Keys& keys) {
+    const std::size_t mask = old_.size() - 1;
+    for (std::size_t i = tag & mask;; i = (i + 1) & mask) {
+      slot& s = old_[i];
+      if (s.node == no_node) return;
+      if (s.node != moved && s.tag == tag && keys[s.node] == k) {
+        place(s);
+        s.node = moved;
+        return;
+      }
+    }
+  }
+
+  /// Moves up to `budget` slots of the old table across; frees it once it is drained.
+  void migrate(std::size_t budget) {
+    if (old_.empty()) return;
+    for (; budget > 0 && next_ < old_.size(); ++next_) {
+      slot& s = old_[next_];
+      if (s.node == no_node || s.node == moved) continue;
+      place(s);
+      s.node = moved;
+      --budget;
+    }
+    if (next_ == old_.size()) old_ = {};
+  }
+
+  void grow() {
+    migrate(old_.size()); // a growth before the last one drained: finish it (not reached)
+    old_ = std::move(slots_);
+    next_ = 0;
+    slots_.assign(old_.empty() ? 1024 : old_.size() * 2, slot{});
+    mask_ = slots_.size() - 1;
+  }
+
+  std::vector<slot> slots_, old_;
   std::size_t mask_ = 0;
-  std::size_t count_ = 0;
+  std::size_t next_ = 0;  ///< the next old slot to move
+  std::size_t count_ = 0; ///< keys in both tables
 };
 
 /// The types both node tables name.
@@ -183,24 +242,30 @@ public:
     }
   }
 
-  /// Appends a node and makes it the owner of key k (replacing any earlier owner).
-  node_index add(const key_type& k, node n) {
-    const auto i = static_cast<node_index>(nodes_.size());
-    nodes_.push_back(std::move(n));
-    keys_.push_back(k);
-    if constexpr (dense_key_problem<P>) {
-      dense_[static_cast<std::size_t>(k)] = i;
-    } else {
-      hashed_.assign(k, i, keys_);
-    }
-    return i;
-  }
+  /// Appends a node for key k, which has no node yet.
+  node_index add(const key_type& k, node n) { return append(k, std::move(n), true); }
+  /// Appends a node and makes it the owner of key k in place of the node that had it.
+  node_index replace(const key_type& k, node n) { return append(k, std::move(n), false); }
 
   node& operator[](node_index i) { return nodes_[i]; }
   const node& operator[](node_index i) const { return nodes_[i]; }
   std::size_t size() const { return nodes_.size(); }
 
 private:
+  node_index append(const key_type& k, node n, bool fresh) {
+    const auto i = static_cast<node_index>(nodes_.size());
+    nodes_.push_back(std::move(n));
+    keys_.push_back(k);
+    if constexpr (dense_key_problem<P>) {
+      dense_[static_cast<std::size_t>(k)] = i;
+    } else if (fresh) {
+      hashed_.insert_absent(k, i);
+    } else {
+      hashed_.assign(k, i, keys_);
+    }
+    return i;
+  }
+
   detail::block_vector<node> nodes_;
   detail::block_vector<key_type> keys_; // key of every node, for hashing and for clear()
   std::vector<node_index> dense_;
