@@ -40,7 +40,8 @@ int run_arm(const arm_args& a) {
             << " with " << names[which] << "; " << env.link_lengths.size() << " links, cost "
             << std::setprecision(0) << r.cost << std::setprecision(2) << " steps; "
             << r.expanded_states << " expansions; " << r.time_ms << " ms"
-            << (r.stopped_by.empty() ? "" : " (stopped by " + r.stopped_by + ")") << "\n";
+            << (r.stopped_by.empty() ? "" : " (stopped by " + r.stopped_by + ")")
+            << (r.proof.empty() ? "" : " (proof: " + r.proof + ")") << "\n";
   return r.status == "solved" ? 0 : 1;
 }
 
