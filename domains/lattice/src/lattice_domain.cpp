@@ -3,19 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <numbers>
 
 #include "mhs/common/input_error.hpp"
 
 namespace mhs::lattice {
 
 namespace {
-
-constexpr double pi = 3.141592653589793238462643383279502884;
-
-/// SBPL's CONTXY2DISC.
-int cont_to_disc(double x, double cell) {
-  return x >= 0 ? static_cast<int>(x / cell) : static_cast<int>(x / cell) - 1;
-}
 
 double linear_distance(const primitive& p) {
   double d = 0;
@@ -39,7 +33,7 @@ primitive_cells cells_of(const primitive& p, const primitive_set& s, const robot
   out.cost.push_back({0, 0});
   out.cost.push_back({p.dx, p.dy});
   for (const pose2& q : p.poses)
-    out.cost.push_back({cont_to_disc(q.x + half, res), cont_to_disc(q.y + half, res)});
+    out.cost.push_back({sbpl_cell_index(q.x + half, res), sbpl_cell_index(q.y + half, res)});
   robot::sort_unique(out.cost);
   std::vector<robot::pose_cells> motion;
   motion.reserve(p.poses.size());
@@ -70,7 +64,7 @@ long long sbpl_base_cost(const primitive& p, const primitive_set& s, double v, d
   const double angular_distance = std::fabs(min_unsigned_angle_diff(
       s.heading_angles[static_cast<std::size_t>(p.end_heading)],
       s.heading_angles[static_cast<std::size_t>(p.start_heading)]));
-  const double angular_time = angular_distance / ((pi / 4.0) / t45);
+  const double angular_time = angular_distance / ((std::numbers::pi / 4.0) / t45);
   const long long cost = static_cast<long long>(std::ceil(1000 * std::max(linear_time, angular_time)));
   return cost * p.cost_mult;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <numbers>
 #include <queue>
 #include <utility>
 
@@ -90,7 +91,6 @@ std::vector<relaxed_move> without_dominated(std::vector<relaxed_move> moves, boo
 
 std::vector<relaxed_move> relaxed_moves(const lattice_domain& d) {
   std::map<std::pair<int, int>, relaxed_move> by_offset;
-  std::map<std::pair<int, int>, bool> seen;
   const auto& off = d.offsets();
   for (const auto& a : d.all_actions()) {
     if (a.dx == 0 && a.dy == 0) continue; // turning in place leaves the 2D cost unchanged
@@ -98,9 +98,9 @@ std::vector<relaxed_move> relaxed_moves(const lattice_domain& d) {
     std::vector<std::int32_t> cost = sorted(off, a.cost_begin, a.center_begin);
     std::vector<std::int32_t> center = sorted(off, a.cost_begin, a.body_begin);
     std::vector<std::int32_t> body = sorted(off, a.body_begin, a.body_end);
-    relaxed_move& m = by_offset[key];
-    if (!seen[key]) {
-      seen[key] = true;
+    const auto [it, first] = by_offset.try_emplace(key);
+    relaxed_move& m = it->second;
+    if (first) {
       m.target = a.target;
       m.reach = a.reach;
       m.dx = a.dx;
@@ -151,19 +151,7 @@ relaxed_cost_to_go::relaxed_cost_to_go(const lattice_domain& d, int gx, int gy, 
 }
 
 double relaxed_cost_to_go::move_cost(const relaxed_move& m, std::int32_t u) const {
-  if (domain_->quiet()[static_cast<std::size_t>(u)] > m.reach) return m.base; // nothing to test
-  const std::uint8_t* c = domain_->padded_costs().data() + u;
-  const std::uint8_t ct = domain_->center_threshold(), bt = domain_->body_threshold();
-  std::uint8_t worst = 0;
-  for (const std::int32_t o : m.cost) {
-    if (c[o] >= ct) return lattice_domain::infinite;
-    worst = std::max(worst, c[o]);
-  }
-  for (const std::int32_t o : m.center)
-    if (c[o] >= ct) return lattice_domain::infinite;
-  for (const std::int32_t o : m.body)
-    if (c[o] >= bt) return lattice_domain::infinite;
-  return domain_->multiplied() ? m.base * (worst + 1) : m.base;
+  return domain_->cost_over(u, {m.reach, m.base, m.cost, m.center, m.body});
 }
 
 bool relaxed_cost_to_go::step() const {
@@ -220,7 +208,7 @@ double least_cost_per_radian(const lattice_domain& d) {
 double turn_to_face(const lattice_domain& d, lattice_domain::state_type s, double direction) {
   const double heading = d.primitives().heading_angles[static_cast<std::size_t>(d.heading_of(s))];
   return std::min(min_unsigned_angle_diff(heading, direction),
-                  min_unsigned_angle_diff(heading, direction + 3.141592653589793));
+                  min_unsigned_angle_diff(heading, direction + std::numbers::pi));
 }
 
 double relaxed_cost_to_go::at_cell(int x, int y) const {

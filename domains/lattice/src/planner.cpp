@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <tuple>
 
@@ -54,7 +55,7 @@ void fill_path(const lattice_domain& d, plan_result& out) {
         const double len = std::hypot(q.x - p.x, q.y - p.y);
         out.path_length_m += len;
         const int pieces = static_cast<int>(std::ceil(len / cell));
-        const double turn = std::remainder(q.theta - p.theta, 2 * 3.14159265358979323846);
+        const double turn = std::remainder(q.theta - p.theta, 2 * std::numbers::pi);
         for (int k = 1; k < pieces; ++k) {
           const double t = static_cast<double>(k) / pieces;
           out.path.push_back({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y), p.theta + t * turn});

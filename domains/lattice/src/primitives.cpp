@@ -12,9 +12,14 @@
 namespace mhs::lattice {
 
 namespace {
-// SBPL's constant, so angle arithmetic (and so costs) agree to the last bit.
-constexpr double pi = 3.141592653589793238462643383279502884;
+// SBPL's PI_CONST is this double to the last bit, so angle arithmetic (and costs) agree.
+constexpr double pi = std::numbers::pi;
+static_assert(pi == 3.141592653589793238462643383279502884);
 } // namespace
+
+int sbpl_cell_index(double x, double cell) {
+  return x >= 0 ? static_cast<int>(x / cell) : static_cast<int>(x / cell) - 1;
+}
 
 double normalize_angle(double a) {
   // SBPL's int cast of a / 2 pi, as trunc: the same value, and no overflow for huge angles.
@@ -91,11 +96,6 @@ bool moves_backwards(const primitive& p) {
   return false;
 }
 
-/// SBPL's CONTXY2DISC.
-int cont_to_disc(double x, double cell) {
-  return x >= 0 ? static_cast<int>(x / cell) : static_cast<int>(x / cell) - 1;
-}
-
 void check_coverage(const primitive_set& s) {
   std::vector<int> per_heading(static_cast<std::size_t>(s.num_headings), 0);
   for (const auto& p : s.primitives)
@@ -165,8 +165,8 @@ private:
     // with the end heading.
     const double half = s.resolution / 2.0;
     const pose2& last = p.poses.back();
-    if (cont_to_disc(half + last.x, s.resolution) != p.dx ||
-        cont_to_disc(half + last.y, s.resolution) != p.dy || s.heading_of(last.theta) != p.end_heading)
+    if (sbpl_cell_index(half + last.x, s.resolution) != p.dx ||
+        sbpl_cell_index(half + last.y, s.resolution) != p.dy || s.heading_of(last.theta) != p.end_heading)
       in_.fail("primitive " + std::to_string(id) + ": its last pose does not match endpose_c");
     return p;
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace mhs::robot {
 
@@ -31,7 +32,7 @@ std::vector<point2> placed_polygon(const footprint& f, double cell, const pose_c
 }
 
 double angle_step(double from, double to) {
-  double d = std::remainder(to - from, 2.0 * 3.14159265358979323846);
+  double d = std::remainder(to - from, 2.0 * std::numbers::pi);
   return d;
 }
 

@@ -19,6 +19,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "mhs/lattice/environment.hpp"
@@ -79,22 +80,39 @@ public:
     }
   }
 
-  /// The cost of action a from padded cell c, or infinite when a cell it needs is blocked.
-  double cost_from(const action& a, std::int32_t c) const {
-    // Every cell within the action's reach is free and costs nothing: no cell to test.
-    if (quiet_[static_cast<std::size_t>(c)] > a.reach) return a.base_cost;
+  /// What a motion from a cell must find: its base cost, its reach (the largest |dx| or |dy| of
+  /// its cells) and its cells as offsets: those SBPL's cost reads, the rest of the centre's, the
+  /// footprint's.
+  struct cell_test {
+    std::uint8_t reach;
+    double base;
+    std::span<const std::int32_t> cost, center, body;
+  };
+
+  /// The cost of a motion from padded cell c, or infinite when a cell it needs is blocked. The
+  /// one cell test, for the actions and for the relaxed moves of the 2D table alike.
+  double cost_over(std::int32_t c, const cell_test& t) const {
+    // Every cell within the motion's reach is free and costs nothing: no cell to test.
+    if (quiet_[static_cast<std::size_t>(c)] > t.reach) return t.base;
     std::uint8_t worst = 0;
     const std::uint8_t* m = cost_.data() + c;
-    for (std::uint32_t i = a.cost_begin; i < a.center_begin; ++i) {
-      const std::uint8_t v = m[offsets_[i]];
+    for (const std::int32_t o : t.cost) {
+      const std::uint8_t v = m[o];
       if (v >= center_threshold_) return infinite;
       worst = v > worst ? v : worst;
     }
-    for (std::uint32_t i = a.center_begin; i < a.body_begin; ++i)
-      if (m[offsets_[i]] >= center_threshold_) return infinite;
-    for (std::uint32_t i = a.body_begin; i < a.body_end; ++i)
-      if (m[offsets_[i]] >= body_threshold_) return infinite;
-    return multiplied_ ? a.base_cost * (worst + 1) : a.base_cost;
+    for (const std::int32_t o : t.center)
+      if (m[o] >= center_threshold_) return infinite;
+    for (const std::int32_t o : t.body)
+      if (m[o] >= body_threshold_) return infinite;
+    return multiplied_ ? t.base * (worst + 1) : t.base;
+  }
+
+  /// The cost of action a from padded cell c, or infinite when a cell it needs is blocked.
+  double cost_from(const action& a, std::int32_t c) const {
+    const std::int32_t* o = offsets_.data();
+    return cost_over(c, {a.reach, a.base_cost, {o + a.cost_begin, o + a.center_begin},
+                         {o + a.center_begin, o + a.body_begin}, {o + a.body_begin, o + a.body_end}});
   }
 
   // Coordinates: map cells (x, y) and heading bins.
@@ -120,8 +138,6 @@ public:
   const std::vector<action>& all_actions() const { return all_; }
   const std::vector<std::int32_t>& offsets() const { return offsets_; }
   const std::vector<std::uint8_t>& padded_costs() const { return cost_; }
-  /// robot::quiet_distance of the padded map (0 wherever a threshold is 0: nothing is free).
-  const std::vector<std::uint8_t>& quiet() const { return quiet_; }
   bool multiplied() const { return multiplied_; }
   std::uint8_t center_threshold() const { return center_threshold_; }
   std::uint8_t body_threshold() const { return body_threshold_; }
@@ -145,7 +161,7 @@ private:
   std::uint8_t center_threshold_ = 0, body_threshold_ = 0;
   bool multiplied_ = true;
   std::vector<std::uint8_t> cost_; ///< padded map
-  std::vector<std::uint8_t> quiet_;
+  std::vector<std::uint8_t> quiet_; ///< robot::quiet_distance of cost_ (0 if a threshold is 0)
   std::vector<std::int32_t> offsets_;
   std::vector<action> all_;
   std::vector<std::vector<action>> actions_;        ///< by start heading

@@ -51,6 +51,9 @@ struct primitive_set {
 /// Nav2's lattice planner reverses with its forward-only files.
 void add_reverse_primitives(primitive_set& s);
 
+/// SBPL's CONTXY2DISC: the cell index of a coordinate (metres) on cells of this size.
+int sbpl_cell_index(double x, double cell);
+
 /// SBPL's angle normalisation to [0, 2 pi).
 double normalize_angle(double a);
 /// SBPL's smallest unsigned difference of two angles, in [0, pi].
