@@ -26,18 +26,18 @@ int run_arm(const arm_args& a) {
   const arm::arm_environment env = arm::load_robarm(a.env_path);
   static const arm::planner_kind kinds[] = {arm::planner_kind::astar, arm::planner_kind::wastar,
                                             arm::planner_kind::smha, arm::planner_kind::imha};
-  static const char* names[] = {"astar", "wastar", "smha", "imha"};
   const int which = static_cast<int>(a.planner.which);
+  const std::string name = planner_name(a.planner.which);
   arm::plan_request req{kinds[which], a.planner.w1, a.planner.w2, stop_for(a.planner, 96 + 2 * env.link_lengths.size())};
   const arm::plan_result r = arm::plan(env, req);
-  if (!a.json_path.empty()) write_file(a.json_path, arm::plan_json(r, env, names[which]));
+  if (!a.json_path.empty()) write_file(a.json_path, arm::plan_json(r, env, name));
   if (r.status == "invalid_input") {
     std::cerr << "mhs: " << r.error << "\n";
     return 2;
   }
-  if (!a.svg_path.empty()) write_file(a.svg_path, arm::plan_svg(r, env, names[which]));
+  if (!a.svg_path.empty()) write_file(a.svg_path, arm::plan_svg(r, env, name));
   std::cerr << std::fixed << std::setprecision(2) << "mhs arm: " << a.env_path << ": " << r.status
-            << " with " << names[which] << "; " << env.link_lengths.size() << " links, cost "
+            << " with " << name << "; " << env.link_lengths.size() << " links, cost "
             << std::setprecision(0) << r.cost << std::setprecision(2) << " steps; "
             << r.expanded_states << " expansions; " << r.time_ms << " ms"
             << (r.stopped_by.empty() ? "" : " (stopped by " + r.stopped_by + ")")

@@ -43,6 +43,8 @@ struct planner_options {
   double max_memory_gib = 4.0; ///< search nodes are counted against this
 };
 void add_planner_options(CLI::App& cmd, planner_options& o, bool with_bidirectional);
+/// The name --planner takes for p.
+std::string planner_name(planner p);
 
 /// Writes a whole output file; throws mhs::input_error ("PATH: cannot write output file").
 void write_file(const std::string& path, const std::string& text);

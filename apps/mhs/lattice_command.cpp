@@ -66,11 +66,6 @@ lattice::planner_kind kind_of(planner p) {
   return lattice::planner_kind::astar;
 }
 
-const char* planner_name(planner p) {
-  static const char* names[] = {"astar", "wastar", "smha", "imha", "bidirectional"};
-  return names[static_cast<int>(p)];
-}
-
 int run_lattice(lattice_args& a) {
   for (const auto& p : {a.json_path, a.svg_path})
     if (!p.empty() && !std::ofstream(p, std::ios::app))

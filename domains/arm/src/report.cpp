@@ -3,17 +3,14 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "mhs/common/report_header.hpp"
 #include "mhs/robot/svg_map.hpp"
 
 namespace mhs::arm {
 
 std::string plan_json(const plan_result& r, const arm_environment& env, const std::string& planner) {
   nlohmann::ordered_json j;
-  j["status"] = r.status;
-  if (!r.error.empty()) j["error"] = r.error;
-  if (!r.stopped_by.empty()) j["stopped_by"] = r.stopped_by;
-  if (!r.proof.empty()) j["proof"] = r.proof;
-  j["planner"] = planner;
+  write_plan_header(j, r, planner);
   j["environment"] = env.source;
   j["links"] = env.link_lengths.size();
   j["cost"] = static_cast<long long>(std::llround(r.cost)); // joint steps

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "mhs/common/report_header.hpp"
 #include "mhs/robot/svg_map.hpp"
 
 namespace mhs::lattice {
@@ -27,10 +28,7 @@ nlohmann::ordered_json footprint_json(const robot::footprint& f) {
 
 std::string plan_json(const plan_result& r, const report_context& c) {
   nlohmann::ordered_json j;
-  j["status"] = r.status;
-  if (!r.error.empty()) j["error"] = r.error;
-  if (!r.stopped_by.empty()) j["stopped_by"] = r.stopped_by;
-  j["planner"] = c.planner;
+  write_plan_header(j, r, c.planner);
   j["environment"] = c.env ? c.env->source : "";
   j["primitives"] = c.primitives_file;
   j["cost_model"] = c.cost_model;

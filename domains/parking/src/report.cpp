@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "mhs/common/report_header.hpp"
 #include "mhs/parking/collision.hpp"
 
 namespace mhs::parking {
@@ -12,11 +13,7 @@ namespace mhs::parking {
 std::string plan_json(const plan_result& r, const std::string& planner,
                       const std::string& case_name, const vehicle& v) {
   nlohmann::ordered_json j;
-  j["status"] = r.status;
-  if (!r.error.empty()) j["error"] = r.error;
-  if (!r.stopped_by.empty()) j["stopped_by"] = r.stopped_by;
-  if (!r.proof.empty()) j["proof"] = r.proof;
-  j["planner"] = planner;
+  write_plan_header(j, r, planner);
   j["case"] = case_name;
   j["vehicle"] = {{"wheelbase", v.wheelbase},
                   {"front_overhang", v.front_overhang},
