@@ -47,12 +47,8 @@ primitive_cells cells_of(const primitive& p, const primitive_set& s, const robot
   out.center = not_in(robot::swept_cells(robot::footprint::make_point(), res, motion), out.cost);
   if (shape.shape != robot::footprint::kind::point) {
     out.body = robot::swept_cells(shape, res, motion);
-    if (body_implied_by_center) {
-      out.body = not_in(out.body, out.cost);
-      std::vector<robot::cell2> center = out.center;
-      robot::sort_unique(center);
-      out.body = not_in(out.body, center);
-    }
+    if (body_implied_by_center) // cost and center are sorted: set_difference keeps order
+      out.body = not_in(not_in(out.body, out.cost), out.center);
   }
   return out;
 }

@@ -31,11 +31,6 @@ std::vector<point2> placed_polygon(const footprint& f, double cell, const pose_c
   return out;
 }
 
-double angle_step(double from, double to) {
-  double d = std::remainder(to - from, 2.0 * std::numbers::pi);
-  return d;
-}
-
 } // namespace
 
 std::vector<cell2> swept_cells(const footprint& f, double cell, const std::vector<pose_cells>& motion,
@@ -53,7 +48,7 @@ std::vector<cell2> swept_cells(const footprint& f, double cell, const std::vecto
     case footprint::kind::point: segment_interior_cells(a, b, out); break;
     case footprint::kind::circle: cells_within(a, b, f.radius / cell, out); break;
     case footprint::kind::polygon: {
-      const double turn = angle_step(motion[k].theta, motion[k + 1].theta);
+      const double turn = std::remainder(motion[k + 1].theta - motion[k].theta, 2.0 * std::numbers::pi);
       const double travel = std::hypot(b.x - a.x, b.y - a.y) + f.reach() / cell * std::fabs(turn);
       const int steps = std::max(1, static_cast<int>(std::ceil(travel / slack)));
       for (int i = 0; i <= steps; ++i) {
