@@ -68,8 +68,8 @@ function(mhs_domain name)
   add_library(mhs::${name} ALIAS mhs_${name})
 endfunction()
 
-mhs_domain(grid SOURCES domains/grid/src/movingai.cpp LINKS mhs_search mhs_heuristics mhs_common)
-mhs_domain(puzzle SOURCES domains/puzzle/src/instances.cpp LINKS mhs_search mhs_heuristics mhs_common)
+mhs_domain(grid SOURCES domains/grid/src/movingai.cpp domains/grid/src/scenario_solver.cpp LINKS mhs_search mhs_heuristics mhs_common)
+mhs_domain(puzzle SOURCES domains/puzzle/src/instances.cpp domains/puzzle/src/instance_solver.cpp LINKS mhs_search mhs_heuristics mhs_common)
 mhs_domain(parking
   SOURCES domains/parking/src/vehicle.cpp domains/parking/src/scenario.cpp
           domains/parking/src/occupancy.cpp domains/parking/src/collision.cpp

@@ -8,7 +8,7 @@
 #include "mhs/arm/arm_planner.hpp"
 #include "mhs/arm/report.hpp"
 #include "mhs/common/input_error.hpp"
-#include "run_planner.hpp"
+#include "mhs/search/planner_choice.hpp"
 
 namespace mhs::app {
 
@@ -27,7 +27,7 @@ int run_arm(const arm_args& a) {
   static const arm::planner_kind kinds[] = {arm::planner_kind::astar, arm::planner_kind::wastar,
                                             arm::planner_kind::smha, arm::planner_kind::imha};
   const int which = static_cast<int>(a.planner.which);
-  const std::string name = planner_name(a.planner.which);
+  const std::string name(planner_name(a.planner.which));
   arm::plan_request req{kinds[which], a.planner.w1, a.planner.w2, stop_for(a.planner, 96 + 2 * env.link_lengths.size())};
   const arm::plan_result r = arm::plan(env, req);
   if (!a.json_path.empty()) write_file(a.json_path, arm::plan_json(r, env, name));

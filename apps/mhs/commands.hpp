@@ -9,6 +9,8 @@
 #include <limits>
 #include <string>
 
+#include "mhs/search/planner_choice.hpp"
+
 namespace mhs::parking {
 struct plan_options;
 struct map_options;
@@ -30,21 +32,10 @@ command add_arm_command(CLI::App& app);
 /// its maps (--margin), shared by `mhs plan` and `mhs bench sweep`.
 void add_plan_options(CLI::App& cmd, parking::plan_options& o, parking::map_options& m);
 
-/// Planner names shared by the grid and puzzle commands.
-enum class planner { astar, wastar, smha, imha, bidirectional };
-
-/// The options every subcommand shares: planner and weights, validated by CLI11.
-struct planner_options {
-  planner which = planner::astar;
-  double w1 = 1.0;
-  double w2 = 1.0;
-  double time_limit_s = 10.0; ///< per problem; 0 = none
-  std::uint64_t max_expansions = std::numeric_limits<std::uint64_t>::max();
-  double max_memory_gib = 4.0; ///< search nodes are counted against this
-};
+/// The planners by name, shared with the Python package (mhs/search/planner_choice.hpp).
+using mhs::planner;
+using mhs::planner_options;
 void add_planner_options(CLI::App& cmd, planner_options& o, bool with_bidirectional);
-/// The name --planner takes for p.
-std::string planner_name(planner p);
 
 /// Writes a whole output file; throws mhs::input_error ("PATH: cannot write output file").
 void write_file(const std::string& path, const std::string& text);

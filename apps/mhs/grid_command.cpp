@@ -8,11 +8,8 @@
 
 #include "commands.hpp"
 #include "mhs/common/input_error.hpp"
-#include "mhs/grid/grid_heuristics.hpp"
-#include "mhs/grid/grid_problem.hpp"
 #include "mhs/grid/movingai.hpp"
-#include "mhs/search/bidirectional.hpp"
-#include "run_planner.hpp"
+#include "mhs/grid/scenario_solver.hpp"
 
 namespace mhs::app {
 
@@ -32,11 +29,7 @@ int run_grid(const grid_args& a) {
     csv_file.open(a.csv_path);
     if (!csv_file) throw make_input_error(a.csv_path, 0, "cannot open output file for writing");
   }
-  const grid::grid_problem<grid::connectivity::eight> problem(map);
-  const bool multi = a.planner.which == planner::smha || a.planner.which == planner::imha;
-  std::unique_ptr<grid::differential_tables> pivots;
-  if (multi) pivots = std::make_unique<grid::differential_tables>(map, a.pivots);
-
+  const grid::scenario_solver solver(map, a.planner, a.pivots);
   std::ostringstream out;
   out << "index,cost,optimal,expansions,time_us\n";
   const double bound = bound_of(a.planner);
@@ -45,24 +38,7 @@ int run_grid(const grid_args& a) {
   double total_us = 0;
   for (std::size_t i = 0; i < scen.size(); ++i) {
     const auto& s = scen[i];
-    const std::uint32_t start = problem.cell(s.start_x, s.start_y);
-    const std::uint32_t goal = problem.cell(s.goal_x, s.goal_y);
-    const grid::octile_distance to_goal{{problem.layout(), s.goal_x, s.goal_y}};
-    const auto is_goal = [goal](std::uint32_t c) { return c == goal; };
-    search_result<std::uint32_t, double> r;
-    if (a.planner.which == planner::bidirectional) {
-      const grid::octile_distance to_start{{problem.layout(), s.start_x, s.start_y}};
-      r = bidirectional_search(
-          problem, problem, start, goal, to_goal, to_start,
-          same_key_connector<grid::grid_problem<grid::connectivity::eight>>{&problem},
-          {.weight = a.planner.w1, .stop = stop_for(a.planner, 64)});
-    } else if (multi) {
-      r = run_planner(a.planner, problem, start, is_goal, to_goal,
-                      std::tuple{pivots->to(problem.layout(), s.goal_x, s.goal_y),
-                                 grid::manhattan_distance{{problem.layout(), s.goal_x, s.goal_y}}});
-    } else {
-      r = run_planner(a.planner, problem, start, is_goal, to_goal, std::tuple<>{});
-    }
+    const auto r = solver.solve(s);
     const double us = r.stats.time_ms * 1000.0;
     out << i << ',';
     if (r.solved()) out << std::setprecision(10) << r.cost;
@@ -70,9 +46,7 @@ int run_grid(const grid_args& a) {
         << std::fixed << std::setprecision(1) << us << std::defaultfloat << '\n';
     if (r.solved()) {
       ++solved;
-      // The scen files round to 6 significant digits or 8 decimals.
-      const double tol = 5e-3 + 1e-5 * s.optimal;
-      if (r.cost >= s.optimal - tol && r.cost <= bound * s.optimal + tol) ++within;
+      within += solver.within_bound(r.cost, s.optimal);
     }
     expansions += r.stats.expansions;
     total_us += us;

@@ -11,7 +11,7 @@
 #include "mhs/lattice/planner.hpp"
 #include "mhs/lattice/report.hpp"
 #include "mhs/search/node_table.hpp"
-#include "run_planner.hpp"
+#include "mhs/search/planner_choice.hpp"
 
 namespace mhs::app {
 
@@ -92,7 +92,7 @@ int run_lattice(lattice_args& a) {
   req.record_expanded = a.show_expanded;
   req.backward = a.backward;
   const lattice::plan_result r = lattice::plan(env, prims, req);
-  const lattice::report_context ctx{planner_name(a.planner.which), a.primitives_path, a.cost, &env,
+  const lattice::report_context ctx{std::string(planner_name(a.planner.which)), a.primitives_path, a.cost, &env,
                                     &prims, &req};
   if (!a.json_path.empty()) write_file(a.json_path, lattice::plan_json(r, ctx));
   if (r.status == "invalid_input") {

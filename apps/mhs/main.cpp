@@ -10,25 +10,11 @@
 
 namespace mhs::app {
 
-namespace {
-const std::map<std::string, planner> planner_names{{"astar", planner::astar},
-                                                   {"wastar", planner::wastar},
-                                                   {"smha", planner::smha},
-                                                   {"imha", planner::imha},
-                                                   {"bidirectional", planner::bidirectional}};
-} // namespace
-
-std::string planner_name(planner p) {
-  for (const auto& [name, which] : planner_names)
-    if (which == p) return name;
-  return "";
-}
-
 void add_planner_options(CLI::App& cmd, planner_options& o, bool with_bidirectional) {
   std::vector<std::string> allowed{"astar", "wastar", "smha", "imha"};
   if (with_bidirectional) allowed.push_back("bidirectional");
   cmd.add_option_function<std::string>(
-         "--planner", [&o](const std::string& name) { o.which = planner_names.at(name); },
+         "--planner", [&o](const std::string& name) { o.which = *parse_planner(name); },
          "astar | wastar (weight w1*w2) | smha | imha" +
              std::string(with_bidirectional ? " | bidirectional (A* from both ends, weight w1)"
                                             : ""))

@@ -8,11 +8,8 @@
 
 #include "commands.hpp"
 #include "mhs/common/input_error.hpp"
+#include "mhs/puzzle/instance_solver.hpp"
 #include "mhs/puzzle/instances.hpp"
-#include "mhs/puzzle/puzzle_heuristics.hpp"
-#include "mhs/puzzle/sliding_puzzle.hpp"
-#include "mhs/search/bidirectional.hpp"
-#include "run_planner.hpp"
 
 namespace mhs::app {
 
@@ -40,58 +37,26 @@ std::set<int> parse_ids(const std::string& text) {
   return ids;
 }
 
-template <int N>
 int solve_all(const puzzle_args& a, const std::vector<puzzle::puzzle_instance>& instances,
               const std::set<int>& ids) {
-  using state = puzzle::puzzle_state<N>;
-  const puzzle::sliding_puzzle<N> problem;
-  const state goal = state::goal();
-  const auto is_goal = [&goal](const state& s) { return s == goal; };
   std::cout << "id,cost,optimal,expansions,time_ms,moves\n";
   std::size_t attempted = 0, solved = 0, optimal_matches = 0;
   for (const auto& inst : instances) {
     if (!ids.empty() && !ids.count(inst.id)) continue;
     ++attempted;
-    const state start = state::from(inst.tiles);
-    search_result<state, int> r;
-    if (!puzzle::solvable(start)) {
-      r.status = status::no_solution;
-    } else if (a.planner.which == planner::bidirectional) {
-      // Manhattan distance toward an arbitrary target board.
-      struct to_board {
-        state target;
-        int operator()(const state& s) const {
-          int h = 0;
-          for (int i = 0; i < N * N; ++i) {
-            if (s.tiles[i] == 0) continue;
-            int j = 0;
-            while (target.tiles[j] != s.tiles[i])
-              ++j;
-            h += std::abs(i / N - j / N) + std::abs(i % N - j % N);
-          }
-          return h;
-        }
-      };
-      r = bidirectional_search(problem, problem, start, goal, puzzle::manhattan{}, to_board{start},
-                               same_key_connector<puzzle::sliding_puzzle<N>>{&problem},
-                               {.weight = a.planner.w1, .stop = stop_for(a.planner, 64)});
-    } else {
-      r = run_planner(a.planner, problem, start, is_goal, puzzle::manhattan{},
-                      std::tuple{puzzle::linear_conflict{}, puzzle::manhattan_plus_misplaced{}});
-    }
+    const auto [r, moves, parity] = puzzle::solve_instance(inst, a.planner);
     std::cout << inst.id << ',';
     if (r.solved()) std::cout << r.cost;
     std::cout << ',';
     if (inst.optimal >= 0) std::cout << inst.optimal;
     std::cout << ',' << r.stats.expansions << ',' << std::fixed << std::setprecision(3)
-              << r.stats.time_ms << std::defaultfloat << ','
-              << (r.solved() ? puzzle::moves_of<N>(r.path) : "") << '\n';
+              << r.stats.time_ms << std::defaultfloat << ',' << moves << '\n';
     if (r.solved()) {
       ++solved;
       if (r.cost == inst.optimal) ++optimal_matches;
     } else {
       std::cerr << "mhs puzzle: instance " << inst.id << ": " << to_string(r.status)
-                << (puzzle::solvable(start) ? "" : " (unsolvable parity)")
+                << (parity ? " (unsolvable parity)" : "")
                 << (r.stats.stopped_by == stop_reason::none
                         ? ""
                         : " by " + std::string(to_string(r.stats.stopped_by)))
@@ -106,11 +71,7 @@ int solve_all(const puzzle_args& a, const std::vector<puzzle::puzzle_instance>& 
 int run_puzzle(const puzzle_args& a) {
   const auto instances = puzzle::load_instances(a.path);
   const std::set<int> ids = a.ids.empty() ? std::set<int>{} : parse_ids(a.ids);
-  switch (instances.front().n) {
-  case 3: return solve_all<3>(a, instances, ids);
-  case 4: return solve_all<4>(a, instances, ids);
-  default: return solve_all<5>(a, instances, ids);
-  }
+  return solve_all(a, instances, ids);
 }
 
 } // namespace

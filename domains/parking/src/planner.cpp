@@ -9,7 +9,11 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <string>
+#include <tuple>
+#include <utility>
 
+#include "mhs/common/input_error.hpp"
 #include "mhs/heuristics/combinators.hpp"
 #include "mhs/heuristics/grid_dijkstra.hpp"
 #include "mhs/parking/footprint_reachability.hpp"
@@ -132,10 +136,13 @@ struct rs_heuristic {
 /// What a leg's search does besides searching: records its expanded poses (for pictures), and
 /// after `ask_after` expansions asks whether the goal can be reached at all; `ask` returns true
 /// when it cannot, which cancels the search.
+/// `cancel`, the caller's flag (plan_options::cancel), stops the search as soon as it is set.
 struct leg_hooks {
   std::vector<pose2d>* expanded = nullptr;
   std::uint64_t ask_after = 0;
   std::function<bool()> ask;
+  const std::atomic<bool>* cancel = nullptr;
+  point origin; ///< the lot's local frame in the file's coordinates
 };
 
 struct leg_visitor {
@@ -144,10 +151,44 @@ struct leg_visitor {
   std::uint64_t count = 0;
   void on_expand(const car_state& s, double, std::size_t) {
     if (hooks->expanded) hooks->expanded->push_back(s.pose());
+    if (hooks->cancel && hooks->cancel->load(std::memory_order_relaxed))
+      cancel->store(true, std::memory_order_relaxed);
     if (++count == hooks->ask_after && hooks->ask && hooks->ask())
       cancel->store(true, std::memory_order_relaxed);
   }
 };
+
+/// A caller's heuristic (plan_options::extra_heuristics) as one more queue: it is asked about
+/// poses in the file's coordinates, `origin` away from the lot's local frame.
+struct extra_heuristic {
+  const std::function<double(const pose2d&)>* estimate;
+  point origin;
+  double operator()(const car_state& s) const {
+    return (*estimate)({s.x + origin.x, s.y + origin.y, s.theta});
+  }
+};
+
+/// SMHA* or IMHA* with the given queues.
+template <class Goal, class Anchor, class Queues>
+search_result<car_state, double> run_mha(planner_kind k, const hybrid_domain& d,
+                                         const car_state& start, const Goal& goal_test,
+                                         const Anchor& anchor, const Queues& queues,
+                                         const mha_options& mo, leg_visitor& rec) {
+  if (k == planner_kind::imha) return imha_star(d, start, goal_test, anchor, queues, mo, rec);
+  return smha_star(d, start, goal_test, anchor, queues, mo, rec);
+}
+
+/// SMHA* or IMHA* with the built-in queues and N of the caller's after them.
+template <std::size_t N, class Anchor, class Builtin, std::size_t... I>
+search_result<car_state, double>
+run_with_extras(planner_kind k, const hybrid_domain& d, const car_state& start,
+                const std::function<bool(const car_state&)>& goal_test, const Anchor& anchor,
+                const Builtin& builtin, const plan_options& o, point origin, const mha_options& mo,
+                leg_visitor& rec, std::index_sequence<I...>) {
+  const auto queues =
+      std::tuple_cat(builtin, std::tuple{extra_heuristic{&o.extra_heuristics[I], origin}...});
+  return run_mha(k, d, start, goal_test, anchor, queues, mo, rec);
+}
 
 /// One leg: the chosen engine from `start` until `goal_test`, toward `target`.
 template <class Goal>
@@ -173,22 +214,27 @@ search_result<car_state, double> run_leg(const hybrid_domain& d, const car_state
   // A U-turn costs about half a circle at full lock.
   const directed_heuristic hdir{&h2d, d.options().reverse_factor,
                                 std::numbers::pi * d.turning_radius(), d.options().time_reversed};
-  const auto inadmissible = std::tuple{hdir, max_of(hrs_cost, hdir)};
-  switch (o.planner) {
-  case planner_kind::hybrid_astar:
+  if (o.planner == planner_kind::hybrid_astar)
     return astar(d, start, goal_test, max_of(hrs, std::cref(h2d)),
                  {.weight = o.hybrid_weight, .stop = stop}, rec);
   // SMHA*/IMHA*: the consistent anchor h_rs; inadmissible queues h_dir (the 2D cost-to-go, which
   // sees obstacles, told which way the car faces) and max(h_rs, h_dir) (with the heading at the
-  // goal, which h_dir lacks near it).
-  case planner_kind::smha:
-    return smha_star(d, start, goal_test, hrs, inadmissible, {.w1 = o.w1, .w2 = o.w2, .stop = stop},
-                     rec);
-  case planner_kind::imha:
-    return imha_star(d, start, goal_test, hrs, inadmissible, {.w1 = o.w1, .w2 = o.w2, .stop = stop},
-                     rec);
+  // goal, which h_dir lacks near it); then the caller's, on legs toward the goal.
+  const auto builtin = std::tuple{hdir, max_of(hrs_cost, hdir)};
+  const mha_options mo{.w1 = o.w1, .w2 = o.w2, .stop = stop};
+  const std::size_t extras = d.options().time_reversed ? 0 : o.extra_heuristics.size();
+  const auto with = [&]<std::size_t N>(std::integral_constant<std::size_t, N>) {
+    return run_with_extras<N>(o.planner, d, start, goal_test, hrs, builtin, o, hooks.origin, mo,
+                              rec, std::make_index_sequence<N>{});
+  };
+  static_assert(plan_options::max_extra_heuristics == 4);
+  switch (extras) {
+  case 1: return with(std::integral_constant<std::size_t, 1>{});
+  case 2: return with(std::integral_constant<std::size_t, 2>{});
+  case 3: return with(std::integral_constant<std::size_t, 3>{});
+  case 4: return with(std::integral_constant<std::size_t, 4>{});
+  default: return run_mha(o.planner, d, start, goal_test, hrs, builtin, mo, rec);
   }
-  return {};
 }
 
 void add_stats(plan_kpis& k, const search_stats& s) {
@@ -328,7 +374,8 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
   };
   // A search that runs long asks too: a goal the car cannot get to at all may lie beyond a lot
   // that the coarse lattice takes far longer than the time limit to exhaust.
-  const leg_hooks hooks{rec, o.reachability_after_expansions, ask_reachability};
+  const leg_hooks hooks{rec, o.reachability_after_expansions, ask_reachability, o.cancel,
+                        lot.origin};
   // A search that ran dry when some attempt had run out of its share proves nothing: it stopped
   // (unless the footprint cannot get there at all).
   const auto unproven = [&](search_result<car_state, double>& r) {
@@ -391,7 +438,8 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
     leg out;
     out.domain.emplace(v, checker, root, target, o.sample_step, opts);
     out.result = run_leg(*out.domain, from, is_goal, h_goal, o, deadline,
-                         std::min(expansions_left(), o.pocket_probe_expansions), leg_hooks{});
+                         std::min(expansions_left(), o.pocket_probe_expansions),
+                         leg_hooks{nullptr, 0, {}, o.cancel, lot.origin});
     add_stats(result.kpis, out.result.stats);
     return out;
   };
@@ -513,8 +561,20 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
 
 } // namespace
 
+void check_plan_options(const plan_options& o) {
+  if (o.extra_heuristics.empty()) return;
+  if (o.planner == planner_kind::hybrid_astar)
+    throw input_error("heuristics: Hybrid A* has one queue; extra heuristics need smha or imha");
+  if (o.extra_heuristics.size() > plan_options::max_extra_heuristics)
+    throw input_error("heuristics: at most " + std::to_string(plan_options::max_extra_heuristics) +
+                      " extra heuristics, got " + std::to_string(o.extra_heuristics.size()));
+  for (const auto& f : o.extra_heuristics)
+    if (!f) throw input_error("heuristics: an extra heuristic is empty");
+}
+
 plan_result plan(const environment& env, const pose2d& start, const pose2d& goal,
                  const plan_options& o) {
+  check_plan_options(o);
   const auto t0 = clock_type::now();
   const point origin = env.lot().origin;
   const auto local = [&](const pose2d& p) {
@@ -524,6 +584,7 @@ plan_result plan(const environment& env, const pose2d& start, const pose2d& goal
 }
 
 plan_result plan(const scenario& s, const vehicle& v, const plan_options& o, const map_options& m) {
+  check_plan_options(o);
   const auto t0 = clock_type::now();
   const environment env(s, v, m);
   return plan_in(env, s.start, s.goal, o, t0);

@@ -5,6 +5,8 @@
 // one lot builds its environment (environment.hpp) once and plans on it.
 #pragma once
 
+#include <atomic>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -56,6 +58,15 @@ struct plan_options {
   /// car's footprint can get there at all (footprint_reachability.hpp), as a leg whose coarse
   /// lattice runs dry does; a no ends the plan with no_solution.
   std::uint64_t reachability_after_expansions = 10'000;
+  /// Set from another thread to stop the plan: it then ends stopped, by "cancelled".
+  const std::atomic<bool>* cancel = nullptr;
+  /// More inadmissible SMHA*/IMHA* queues (up to max_extra_heuristics), each an estimate of the
+  /// cost to go from a pose in the file's coordinates to the goal. The anchor stays, so the
+  /// w1 * w2 bound holds whatever they return. They guide the legs that drive toward the goal;
+  /// a backward leg (time-reversed, aimed at the start or the forward leg's end) keeps the
+  /// built-in queues. Hybrid A* has one queue and takes none.
+  std::vector<std::function<double(const pose2d&)>> extra_heuristics{};
+  static constexpr std::size_t max_extra_heuristics = 4;
 };
 
 struct plan_kpis {
@@ -77,6 +88,10 @@ struct plan_result {
   plan_kpis kpis;
   std::vector<pose2d> expanded; ///< file coordinates, when record_expansions
 };
+
+/// Throws mhs::input_error when o cannot be planned with: more extra heuristics than
+/// max_extra_heuristics, or any with Hybrid A*.
+void check_plan_options(const plan_options& o);
 
 /// Plans case s from scratch: builds its environment (collision map, checker, 2D raster), then
 /// plans from s.start to s.goal; time_ms covers both. Throws mhs::input_error when the region is

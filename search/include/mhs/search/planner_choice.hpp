@@ -1,16 +1,56 @@
-// Dispatches a planner name to an engine call, so every subcommand offers the same planners.
+// A planner chosen by name at run time (a command-line flag, a Python argument): A*, weighted A*
+// (weight w1*w2, SMHA*'s bound), SMHA*, IMHA* or bidirectional A*, with its weights and limits,
+// dispatched to the engine templates. The commands and the Python package share it, so both
+// offer the same planners with the same meaning.
 #pragma once
 
+#include <atomic>
 #include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string_view>
 #include <tuple>
 
-#include "commands.hpp"
 #include "mhs/search/astar.hpp"
 #include "mhs/search/mha_star.hpp"
 #include "mhs/search/node_table.hpp"
 #include "mhs/search/result.hpp"
 
-namespace mhs::app {
+namespace mhs {
+
+enum class planner { astar, wastar, smha, imha, bidirectional };
+
+inline constexpr std::pair<std::string_view, planner> planner_names[] = {
+    {"astar", planner::astar},
+    {"wastar", planner::wastar},
+    {"smha", planner::smha},
+    {"imha", planner::imha},
+    {"bidirectional", planner::bidirectional}};
+
+constexpr std::string_view planner_name(planner p) {
+  for (const auto& [name, which] : planner_names)
+    if (which == p) return name;
+  return "";
+}
+
+constexpr std::optional<planner> parse_planner(std::string_view name) {
+  for (const auto& [n, which] : planner_names)
+    if (n == name) return which;
+  return std::nullopt;
+}
+
+/// A planner and its weights and limits.
+struct planner_options {
+  planner which = planner::astar;
+  double w1 = 1.0;
+  double w2 = 1.0;
+  double time_limit_s = 10.0; ///< per problem; 0 = none
+  std::uint64_t max_expansions = std::numeric_limits<std::uint64_t>::max();
+  double max_memory_gib = 4.0;               ///< search nodes are counted against this
+  const std::atomic<bool>* cancel = nullptr; ///< set from another thread to stop the search
+};
 
 /// The stop condition for one problem; the memory budget becomes a node count.
 inline stop_condition stop_for(const planner_options& o, std::size_t bytes_per_node) {
@@ -19,10 +59,13 @@ inline stop_condition stop_for(const planner_options& o, std::size_t bytes_per_n
   stop.max_expansions = o.max_expansions;
   stop.max_nodes =
       static_cast<std::size_t>(o.max_memory_gib * (1u << 30) / static_cast<double>(bytes_per_node));
+  stop.cancel = o.cancel;
   return stop;
 }
 
-/// Runs A*, WA* (weight w1*w2), SMHA* or IMHA* on one problem.
+/// Runs A*, WA* (weight w1*w2), SMHA* or IMHA* on one problem (bidirectional search needs a
+/// backward problem, so its callers dispatch it themselves). With no inadmissible heuristics,
+/// SMHA* and IMHA* fall back to A* with weight w1*w2.
 template <class P, class Goal, class Anchor, class... Inad>
 auto run_planner(const planner_options& o, const P& problem, const typename P::state_type& start,
                  const Goal& goal, const Anchor& anchor, const std::tuple<Inad...>& inadmissible) {
@@ -45,4 +88,4 @@ inline double bound_of(const planner_options& o) {
   return o.which == planner::astar ? 1.0 : o.which == planner::bidirectional ? o.w1 : o.w1 * o.w2;
 }
 
-} // namespace mhs::app
+} // namespace mhs
