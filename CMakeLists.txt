@@ -15,6 +15,7 @@ option(MHS_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
 option(MHS_BUILD_APPS "Build the mhs command-line tool" ON)
 option(MHS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MHS_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(MHS_BUILD_PYTHON "Build the Python package (skipped with a message when pybind11 is missing)" ON)
 
 if(MHS_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
@@ -76,7 +77,7 @@ mhs_domain(parking
           domains/parking/src/environment.cpp domains/parking/src/footprint_reachability.cpp
           domains/parking/src/hybrid_domain.cpp domains/parking/src/shortcut.cpp
           domains/parking/src/planner.cpp domains/parking/src/report.cpp domains/parking/src/lot.cpp
-          domains/parking/src/sweep.cpp
+          domains/parking/src/sweep.cpp domains/parking/src/plan_settings.cpp
   LINKS mhs_search mhs_heuristics mhs_common PRIVATE_LINKS nlohmann_json::nlohmann_json)
 # What every robot domain shares: costmap, swept cells, footprints, pictures, plan outcome.
 mhs_domain(robot
@@ -95,6 +96,9 @@ mhs_domain(arm
 
 if(MHS_BUILD_APPS)
   add_subdirectory(apps/mhs)
+endif()
+if(MHS_BUILD_PYTHON AND NOT MHS_SANITIZE AND NOT MHS_FUZZ)
+  add_subdirectory(python) # a sanitized extension would not load into a plain interpreter
 endif()
 
 # Install and export

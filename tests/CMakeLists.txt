@@ -49,3 +49,18 @@ add_test(NAME Cli.Limits COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/limits.sh $<TAR
 set_tests_properties(Cli.Limits PROPERTIES LABELS "unit" RUN_SERIAL TRUE)  # timing: alone on the machine
 add_test(NAME Cli.LotAndSweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep.sh $<TARGET_FILE:mhs_cli>)
 set_tests_properties(Cli.LotAndSweep PROPERTIES LABELS "unit")
+
+# The Python package: the pytest suite in tests/python, with Debian's interpreter and pytest.
+if(MHS_PYTHON_BUILT)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest" RESULT_VARIABLE pytest_missing
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(pytest_missing)
+    message(STATUS "mhs: Python tests skipped: ${Python3_EXECUTABLE} has no pytest "
+                   "(apt-get install python3-pytest)")
+  else()
+    add_test(NAME Python.Package
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(Python.Package PROPERTIES LABELS "unit" ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MHS_CLI=$<TARGET_FILE:mhs_cli>;MHS_TEST_DATA=${MHS_TEST_DATA};MPLBACKEND=Agg")
+  endif()
+endif()

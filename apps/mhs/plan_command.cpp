@@ -1,4 +1,5 @@
 // mhs plan CASE.csv: plans a TPCAP parking case and writes its JSON and SVG.
+#include <algorithm>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -7,6 +8,7 @@
 
 #include "commands.hpp"
 #include "mhs/common/input_error.hpp"
+#include "mhs/parking/plan_settings.hpp"
 #include "mhs/parking/planner.hpp"
 #include "mhs/parking/report.hpp"
 #include "mhs/parking/scenario.hpp"
@@ -76,29 +78,21 @@ void add_plan_options(CLI::App& cmd, parking::plan_options& o, parking::map_opti
   cmd.add_flag(
       "--no-shortcut", [&o](std::int64_t) { o.shortcut = false; },
       "keep the search's path as found (no Reeds-Shepp shortcuts afterwards)");
-  add_number(cmd, "--w1", o.w1, 1.0, 1e6, "SMHA*/IMHA* inflation, >= 1 (default 2)");
-  add_number(cmd, "--w2", o.w2, 1.0, 1e6, "SMHA*/IMHA* anchor factor, >= 1 (default 5)");
-  add_number(cmd, "--hybrid-weight", o.hybrid_weight, 1.0, 1e6, "Hybrid A* weight, >= 1");
-  add_number(cmd, "--time-limit", o.time_limit_s, 0.001, 1e6, "seconds (default 10)");
-  cmd.add_option("--max-expansions", o.max_expansions, "expansion limit")
-      ->check(CLI::Range(1.0, 1e12));
-  add_number(
-      cmd, "--max-memory", [&o](double gib) { o.max_memory_bytes = gib * (1u << 30); }, 0.0001,
-      1024.0, "memory for search nodes, GiB (default 4)");
-  add_number(cmd, "--margin", m.margin, 0.0, 1000.0,
-             "planning region margin around everything, metres");
-  add_number(cmd, "--reverse-factor", o.domain.reverse_factor, 1.0, 100.0,
-             "cost factor for reverse motion, >= 1");
-  add_number(cmd, "--switch-penalty", o.domain.switch_penalty, 0.0, 1000.0,
-             "cost of a direction change, metres");
-  add_number(cmd, "--xy-resolution", o.domain.xy_resolution, 0.02, 10.0, "lattice cell, metres");
-  cmd.add_option("--heading-bins", o.domain.heading_bins, "lattice heading bins")
-      ->check(CLI::Range(8, 3600));
-  cmd.add_option("--steering-angles", o.domain.steering_angles,
-                 "odd number of steering angles per direction, >= 3")
-      ->check(CLI::Range(3, 15));
-  add_number(cmd, "--min-step", o.domain.min_step, 0.02, 10.0, "shortest primitive, metres");
-  add_number(cmd, "--max-step", o.domain.max_step, 0.02, 50.0, "longest primitive, metres");
+  // The numeric settings come from the table the Python package reads too.
+  for (const auto& s : parking::plan_settings()) {
+    std::string flag = "--" + std::string(s.name);
+    std::replace(flag.begin(), flag.end(), '_', '-');
+    add_number(
+        cmd, flag,
+        [&o, &m, flag, name = s.name](double v) {
+          try {
+            parking::apply_plan_setting(o, m, name, v);
+          } catch (const input_error& e) { // not a whole number
+            throw CLI::ValidationError(flag, std::string(e.what()).substr(name.size() + 2));
+          }
+        },
+        s.lo, s.hi, std::string(s.help));
+  }
 }
 
 command add_plan_command(CLI::App& app) {

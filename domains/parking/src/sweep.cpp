@@ -2,12 +2,16 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+
+#include "mhs/common/input_error.hpp"
 
 namespace mhs::parking {
 
@@ -251,5 +255,66 @@ std::string improvements_svg(const std::vector<improvement>& imp, const std::str
   o << "</svg>\n";
   return o.str();
 }
+
+namespace {
+
+/// Natural order: "enter_9" before "enter_10".
+namespace fs = std::filesystem;
+
+bool natural_less(const std::string& a, const std::string& b) {
+  std::size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    if (std::isdigit(static_cast<unsigned char>(a[i])) &&
+        std::isdigit(static_cast<unsigned char>(b[j]))) {
+      std::size_t ie = i, je = j;
+      while (ie < a.size() && std::isdigit(static_cast<unsigned char>(a[ie])))
+        ++ie;
+      while (je < b.size() && std::isdigit(static_cast<unsigned char>(b[je])))
+        ++je;
+      const auto na = std::stoull(a.substr(i, std::min<std::size_t>(ie - i, 18)));
+      const auto nb = std::stoull(b.substr(j, std::min<std::size_t>(je - j, 18)));
+      if (na != nb) return na < nb;
+      i = ie, j = je;
+    } else {
+      if (a[i] != b[j]) return a[i] < b[j];
+      ++i, ++j;
+    }
+  }
+  return a.size() - i < b.size() - j;
+}
+
+} // namespace
+
+std::vector<std::string> sweep_case_files(const std::vector<std::string>& inputs) {
+  std::vector<std::string> files;
+  for (const auto& in : inputs) {
+    if (!fs::is_directory(in)) {
+      files.push_back(in);
+      continue;
+    }
+    const fs::path manifest = fs::path(in) / "manifest.csv";
+    std::vector<std::string> found;
+    if (fs::exists(manifest)) {
+      const std::string text = read_text_file(manifest.string());
+      const auto lines = split_lines(text);
+      for (std::size_t i = 1; i < lines.size(); ++i) {
+        const auto comma = lines[i].find(',');
+        if (lines[i].empty()) continue;
+        if (comma == 0 || comma == std::string_view::npos)
+          throw make_input_error(manifest.string(), i + 1, "expected 'file,...'");
+        found.push_back((fs::path(in) / std::string(lines[i].substr(0, comma))).string());
+      }
+    } else {
+      for (const auto& e : fs::directory_iterator(in))
+        if (e.is_regular_file() && e.path().extension() == ".csv")
+          found.push_back(e.path().string());
+      std::sort(found.begin(), found.end(), natural_less);
+    }
+    if (found.empty()) throw make_input_error(in, 0, "no case files (*.csv) in this directory");
+    files.insert(files.end(), found.begin(), found.end());
+  }
+  return files;
+}
+
 
 } // namespace mhs::parking

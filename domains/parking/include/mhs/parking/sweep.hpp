@@ -24,6 +24,11 @@ struct sweep_planner {
 /// name.
 sweep_planner make_sweep_planner(const std::string& name, const plan_options& base);
 
+/// The case files of a sweep's inputs: each file as given; for a directory, the files its
+/// manifest.csv lists (as `mhs lot` writes it), or else every *.csv in it in natural order
+/// ("enter_9" before "enter_10"). Throws mhs::input_error for a bad manifest or an empty directory.
+std::vector<std::string> sweep_case_files(const std::vector<std::string>& inputs);
+
 /// Called once per finished run, serialised: runs done so far, total, case index, planner index.
 using sweep_progress =
     std::function<void(std::size_t, std::size_t, std::size_t, std::size_t, const plan_result&)>;

@@ -1,0 +1,78 @@
+// mhs.arm: a planar N-link arm (SBPL robarm files), planned as `mhs arm` plans it.
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+
+#include "bindings.hpp"
+#include "mhs/arm/arm_planner.hpp"
+#include "mhs/arm/report.hpp"
+
+namespace mhs::python {
+
+namespace {
+
+using namespace mhs::arm;
+
+struct arm_plan {
+  arm::plan_result result;
+  std::shared_ptr<arm_environment> env;
+  std::string planner;
+};
+
+arm_plan plan_arm(const std::string& env_path, const std::string& planner, double w1, double w2,
+                  const py::object& time_limit, const py::object& max_expansions,
+                  double max_memory) {
+  planner_options o =
+      make_planner_options(planner, w1, w2, time_limit, max_expansions, max_memory, false);
+  arm_plan out;
+  out.env = std::make_shared<arm_environment>(load_robarm(env_path));
+  out.planner = std::string(planner_name(o.which));
+  static constexpr planner_kind kinds[] = {planner_kind::astar, planner_kind::wastar,
+                                           planner_kind::smha, planner_kind::imha};
+  out.result = run_without_gil([&](run_control& control) {
+    o.cancel = &control.cancel();
+    const plan_request req{kinds[static_cast<int>(o.which)], w1, w2,
+                           stop_for(o, 96 + 2 * out.env->link_lengths.size())};
+    return arm::plan(*out.env, req);
+  });
+  return out;
+}
+
+} // namespace
+
+void add_arm(py::module_& m) {
+  py::class_<arm_plan>(m, "Plan", "An arm plan, with the fields of `mhs arm --json`.")
+      .def_property_readonly("status", [](const arm_plan& p) { return p.result.status; })
+      .def_property_readonly("error", [](const arm_plan& p) { return p.result.error; })
+      .def_property_readonly("stopped_by", [](const arm_plan& p) { return p.result.stopped_by; })
+      .def_property_readonly("proof", [](const arm_plan& p) { return p.result.proof; })
+      .def_property_readonly("cost", [](const arm_plan& p) { return p.result.cost; },
+                             "joint steps")
+      .def_property_readonly(
+          "path",
+          [](const arm_plan& p) {
+            const auto& path = p.result.path;
+            const std::size_t links = p.env->link_lengths.size();
+            py::array_t<double> a({static_cast<py::ssize_t>(path.size()), static_cast<py::ssize_t>(links)});
+            auto v = a.mutable_unchecked<2>();
+            for (std::size_t i = 0; i < path.size(); ++i)
+              for (std::size_t j = 0; j < links; ++j)
+                v(i, j) = path[i][j];
+            return a;
+          },
+          "(N, links) absolute joint angles, radians, start first")
+      .def_property_readonly("links", [](const arm_plan& p) { return p.env->link_lengths; })
+      .def_property_readonly("expanded_states", [](const arm_plan& p) { return p.result.expanded_states; })
+      .def_property_readonly("time_ms", [](const arm_plan& p) { return p.result.time_ms; })
+      .def("to_json", [](const arm_plan& p) { return plan_json(p.result, *p.env, p.planner); },
+           "The JSON text `mhs arm --json` writes.")
+      .def("to_svg", [](const arm_plan& p) { return plan_svg(p.result, *p.env, p.planner); });
+  m.def("plan", &plan_arm, py::arg("env"), py::kw_only(), py::arg("planner") = "smha",
+        py::arg("w1") = 2.0, py::arg("w2") = 2.0, py::arg("time_limit") = 10.0,
+        py::arg("max_expansions") = py::none(), py::arg("max_memory") = 4.0,
+        "Plans an arm to its end-effector goal cell, as `mhs arm` does (SBPL robarm .cfg). "
+        "planner: astar | wastar | smha | imha.");
+}
+
+} // namespace mhs::python

@@ -1,0 +1,71 @@
+// The extension module mhs._mhs: InputError, the generic search, and one submodule per domain.
+#include <cmath>
+#include <sstream>
+
+#include "bindings.hpp"
+
+namespace mhs::python {
+
+void check_range(const char* name, double value, double lo, double hi) {
+  std::ostringstream m;
+  if (std::isnan(value)) {
+    m << name << ": nan is not a number";
+  } else if (value < lo || value > hi) {
+    m << name << ": " << value << " is out of range [" << lo << ", " << hi << "]";
+  } else {
+    return;
+  }
+  throw input_error(m.str());
+}
+
+mhs::planner_options make_planner_options(const std::string& planner, double w1, double w2,
+                                          const py::object& time_limit,
+                                          const py::object& max_expansions, double max_memory_gib,
+                                          bool with_bidirectional) {
+  mhs::planner_options o;
+  const auto which = parse_planner(planner);
+  if (!which || (*which == planner::bidirectional && !with_bidirectional))
+    throw input_error("planner: '" + planner + "' is not one of astar, wastar, smha, imha" +
+                      (with_bidirectional ? ", bidirectional" : ""));
+  o.which = *which;
+  check_range("w1", w1, 1.0, 1e6);
+  check_range("w2", w2, 1.0, 1e6);
+  o.w1 = w1;
+  o.w2 = w2;
+  o.time_limit_s = 0;
+  if (!time_limit.is_none()) {
+    o.time_limit_s = time_limit.cast<double>();
+    check_range("time_limit", o.time_limit_s, 0.0, 1e7);
+  }
+  if (!max_expansions.is_none()) {
+    const auto n = max_expansions.cast<long long>();
+    if (n < 1) throw input_error("max_expansions: " + std::to_string(n) + " is not positive");
+    o.max_expansions = static_cast<std::uint64_t>(n);
+  }
+  check_range("max_memory", max_memory_gib, 1e-4, 1024);
+  o.max_memory_gib = max_memory_gib;
+  return o;
+}
+
+} // namespace mhs::python
+
+PYBIND11_MODULE(_mhs, m) {
+  namespace py = pybind11;
+  using namespace mhs::python;
+  m.doc() = "The C++ engine of the mhs package (import mhs, not this).";
+  py::register_exception<mhs::input_error>(m, "InputError", PyExc_ValueError);
+  m.attr("InputError").attr("__doc__") =
+      "Bad input: a malformed file or a bad argument. A subclass of ValueError; the message is "
+      "the CLI's one-line error, naming the file (and line) and what is wrong.";
+  add_search(m);
+  auto parking = m.def_submodule("parking", "Automated parking: TPCAP cases, lots and sweeps.");
+  add_parking(parking);
+  auto grid = m.def_submodule("grid", "MovingAI grid maps and scenarios.");
+  add_grid(grid);
+  auto puzzle = m.def_submodule("puzzle", "Sliding-tile puzzles (Korf's instances).");
+  add_puzzle(puzzle);
+  auto lattice = m.def_submodule("lattice", "Mobile robots on a state lattice of motion primitives.");
+  add_lattice(lattice);
+  auto arm = m.def_submodule("arm", "Planar arms with any number of links (SBPL robarm files).");
+  add_arm(arm);
+}
