@@ -1,0 +1,26 @@
+import numpy as np
+import numpy.typing as npt
+
+class Plan:
+    status: str
+    error: str
+    stopped_by: str
+    proof: str
+    cost: float
+    path: npt.NDArray[np.float64]
+    links: list[float]
+    expanded_states: int
+    time_ms: float
+    def to_json(self) -> str: ...
+    def to_svg(self) -> str: ...
+
+def plan(
+    env: str,
+    *,
+    planner: str = "smha",
+    w1: float = 2.0,
+    w2: float = 2.0,
+    time_limit: float | None = 10.0,
+    max_expansions: int | None = None,
+    max_memory: float = 4.0,
+) -> Plan: ...

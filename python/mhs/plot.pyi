@@ -1,0 +1,3 @@
+from typing import Any
+
+def plan(p: Any, ax: Any = None, footprint_every: float = 1.0, show_expanded: bool = False) -> Any: ...
