@@ -127,6 +127,27 @@ def main():
     print(f"Ctrl-C to KeyboardInterrupt (median of 5): parking plan {plan_ms:.1f} ms, "
           f"Python search {search_ms:.1f} ms")
 
+    # Two plans of fixed work (an expansion limit), one after the other and on two threads.
+    def one():
+        mhs.parking.plan(case, planner="hybrid-astar", time_limit=600, xy_resolution=0.05,
+                         heading_bins=720, max_expansions=40000)
+
+    serial, parallel = [], []
+    for _ in range(rounds):
+        t0 = time.perf_counter()
+        one()
+        one()
+        serial.append(time.perf_counter() - t0)
+        threads = [threading.Thread(target=one) for _ in range(2)]
+        t0 = time.perf_counter()
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        parallel.append(time.perf_counter() - t0)
+    print(f"two parking plans: {med(serial) * 1e3:.0f} ms one after the other, "
+          f"{med(parallel) * 1e3:.0f} ms on two threads ({med(serial) / med(parallel):.2f}x)")
+
 
 if __name__ == "__main__":
     main()

@@ -37,6 +37,8 @@ add_test(NAME Install.FindPackageConsumer
                  -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
                  "-DCONSUMER_FLAGS=$<$<BOOL:${MHS_SANITIZE}>:-fsanitize=address,undefined>"
+                 "-DPYTHON=$<$<BOOL:${MHS_PYTHON_BUILT}>:${Python3_EXECUTABLE}>"
+                 -DPYTHON_INSTALL_DIR=${MHS_PYTHON_INSTALL_DIR} -DDATA_DIR=${MHS_TEST_DATA}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(Install.FindPackageConsumer PROPERTIES LABELS "unit")
 

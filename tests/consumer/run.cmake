@@ -12,4 +12,13 @@ run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH=$
     "-DCMAKE_CXX_FLAGS=${CONSUMER_FLAGS}")
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 run(${WORK_DIR}/build/consumer)
+# The installed Python package imports from its install directory alone (no build tree).
+if(PYTHON AND PYTHON_INSTALL_DIR)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${WORK_DIR}/prefix/${PYTHON_INSTALL_DIR}
+                          ${PYTHON} -c "import mhs, os; assert os.path.dirname(mhs.__file__).startswith('${WORK_DIR}'); print(mhs.parking.plan('${DATA_DIR}/tpcap/Case1.csv').status)"
+                  WORKING_DIRECTORY ${WORK_DIR} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "solved")
+    message(FATAL_ERROR "the installed Python package does not work:\n${out}\n${err}")
+  endif()
+endif()
 message(STATUS "consumer built against the installed package and ran")
