@@ -15,8 +15,9 @@ function(mhs_test name)
 endfunction()
 
 mhs_test(search_tests search/open_list_test.cpp search/engines_test.cpp search/node_table_test.cpp)
-mhs_test(grid_tests grid/movingai_test.cpp grid/grid_search_test.cpp grid/bgl_test.cpp)
-mhs_test(puzzle_tests puzzle/puzzle_test.cpp)
+mhs_test(grid_tests grid/movingai_test.cpp grid/grid_search_test.cpp grid/bgl_test.cpp
+         grid/anytime_grid_test.cpp)
+mhs_test(puzzle_tests puzzle/puzzle_test.cpp puzzle/anytime_puzzle_test.cpp)
 mhs_test(heuristics_tests heuristics/reeds_shepp_test.cpp heuristics/fast_atan2_test.cpp)
 mhs_test(parking_tests parking/parking_test.cpp parking/lot_test.cpp parking/shortcut_test.cpp
          parking/environment_test.cpp parking/footprint_reachability_test.cpp)

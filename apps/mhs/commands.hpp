@@ -35,7 +35,9 @@ void add_plan_options(CLI::App& cmd, parking::plan_options& o, parking::map_opti
 /// The planners by name, shared with the Python package (mhs/search/planner_choice.hpp).
 using mhs::planner;
 using mhs::planner_options;
-void add_planner_options(CLI::App& cmd, planner_options& o, bool with_bidirectional);
+/// --planner, the weights and the limits; with_anytime adds arastar, --anytime and --schedule.
+void add_planner_options(CLI::App& cmd, planner_options& o, bool with_bidirectional,
+                         bool with_anytime = false);
 
 /// Writes a whole output file; throws mhs::input_error ("PATH: cannot write output file").
 void write_file(const std::string& path, const std::string& text);

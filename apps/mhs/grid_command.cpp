@@ -1,4 +1,5 @@
-// mhs grid MAP SCEN: solves every scenario line and prints index,cost,optimal,expansions,time_us.
+// mhs grid MAP SCEN: solves every scenario line and prints
+// index,cost,optimal,expansions,time_us,bound (the bound proven for the reported solution).
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -31,7 +32,7 @@ int run_grid(const grid_args& a) {
   }
   const grid::scenario_solver solver(map, a.planner, a.pivots);
   std::ostringstream out;
-  out << "index,cost,optimal,expansions,time_us\n";
+  out << "index,cost,optimal,expansions,time_us,bound\n";
   const double bound = bound_of(a.planner);
   std::size_t solved = 0, within = 0;
   std::uint64_t expansions = 0;
@@ -43,10 +44,12 @@ int run_grid(const grid_args& a) {
     out << i << ',';
     if (r.solved()) out << std::setprecision(10) << r.cost;
     out << ',' << std::setprecision(10) << s.optimal << ',' << r.stats.expansions << ','
-        << std::fixed << std::setprecision(1) << us << std::defaultfloat << '\n';
+        << std::fixed << std::setprecision(1) << us << std::defaultfloat << ',';
+    if (r.solved()) out << std::setprecision(6) << bound_of(a.planner, r);
+    out << '\n';
     if (r.solved()) {
       ++solved;
-      within += solver.within_bound(r.cost, s.optimal);
+      within += solver.within_bound(r.cost, s.optimal, bound_of(a.planner, r));
     }
     expansions += r.stats.expansions;
     total_us += us;
@@ -67,7 +70,7 @@ command add_grid_command(CLI::App& app) {
       "grid", "solve every line of a MovingAI .scen file (8-connected, no corner cutting)");
   cmd->add_option("MAP", args->map_path, "MovingAI .map file")->required();
   cmd->add_option("SCEN", args->scen_path, "MovingAI .map.scen file")->required();
-  add_planner_options(*cmd, args->planner, true);
+  add_planner_options(*cmd, args->planner, true, true);
   cmd->add_option("--csv", args->csv_path, "also write the CSV to this file");
   cmd->add_option("--pivots", args->pivots, "pivots of the differential heuristic (SMHA*/IMHA*)")
       ->check(CLI::Range(1, 64));

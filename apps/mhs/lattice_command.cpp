@@ -62,6 +62,7 @@ lattice::planner_kind kind_of(planner p) {
   case planner::smha: return lattice::planner_kind::smha;
   case planner::imha: return lattice::planner_kind::imha;
   case planner::bidirectional: return lattice::planner_kind::bidirectional;
+  case planner::arastar: break; // not offered by this command's --planner
   }
   return lattice::planner_kind::astar;
 }

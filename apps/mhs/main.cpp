@@ -10,14 +10,17 @@
 
 namespace mhs::app {
 
-void add_planner_options(CLI::App& cmd, planner_options& o, bool with_bidirectional) {
+void add_planner_options(CLI::App& cmd, planner_options& o, bool with_bidirectional,
+                         bool with_anytime) {
   std::vector<std::string> allowed{"astar", "wastar", "smha", "imha"};
   if (with_bidirectional) allowed.push_back("bidirectional");
+  if (with_anytime) allowed.push_back("arastar");
   cmd.add_option_function<std::string>(
          "--planner", [&o](const std::string& name) { o.which = *parse_planner(name); },
          "astar | wastar (weight w1*w2) | smha | imha" +
              std::string(with_bidirectional ? " | bidirectional (A* from both ends, weight w1)"
-                                            : ""))
+                                            : "") +
+             std::string(with_anytime ? " | arastar (ARA* from weight w1*w2 down to 1)" : ""))
       ->check(CLI::IsMember(allowed));
   add_number(cmd, "--w1", o.w1, 1.0, 1e6, "heuristic inflation, >= 1");
   add_number(cmd, "--w2", o.w2, 1.0, 1e6, "anchor factor for SMHA*/IMHA*, >= 1");
@@ -27,6 +30,18 @@ void add_planner_options(CLI::App& cmd, planner_options& o, bool with_bidirectio
       ->check(CLI::PositiveNumber);
   add_number(cmd, "--max-memory", o.max_memory_gib, 1e-4, 1024,
              "memory for search nodes, GiB (default 4)");
+  if (!with_anytime) return;
+  cmd.add_flag("--anytime", o.anytime,
+               "improve the solution until the time limit: wastar runs as ARA*, smha as anytime "
+               "SMHA* (w1 and w2 fall toward 1 after each solution); the best is returned");
+  cmd.add_option_function<std::string>(
+         "--schedule",
+         [&o](const std::string& name) {
+           o.schedule = name == "dts" ? queue_schedule::dts : queue_schedule::round_robin;
+         },
+         "SMHA*/IMHA*'s choice of inadmissible queue: round-robin (default) | dts "
+         "(Dynamic Thompson Sampling)")
+      ->check(CLI::IsMember({"round-robin", "dts"}));
 }
 
 void write_file(const std::string& path, const std::string& text) {

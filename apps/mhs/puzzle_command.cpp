@@ -1,5 +1,6 @@
 // mhs puzzle INSTANCES: solves sliding-tile instances and prints
-// id,cost,optimal,expansions,time_ms,moves (moves of the blank as U/D/L/R).
+// id,cost,optimal,expansions,time_ms,moves,bound (moves of the blank as U/D/L/R; the bound
+// proven for the reported solution).
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -39,7 +40,7 @@ std::set<int> parse_ids(const std::string& text) {
 
 int solve_all(const puzzle_args& a, const std::vector<puzzle::puzzle_instance>& instances,
               const std::set<int>& ids) {
-  std::cout << "id,cost,optimal,expansions,time_ms,moves\n";
+  std::cout << "id,cost,optimal,expansions,time_ms,moves,bound\n";
   std::size_t attempted = 0, solved = 0, optimal_matches = 0;
   for (const auto& inst : instances) {
     if (!ids.empty() && !ids.count(inst.id)) continue;
@@ -50,7 +51,9 @@ int solve_all(const puzzle_args& a, const std::vector<puzzle::puzzle_instance>& 
     std::cout << ',';
     if (inst.optimal >= 0) std::cout << inst.optimal;
     std::cout << ',' << r.stats.expansions << ',' << std::fixed << std::setprecision(3)
-              << r.stats.time_ms << std::defaultfloat << ',' << moves << '\n';
+              << r.stats.time_ms << std::defaultfloat << ',' << moves << ',';
+    if (r.solved()) std::cout << std::setprecision(6) << bound_of(a.planner, r);
+    std::cout << '\n';
     if (r.solved()) {
       ++solved;
       if (r.cost == inst.optimal) ++optimal_matches;
@@ -81,7 +84,7 @@ command add_puzzle_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "puzzle", "solve sliding-tile instances (Korf's format or one board per line)");
   cmd->add_option("INSTANCES", args->path, "instance file")->required();
-  add_planner_options(*cmd, args->planner, true);
+  add_planner_options(*cmd, args->planner, true, true);
   cmd->add_option("--ids", args->ids, "instance ids to solve, e.g. 1,5-9 (default: all)");
   return [args] { return run_puzzle(*args); };
 }

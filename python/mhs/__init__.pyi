@@ -18,6 +18,7 @@ class SearchResult:
     generated: int
     iterations: int
     nodes: int
+    solutions: list[dict[str, float]]
     time_ms: float
     solved: bool
 
@@ -33,4 +34,6 @@ def search(
     time_limit: float | None = None,
     max_expansions: int | None = None,
     max_memory: float = 4.0,
+    anytime: bool = False,
+    schedule: str = "round-robin",
 ) -> SearchResult: ...

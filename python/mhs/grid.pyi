@@ -31,4 +31,6 @@ def solve(
     max_expansions: int | None = None,
     max_memory: float = 4.0,
     pivots: int = 4,
+    anytime: bool = False,
+    schedule: str = "round-robin",
 ) -> list[dict[str, Any]]: ...

@@ -20,4 +20,6 @@ def solve(
     time_limit: float | None = 10.0,
     max_expansions: int | None = None,
     max_memory: float = 4.0,
+    anytime: bool = False,
+    schedule: str = "round-robin",
 ) -> list[dict[str, Any]]: ...

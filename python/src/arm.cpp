@@ -24,7 +24,7 @@ arm_plan plan_arm(const std::string& env_path, const std::string& planner, doubl
                   const py::object& time_limit, const py::object& max_expansions,
                   double max_memory) {
   planner_options o =
-      make_planner_options(planner, w1, w2, time_limit, max_expansions, max_memory, false);
+      make_planner_options(planner, w1, w2, time_limit, max_expansions, max_memory, {});
   arm_plan out;
   out.env = std::make_shared<arm_environment>(load_robarm(env_path));
   out.planner = std::string(planner_name(o.which));

@@ -93,13 +93,26 @@ template <class Work> auto run_without_gil(Work&& work) {
 /// Throws mhs::input_error "NAME: VALUE is out of range [LO, HI]" (or "is not a number").
 void check_range(const char* name, double value, double lo, double hi);
 
+/// What a domain's calls offer beyond astar, wastar, smha and imha.
+struct planner_offer {
+  bool bidirectional = false;
+  bool anytime = false; ///< arastar, anytime=True and schedule=
+};
+
 /// The planner and limits of a grid, puzzle, lattice or arm call, checked as the CLI checks its
 /// flags. A time limit of None means no limit (0 too, as --time-limit 0); so does a max_expansions
 /// of None.
 mhs::planner_options make_planner_options(const std::string& planner, double w1, double w2,
                                           const py::object& time_limit,
                                           const py::object& max_expansions, double max_memory_gib,
-                                          bool with_bidirectional);
+                                          planner_offer offer);
+
+/// The anytime settings of a call that offers them: anytime=True and schedule="round-robin"|"dts".
+void set_anytime(mhs::planner_options& o, bool anytime, const std::string& schedule);
+
+/// The proven bounds of an anytime search's solutions, as dicts (time_ms, cost, bound,
+/// expanded_states).
+py::list solutions_list(const std::vector<solution_record>& solutions);
 
 // Each part of the module registers its names.
 void add_search(py::module_& m);

@@ -15,9 +15,11 @@ using mhs::grid::scenario;
 
 py::list solve(const grid_map& map, const std::vector<scenario>& scenarios,
                const std::string& planner, double w1, double w2, const py::object& time_limit,
-               const py::object& max_expansions, double max_memory, int pivots) {
+               const py::object& max_expansions, double max_memory, int pivots, bool anytime,
+               const std::string& schedule) {
   planner_options o =
-      make_planner_options(planner, w1, w2, time_limit, max_expansions, max_memory, true);
+      make_planner_options(planner, w1, w2, time_limit, max_expansions, max_memory, {true, true});
+  set_anytime(o, anytime, schedule);
   check_range("pivots", pivots, 1, 64);
   for (const auto& s : scenarios)
     if (!map.free(s.start_x, s.start_y) || !map.free(s.goal_x, s.goal_y))
@@ -37,7 +39,7 @@ py::list solve(const grid_map& map, const std::vector<scenario>& scenarios,
       solved one{solver.solve(s), {}, false};
       for (const auto c : one.r.path)
         one.path.push_back(solver.xy(c));
-      one.within = one.r.solved() && solver.within_bound(one.r.cost, s.optimal);
+      one.within = one.r.solved() && solver.within_bound(one.r.cost, s.optimal, bound_of(o, one.r));
       out.push_back(std::move(one));
     }
     return out;
@@ -51,6 +53,8 @@ py::list solve(const grid_map& map, const std::vector<scenario>& scenarios,
     row["cost"] = r.solved() ? py::object(py::float_(r.cost)) : py::none();
     row["optimal"] = scenarios[i].optimal;
     row["within_bound"] = within;
+    row["bound"] = r.solved() ? py::object(py::float_(bound_of(o, r))) : py::none();
+    row["solutions"] = solutions_list(r.solutions);
     row["expansions"] = r.stats.expansions;
     row["time_us"] = r.stats.time_ms * 1000.0;
     row["path"] = path;
@@ -98,12 +102,17 @@ void add_grid(py::module_& m) {
   m.def("solve", &solve, py::arg("map"), py::arg("scenarios"), py::kw_only(),
         py::arg("planner") = "astar", py::arg("w1") = 1.0, py::arg("w2") = 1.0,
         py::arg("time_limit") = 10.0, py::arg("max_expansions") = py::none(),
-        py::arg("max_memory") = 4.0, py::arg("pivots") = 4,
+        py::arg("max_memory") = 4.0, py::arg("pivots") = 4, py::arg("anytime") = false,
+        py::arg("schedule") = "round-robin",
         R"(Solves scenarios on the 8-connected map (no corner cutting), as `mhs grid` does.
 
-planner: astar | wastar (weight w1*w2) | smha | imha | bidirectional (weight w1).
-Returns one dict per scenario: index, status, cost (None unless solved), optimal, within_bound
-(the cost lies within [optimal, bound * optimal]), expansions, time_us, path [(x, y), ...].)");
+planner: astar | wastar (weight w1*w2) | smha | imha | bidirectional (weight w1) | arastar
+(ARA* from w1*w2). anytime: wastar runs as ARA*, smha as anytime SMHA*, improving until the time
+limit. schedule: "round-robin" | "dts", SMHA*/IMHA*'s choice of queue.
+Returns one dict per scenario: index, status, cost (None unless solved), optimal, bound (proven
+for the cost), within_bound (the cost lies within [optimal, bound * optimal]), solutions (an
+anytime search's, each with time_ms, cost, bound, expanded_states), expansions, time_us,
+path [(x, y), ...].)");
 }
 
 } // namespace mhs::python

@@ -57,7 +57,7 @@ lattice_plan plan_lattice(const std::string& env_path, const std::string& primit
                           double max_memory, bool backward, bool record_expanded) {
   lattice_plan out;
   planner_options o =
-      make_planner_options(planner, w1, w2, time_limit, max_expansions, max_memory, true);
+      make_planner_options(planner, w1, w2, time_limit, max_expansions, max_memory, {true, false});
   if (radius != 0) check_range("radius", radius, 1e-6, 1e6);
   check_range("reverse_penalty", reverse_penalty, 1, 1e6);
   check_range("rotation_penalty", rotation_penalty, 0, 1e6);

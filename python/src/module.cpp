@@ -21,12 +21,14 @@ void check_range(const char* name, double value, double lo, double hi) {
 mhs::planner_options make_planner_options(const std::string& planner, double w1, double w2,
                                           const py::object& time_limit,
                                           const py::object& max_expansions, double max_memory_gib,
-                                          bool with_bidirectional) {
+                                          planner_offer offer) {
   mhs::planner_options o;
   const auto which = parse_planner(planner);
-  if (!which || (*which == planner::bidirectional && !with_bidirectional))
+  if (!which || (*which == planner::bidirectional && !offer.bidirectional) ||
+      (*which == planner::arastar && !offer.anytime))
     throw input_error("planner: '" + planner + "' is not one of astar, wastar, smha, imha" +
-                      (with_bidirectional ? ", bidirectional" : ""));
+                      (offer.bidirectional ? ", bidirectional" : "") +
+                      (offer.anytime ? ", arastar" : ""));
   o.which = *which;
   check_range("w1", w1, 1.0, 1e6);
   check_range("w2", w2, 1.0, 1e6);
@@ -45,6 +47,26 @@ mhs::planner_options make_planner_options(const std::string& planner, double w1,
   check_range("max_memory", max_memory_gib, 1e-4, 1024);
   o.max_memory_gib = max_memory_gib;
   return o;
+}
+
+void set_anytime(mhs::planner_options& o, bool anytime, const std::string& schedule) {
+  if (schedule != "round-robin" && schedule != "dts")
+    throw input_error("schedule: '" + schedule + "' is not round-robin or dts");
+  o.anytime = anytime;
+  o.schedule = schedule == "dts" ? queue_schedule::dts : queue_schedule::round_robin;
+}
+
+py::list solutions_list(const std::vector<solution_record>& solutions) {
+  py::list out;
+  for (const auto& s : solutions) {
+    py::dict d;
+    d["time_ms"] = s.time_ms;
+    d["cost"] = s.cost;
+    d["bound"] = s.bound;
+    d["expanded_states"] = s.expansions;
+    out.append(d);
+  }
+  return out;
 }
 
 } // namespace mhs::python

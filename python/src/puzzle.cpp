@@ -13,9 +13,10 @@ using mhs::puzzle::puzzle_instance;
 
 py::list solve(const std::vector<puzzle_instance>& instances, const std::string& planner,
                double w1, double w2, const py::object& time_limit, const py::object& max_expansions,
-               double max_memory) {
+               double max_memory, bool anytime, const std::string& schedule) {
   planner_options o =
-      make_planner_options(planner, w1, w2, time_limit, max_expansions, max_memory, true);
+      make_planner_options(planner, w1, w2, time_limit, max_expansions, max_memory, {true, true});
+  set_anytime(o, anytime, schedule);
   const auto results = run_without_gil([&](run_control& control) {
     o.cancel = &control.cancel();
     std::vector<mhs::puzzle::instance_result> out;
@@ -34,6 +35,8 @@ py::list solve(const std::vector<puzzle_instance>& instances, const std::string&
     row["stopped_by"] = std::string(to_string(r.stats.stopped_by));
     row["cost"] = r.solved() ? py::object(py::int_(r.cost)) : py::none();
     row["optimal"] = instances[i].optimal >= 0 ? py::object(py::int_(instances[i].optimal)) : py::none();
+    row["bound"] = r.solved() ? py::object(py::float_(bound_of(o, r))) : py::none();
+    row["solutions"] = solutions_list(r.solutions);
     row["expansions"] = r.stats.expansions;
     row["time_ms"] = r.stats.time_ms;
     row["moves"] = moves;
@@ -68,10 +71,12 @@ void add_puzzle(py::module_& m) {
   m.def("solve", &solve, py::arg("instances"), py::kw_only(), py::arg("planner") = "astar",
         py::arg("w1") = 1.0, py::arg("w2") = 1.0, py::arg("time_limit") = 10.0,
         py::arg("max_expansions") = py::none(), py::arg("max_memory") = 4.0,
+        py::arg("anytime") = false, py::arg("schedule") = "round-robin",
         R"(Solves instances as `mhs puzzle` does: A* with the Manhattan distance, SMHA*/IMHA* with
 linear conflict and Manhattan plus misplaced tiles as inadmissible queues, or bidirectional A*.
-Returns one dict per instance: id, status, stopped_by, cost, optimal, expansions, time_ms, moves
-(of the blank, U/D/L/R), unsolvable_parity.)");
+planner adds arastar; anytime and schedule as in mhs.grid.solve.
+Returns one dict per instance: id, status, stopped_by, cost, optimal, bound, solutions,
+expansions, time_ms, moves (of the blank, U/D/L/R), unsolvable_parity.)");
 }
 
 } // namespace mhs::python

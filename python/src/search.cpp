@@ -136,13 +136,15 @@ struct python_result {
   std::uint64_t expansions = 0, generated = 0, iterations = 0;
   std::vector<std::uint64_t> expansions_per_queue;
   std::size_t nodes = 0;
+  py::list solutions;
 };
 
 python_result search(const py::object& start, const py::object& successors,
                      const py::object& is_goal, const py::object& anchor,
                      const std::vector<py::object>& heuristics, const std::string& planner,
                      double w1, double w2, const py::object& time_limit,
-                     const py::object& max_expansions, double max_memory) {
+                     const py::object& max_expansions, double max_memory, bool anytime,
+                     const std::string& schedule) {
   for (const auto& [name, f] : {std::pair{"successors", successors}, std::pair{"is_goal", is_goal},
                                 std::pair{"anchor", anchor}})
     if (!PyCallable_Check(f.ptr())) throw input_error(std::string(name) + ": not callable");
@@ -150,7 +152,8 @@ python_result search(const py::object& start, const py::object& successors,
     if (!PyCallable_Check(heuristics[i].ptr()))
       throw input_error("heuristics[" + std::to_string(i) + "]: not callable");
   mhs::planner_options o =
-      make_planner_options(planner, w1, w2, time_limit, max_expansions, max_memory, false);
+      make_planner_options(planner, w1, w2, time_limit, max_expansions, max_memory, {false, true});
+  set_anytime(o, anytime, schedule);
   if ((o.which == planner::smha || o.which == planner::imha) && heuristics.empty())
     throw input_error("heuristics: " + planner + " needs at least one inadmissible heuristic");
   if (heuristics.size() > max_heuristics)
@@ -176,7 +179,8 @@ python_result search(const py::object& start, const py::object& successors,
   for (const auto s : r.path)
     out.path.append(problem.state(s));
   out.cost = r.cost;
-  out.bound = bound_of(o);
+  out.bound = bound_of(o, r);
+  out.solutions = solutions_list(r.solutions);
   out.time_ms = r.stats.time_ms;
   out.expansions = r.stats.expansions;
   out.generated = r.stats.generated;
@@ -203,6 +207,8 @@ void add_search(py::module_& m) {
       .def_readonly("generated", &python_result::generated, "successors produced")
       .def_readonly("iterations", &python_result::iterations, "queue pops, discarded ones too")
       .def_readonly("nodes", &python_result::nodes, "search nodes allocated")
+      .def_readonly("solutions", &python_result::solutions,
+                    "an anytime search's solutions: dicts of time_ms, cost, bound, expanded_states")
       .def_readonly("time_ms", &python_result::time_ms, "the search's time, milliseconds")
       .def_property_readonly("solved", [](const python_result& r) { return r.status == "solved"; })
       .def("__repr__", [](const python_result& r) {
@@ -213,7 +219,8 @@ void add_search(py::module_& m) {
         py::arg("anchor"), py::arg("heuristics") = std::vector<py::object>{},
         py::arg("planner") = "astar", py::arg("w1") = 1.0, py::arg("w2") = 1.0,
         py::arg("time_limit") = py::none(), py::arg("max_expansions") = py::none(),
-        py::arg("max_memory") = 4.0,
+        py::arg("max_memory") = 4.0, py::arg("anytime") = false,
+        py::arg("schedule") = "round-robin",
         R"(Searches a problem written in Python with the C++ engines.
 
 start: the start state, any hashable object (states that compare equal are one node).
@@ -221,8 +228,10 @@ successors(state) -> iterable of (next_state, cost): costs finite and >= 0.
 is_goal(state) -> bool.
 anchor(state) -> float: the anchor heuristic. A* returns the optimum when it is consistent.
 heuristics: inadmissible heuristics state -> float, one SMHA*/IMHA* queue each (1 to 8).
-planner: "astar" | "wastar" (weight w1*w2) | "smha" | "imha"; both MHA*s return a cost within
-    w1*w2 of the optimum with a consistent anchor.
+planner: "astar" | "wastar" (weight w1*w2) | "smha" | "imha" | "arastar" (ARA* from w1*w2);
+    both MHA*s return a cost within w1*w2 of the optimum with a consistent anchor.
+anytime: wastar runs as ARA*, smha as anytime SMHA*: the solution improves until the time limit
+    and each one is listed in `solutions` with its proven bound. schedule: "round-robin" | "dts".
 time_limit: seconds, or None for no limit; max_expansions: a count, or None; max_memory: GiB of
     search nodes.
 Each callback is asked once per state: the answers are cached. An exception raised in a callback

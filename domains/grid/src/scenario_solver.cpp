@@ -35,10 +35,10 @@ std::pair<int, int> scenario_solver::xy(std::uint32_t cell) const {
   return {problem_.layout().x_of(cell), problem_.layout().y_of(cell)};
 }
 
-bool scenario_solver::within_bound(double cost, double optimal) const {
+bool scenario_solver::within_bound(double cost, double optimal, double bound) {
   // The scen files round to 6 significant digits or 8 decimals.
   const double tol = 5e-3 + 1e-5 * optimal;
-  return cost >= optimal - tol && cost <= bound_of(options_) * optimal + tol;
+  return cost >= optimal - tol && cost <= bound * optimal + tol;
 }
 
 } // namespace mhs::grid

@@ -50,6 +50,7 @@ template <int N> instance_result solve(const puzzle_instance& inst, const planne
   out.search.status = r.status;
   out.search.cost = r.cost;
   out.search.stats = r.stats;
+  out.search.solutions = r.solutions;
   if (r.solved()) out.moves = moves_of<N>(r.path);
   return out;
 }

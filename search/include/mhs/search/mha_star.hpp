@@ -7,16 +7,21 @@
 // be expanded. Both return cost <= w1*w2*optimal (w1, w2 >= 1). See docs/algorithms/smha_star.md.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <limits>
 #include <tuple>
+#include <type_traits>
+#include <vector>
 #include <utility>
 
+#include "mhs/search/anytime.hpp"
 #include "mhs/search/concepts.hpp"
 #include "mhs/search/detail_relax.hpp"
 #include "mhs/search/node_table.hpp"
 #include "mhs/search/open_list.hpp"
+#include "mhs/search/queue_schedule.hpp"
 #include "mhs/search/result.hpp"
 
 namespace mhs {
@@ -25,6 +30,12 @@ struct mha_options {
   double w1 = 1.0; ///< inflation of every heuristic in its queue's key
   double w2 = 1.0; ///< an inadmissible queue runs while its min key <= w2 * anchor min key
   stop_condition stop{};
+  /// Anytime: after each solution lower w1 and w2 toward 1 and go on (SMHA* only).
+  bool anytime = false;
+  anytime_schedule schedule_weights{};
+  queue_schedule schedule = queue_schedule::round_robin; ///< which inadmissible queue is next
+  std::uint64_t seed = 1;   ///< dts: the sampler's seed (runs are repeatable)
+  double dts_memory = 10.0; ///< dts: alpha + beta is kept at most this
 };
 
 namespace detail {
@@ -56,104 +67,197 @@ constexpr void check_mha_arguments() {
 
 } // namespace detail
 
-/// Shared Multi-Heuristic A*.
+namespace detail {
+
+/// SMHA* in named stages. Without `anytime` one round runs: the paper's algorithm. With it, each
+/// solution ends a round; w1 and w2 then fall toward 1 and the next round goes on from the
+/// search as it stands, as ARA* does (arastar.hpp): a state reached more cheaply after the anchor
+/// closed it waits in INCONS, and joins the queues when the next round begins.
+template <class P, class Goal, class EvalH, std::size_t NQueues, class Visitor> class smha_search {
+public:
+  using state = typename P::state_type;
+  using cost = typename P::cost_type;
+  using table_type = node_table<P, NQueues, /*Reopens=*/true>;
+
+  smha_search(const P& problem, const Goal& is_goal, const EvalH& eval_h, const mha_options& o,
+              Visitor& visitor)
+      : problem_(problem), is_goal_(is_goal), eval_h_(eval_h), options_(o), visitor_(visitor),
+        table_(problem), watch_(o.stop), chooser_(o.schedule, NQueues - 1, o.seed, o.dts_memory),
+        w1_(o.w1), w2_(o.w2) {
+    result_.stats.expansions_per_queue.assign(NQueues, 0);
+  }
+
+  search_result<state, cost> run(const state& start) {
+    const auto r = relax<true>(table_, problem_.key(start), start, cost{}, no_node, eval_h_);
+    for (std::size_t q = 1; q < NQueues; ++q)
+      chooser_.start_at(q, static_cast<double>(table_[r.node].h[q]));
+    reached(r.node);
+    for (;;) {
+      const round_end end = improve();
+      if (end != round_end::solution || !options_.anytime) break;
+      record(true);
+      if ((w1_ <= 1.0 && w2_ <= 1.0) || result_.solutions.back().bound <= 1.0) break;
+      w1_ = options_.schedule_weights.lower(w1_);
+      w2_ = options_.schedule_weights.lower(w2_);
+      next_round();
+    }
+    if (best_goal_ != no_node && (options_.anytime || result_.stats.stopped_by == stop_reason::none)) {
+      if (options_.anytime) record(false); // a limit may have struck mid-round
+      result_.status = status::solved;
+    } else {
+      result_.status = result_.stats.stopped_by == stop_reason::none ? status::no_solution
+                                                                      : status::stopped;
+    }
+    finish(result_, table_, best_goal_, table_.size(), watch_);
+    return std::move(result_);
+  }
+
+private:
+  enum class round_end { solution, exhausted, stopped };
+
+  double key(const typename table_type::node& n, std::size_t q) const {
+    return static_cast<double>(n.g) + w1_ * static_cast<double>(n.h[q]);
+  }
+  double goal_g() const {
+    return best_goal_ == no_node ? std::numeric_limits<double>::infinity()
+                                 : static_cast<double>(table_[best_goal_].g);
+  }
+
+  /// A node whose g just fell: a goal candidate; into the anchor and, where the key passes the
+  /// w2 test, the inadmissible queues (the paper's ExpandState for an improved successor).
+  void reached(node_index i) {
+    auto& n = table_[i];
+    if ((best_goal_ == no_node || n.g < table_[best_goal_].g) && is_goal_(n.state)) {
+      best_goal_ = i;
+      notify_goal(visitor_, n.state, n.g);
+    }
+    if (n.flags & flag_closed_anchor) {
+      if (options_.anytime && !(n.flags & flag_in_incons)) {
+        n.flags |= flag_in_incons;
+        incons_.push_back(i);
+      }
+      return;
+    }
+    const double k0 = key(n, 0);
+    open_[0].push_or_update(i, k0, static_cast<double>(n.g));
+    if (n.flags & flag_closed_inad) return;
+    for (std::size_t q = 1; q < NQueues; ++q) {
+      const double kq = key(n, q);
+      if (kq <= w2_ * k0) open_[q].push_or_update(i, kq, static_cast<double>(n.g));
+    }
+  }
+
+  /// The queues, chosen by the schedule and the anchor's rule, until the best goal's g is at
+  /// most the least key of the queue about to be expanded.
+  round_end improve() {
+    for (;;) {
+      if (open_[0].empty()) return best_goal_ == no_node ? round_end::exhausted : round_end::solution;
+      if (should_stop(watch_, result_.stats, table_.size())) return round_end::stopped;
+      const std::size_t q = chooser_.next();
+      const std::size_t use = open_[q].min_key() <= w2_ * open_[0].min_key() ? q : 0;
+      if (goal_g() <= open_[use].min_key()) return round_end::solution;
+      ++result_.stats.iterations;
+      const double least_h = expand(open_[use].top().node, use);
+      if (use == q && chooser_.adaptive()) chooser_.expanded(q, least_h);
+    }
+  }
+
+  /// Expands node cur from queue `queue`; returns the least h_queue among improved successors.
+  double expand(node_index cur, std::size_t queue) {
+    for (auto& o : open_)
+      o.erase(cur);
+    table_[cur].flags |= queue == 0 ? flag_closed_anchor : flag_closed_inad;
+    if (options_.anytime) closed_.push_back(cur);
+    // Plain variables, not a structured binding: the successor lambda captures them.
+    const auto expanded = begin_expansion(table_, cur, result_.stats, queue, visitor_);
+    const auto& s = expanded.first;
+    const auto g = expanded.second;
+    double least_h = std::numeric_limits<double>::infinity();
+    problem_.successors(s, [&](const state& next, cost c) {
+      const auto r = offer_successor<true>(problem_, table_, cur, g, next, c, result_.stats,
+                                           visitor_, eval_h_);
+      if (!r.improved) return;
+      least_h = std::min(least_h, static_cast<double>(table_[r.node].h[queue]));
+      reached(r.node);
+    });
+    return least_h;
+  }
+
+  /// min over the anchor's OPEN and INCONS of g + h_anchor: a lower bound on the optimal cost.
+  double lower_bound() const {
+    double lb = std::numeric_limits<double>::infinity();
+    const auto f = [&](node_index i) {
+      lb = std::min(lb, static_cast<double>(table_[i].g) + static_cast<double>(table_[i].h[0]));
+    };
+    for (const auto& e : open_[0].entries())
+      f(e.node);
+    for (const node_index i : incons_)
+      f(i);
+    return lb;
+  }
+
+  /// Records the best goal; `round_done` when a round has just ended, so that its weights'
+  /// bound is proven (mid-round, only the lower bound and earlier solutions' bounds are).
+  void record(bool round_done) {
+    if (best_goal_ == no_node) return;
+    const double g = goal_g();
+    const double weights = round_done ? w1_ * w2_ : std::numeric_limits<double>::infinity();
+    record_solution(result_.solutions, watch_.elapsed_ms(), g,
+                    proven_bound(g, lower_bound(), weights), result_.stats.expansions);
+  }
+
+  /// CLOSED empties: a state expanded in an earlier round may be expanded again once it is
+  /// reached more cheaply. The anchor's OPEN and INCONS open again to every queue, keyed by the
+  /// new weights.
+  void next_round() {
+    constexpr auto closed = flag_closed_anchor | flag_closed_inad | flag_in_incons;
+    for (const node_index i : closed_)
+      table_[i].flags &= static_cast<std::uint8_t>(~closed);
+    closed_.clear();
+    std::vector<node_index> nodes;
+    for (const auto& e : open_[0].entries())
+      nodes.push_back(e.node);
+    nodes.insert(nodes.end(), incons_.begin(), incons_.end());
+    incons_.clear();
+    for (auto& o : open_)
+      o.clear();
+    for (const node_index i : nodes) {
+      table_[i].flags &= static_cast<std::uint8_t>(~closed);
+      reached(i);
+    }
+  }
+
+  const P& problem_;
+  const Goal& is_goal_;
+  const EvalH& eval_h_;
+  const mha_options& options_;
+  Visitor& visitor_;
+  table_type table_;
+  std::array<open_list<>, NQueues> open_;
+  std::vector<node_index> incons_, closed_; ///< anytime only
+  stop_watch watch_;
+  queue_chooser chooser_;
+  search_result<state, cost> result_;
+  double w1_, w2_;
+  node_index best_goal_ = no_node;
+};
+
+} // namespace detail
+
+/// Shared Multi-Heuristic A* (anytime with options.anytime; see detail::smha_search).
 template <class P, class Goal, class Anchor, class... Inadmissible, class Visitor = null_visitor>
 search_result<typename P::state_type, typename P::cost_type>
 smha_star(const P& problem, const typename P::state_type& start, const Goal& is_goal,
           const Anchor& anchor, const std::tuple<Inadmissible...>& inadmissible,
           const mha_options& options = {}, Visitor&& visitor = {}) {
   detail::check_mha_arguments<P, Goal, Anchor, Inadmissible...>();
-  using state = typename P::state_type;
   using cost = typename P::cost_type;
   constexpr std::size_t n_inad = sizeof...(Inadmissible);
-  constexpr std::size_t n_queues = n_inad + 1;
-
-  search_result<state, cost> result;
-  result.stats.expansions_per_queue.assign(n_queues, 0);
-  stop_watch watch(options.stop);
-  node_table<P, n_queues, /*Reopens=*/true> table(problem);
-  std::array<open_list<>, n_queues> open;
-  const double w1 = options.w1, w2 = options.w2;
   const auto eval_h =
       detail::make_eval<cost>(anchor, inadmissible, std::make_index_sequence<n_inad>{});
-  const auto key = [&](const auto& n, std::size_t q) {
-    return static_cast<double>(n.g) + w1 * static_cast<double>(n.h[q]);
-  };
-
-  node_index best_goal = no_node;
-  const auto goal_g = [&] {
-    return best_goal == no_node ? std::numeric_limits<double>::infinity()
-                                : static_cast<double>(table[best_goal].g);
-  };
-  const auto consider_goal = [&](node_index i) {
-    const auto& n = table[i];
-    if ((best_goal == no_node || n.g < table[best_goal].g) && is_goal(n.state)) {
-      best_goal = i;
-      detail::notify_goal(visitor, n.state, n.g);
-    }
-  };
-
-  // Inserts or updates node i in the anchor and, where the key passes the w2 test, in the
-  // inadmissible queues (the paper's ExpandState, lines for a successor whose g improved).
-  const auto enqueue = [&](node_index i) {
-    const auto& n = table[i];
-    if (n.flags & detail::flag_closed_anchor) return;
-    const double k0 = key(n, 0);
-    open[0].push_or_update(i, k0, static_cast<double>(n.g));
-    if (n.flags & detail::flag_closed_inad) return;
-    for (std::size_t q = 1; q < n_queues; ++q) {
-      const double kq = key(n, q);
-      if (kq <= w2 * k0) open[q].push_or_update(i, kq, static_cast<double>(n.g));
-    }
-  };
-
-  const auto expand = [&](node_index cur, std::size_t queue) {
-    for (auto& o : open)
-      o.erase(cur);
-    table[cur].flags |= queue == 0 ? detail::flag_closed_anchor : detail::flag_closed_inad;
-    // Plain variables, not a structured binding: the successor lambda captures them.
-    const auto expanded = detail::begin_expansion(table, cur, result.stats, queue, visitor);
-    const auto& s = expanded.first;
-    const auto g = expanded.second;
-    problem.successors(s, [&](const state& next, cost c) {
-      const auto r = detail::offer_successor<true>(problem, table, cur, g, next, c, result.stats,
-                                                   visitor, eval_h);
-      if (!r.improved) return;
-      consider_goal(r.node);
-      enqueue(r.node);
-    });
-  };
-
-  {
-    const auto r = detail::relax<true>(table, problem.key(start), start, cost{}, no_node, eval_h);
-    consider_goal(r.node);
-    enqueue(r.node);
-  }
-
-  result.status = status::no_solution;
-  bool done = false;
-  while (!done && !open[0].empty()) {
-    for (std::size_t q = 1; q < n_queues && !done; ++q) {
-      if (open[0].empty()) break;
-      if (should_stop(watch, result.stats, table.size())) {
-        result.status = status::stopped;
-        done = true;
-        break;
-      }
-      const std::size_t use = open[q].min_key() <= w2 * open[0].min_key() ? q : 0;
-      if (goal_g() <= open[use].min_key()) {
-        result.status = status::solved;
-        done = true;
-        break;
-      }
-      ++result.stats.iterations;
-      expand(open[use].top().node, use);
-    }
-  }
-  if (!done && best_goal != no_node) result.status = status::solved;
-
-  detail::finish(result, table, best_goal, table.size(), watch);
-  return result;
+  detail::smha_search<P, Goal, decltype(eval_h), n_inad + 1, std::remove_reference_t<Visitor>>
+      search(problem, is_goal, eval_h, options, visitor);
+  return search.run(start);
 }
 
 /// Independent Multi-Heuristic A*: n + 1 searches with their own g, parents and CLOSED lists,

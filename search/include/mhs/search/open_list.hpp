@@ -43,6 +43,9 @@ public:
 
   bool contains(node_index n) const { return n < pos_.size() && pos_[n] != absent; }
 
+  /// Every entry, in heap order (for a scan over what is open).
+  const std::vector<entry>& entries() const { return heap_; }
+
   /// Inserts n, or moves it to its new key if already present.
   void push_or_update(node_index n, double key, double g) {
     const entry e{to_rank(key), tie_of(static_cast<float>(g)), n};

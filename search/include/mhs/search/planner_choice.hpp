@@ -13,21 +13,24 @@
 #include <string_view>
 #include <tuple>
 
+#include "mhs/search/arastar.hpp"
 #include "mhs/search/astar.hpp"
 #include "mhs/search/mha_star.hpp"
 #include "mhs/search/node_table.hpp"
+#include "mhs/search/queue_schedule.hpp"
 #include "mhs/search/result.hpp"
 
 namespace mhs {
 
-enum class planner { astar, wastar, smha, imha, bidirectional };
+enum class planner { astar, wastar, smha, imha, bidirectional, arastar };
 
 inline constexpr std::pair<std::string_view, planner> planner_names[] = {
     {"astar", planner::astar},
     {"wastar", planner::wastar},
     {"smha", planner::smha},
     {"imha", planner::imha},
-    {"bidirectional", planner::bidirectional}};
+    {"bidirectional", planner::bidirectional},
+    {"arastar", planner::arastar}};
 
 constexpr std::string_view planner_name(planner p) {
   for (const auto& [name, which] : planner_names)
@@ -50,6 +53,9 @@ struct planner_options {
   std::uint64_t max_expansions = std::numeric_limits<std::uint64_t>::max();
   double max_memory_gib = 4.0;               ///< search nodes are counted against this
   const std::atomic<bool>* cancel = nullptr; ///< set from another thread to stop the search
+  /// Anytime: wastar becomes ARA* from w1 * w2, smha anytime SMHA*; each solution is recorded.
+  bool anytime = false;
+  queue_schedule schedule = queue_schedule::round_robin; ///< SMHA*/IMHA*'s choice of queue
 };
 
 /// The stop condition for one problem; the memory budget becomes a node count.
@@ -63,29 +69,45 @@ inline stop_condition stop_for(const planner_options& o, std::size_t bytes_per_n
   return stop;
 }
 
-/// Runs A*, WA* (weight w1*w2), SMHA* or IMHA* on one problem (bidirectional search needs a
-/// backward problem, so its callers dispatch it themselves). With no inadmissible heuristics,
-/// SMHA* and IMHA* fall back to A* with weight w1*w2.
+/// Whether a planner choice runs an anytime engine (ARA* or anytime SMHA*).
+inline bool runs_anytime(const planner_options& o) {
+  return o.which == planner::arastar ||
+         (o.anytime && (o.which == planner::wastar || o.which == planner::smha));
+}
+
+/// Runs A*, WA* (weight w1*w2), ARA* (from w1*w2), SMHA* or IMHA* on one problem (bidirectional
+/// search needs a backward problem, so its callers dispatch it themselves). With no inadmissible
+/// heuristics, SMHA* and IMHA* fall back to A* with weight w1*w2 (ARA* when anytime).
 template <class P, class Goal, class Anchor, class... Inad>
 auto run_planner(const planner_options& o, const P& problem, const typename P::state_type& start,
                  const Goal& goal, const Anchor& anchor, const std::tuple<Inad...>& inadmissible) {
   // The keyed table's figure: it is the larger of the two forms, and the one SMHA* always uses.
   const std::size_t node_bytes = keyed_node_table<P, 1 + sizeof...(Inad)>::bytes_per_node;
   if constexpr (sizeof...(Inad) > 0) {
-    if (o.which == planner::smha)
-      return smha_star(problem, start, goal, anchor, inadmissible,
-                       {.w1 = o.w1, .w2 = o.w2, .stop = stop_for(o, node_bytes)});
-    if (o.which == planner::imha)
-      return imha_star(problem, start, goal, anchor, inadmissible,
-                       {.w1 = o.w1, .w2 = o.w2, .stop = stop_for(o, node_bytes)});
+    const mha_options mo{.w1 = o.w1,
+                         .w2 = o.w2,
+                         .stop = stop_for(o, node_bytes),
+                         .anytime = o.anytime && o.which == planner::smha,
+                         .schedule = o.schedule};
+    if (o.which == planner::smha) return smha_star(problem, start, goal, anchor, inadmissible, mo);
+    if (o.which == planner::imha) return imha_star(problem, start, goal, anchor, inadmissible, mo);
   }
   const double weight = o.which == planner::astar ? 1.0 : o.w1 * o.w2;
+  if (runs_anytime(o))
+    return arastar(problem, start, goal, anchor,
+                   {.initial_weight = weight, .stop = stop_for(o, node_bytes)});
   return astar(problem, start, goal, anchor, {.weight = weight, .stop = stop_for(o, node_bytes)});
 }
 
-/// The suboptimality bound a planner guarantees with these weights.
+/// The suboptimality bound a planner guarantees with these weights (an anytime engine's first
+/// solution; each later one carries its own, in search_result::solutions).
 inline double bound_of(const planner_options& o) {
   return o.which == planner::astar ? 1.0 : o.which == planner::bidirectional ? o.w1 : o.w1 * o.w2;
+}
+
+/// The bound proven for the solution a search returned.
+template <class R> double bound_of(const planner_options& o, const R& result) {
+  return result.solutions.empty() ? bound_of(o) : result.solutions.back().bound;
 }
 
 } // namespace mhs

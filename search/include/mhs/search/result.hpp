@@ -106,11 +106,23 @@ inline bool should_stop(stop_watch& watch, search_stats& stats, std::size_t node
   return true;
 }
 
+/// One solution of an anytime search: when it came, its cost, and the bound proven for it
+/// (cost <= bound * optimal).
+struct solution_record {
+  double time_ms = 0;
+  double cost = 0;
+  double bound = 1;
+  std::uint64_t expansions = 0;
+};
+
 template <class State, class Cost> struct search_result {
   mhs::status status = mhs::status::no_solution;
   std::vector<State> path; ///< start first, goal last; empty unless solved
   Cost cost{};             ///< sum of edge costs along path
   search_stats stats;
+  /// Anytime engines: every solution found, costs non-increasing; the path is the last one's.
+  /// When a limit ends the improvement the status stays solved and stats.stopped_by says which.
+  std::vector<solution_record> solutions;
 
   bool solved() const { return status == mhs::status::solved; }
 };

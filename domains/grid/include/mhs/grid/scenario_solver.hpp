@@ -25,7 +25,7 @@ public:
   /// The (x, y) of a state of a returned path.
   std::pair<int, int> xy(std::uint32_t cell) const;
   /// Whether a solved cost lies within [optimal, bound * optimal], to the scen file's rounding.
-  bool within_bound(double cost, double optimal) const;
+  static bool within_bound(double cost, double optimal, double bound);
 
 private:
   planner_options options_;

@@ -1,0 +1,55 @@
+// What the anytime engines (ARA*, anytime SMHA* and IMHA*) share: the weight schedule, the flags
+// of the INCONS bookkeeping, and the proven bound of a solution.
+//
+// The bound. Every generated state whose g has not been passed on to its successors (it was
+// never expanded with its current g) is in OPEN or INCONS. Follow an optimal path from the
+// start: the first such state s on it has g(s) = g*(s), so with an admissible h,
+// g(s) + h(s) <= g*(goal). Hence LB = min over OPEN and INCONS of g + h is a lower bound on
+// the optimal cost at any moment, and a goal found at cost g is within g / LB of optimal. An
+// anytime engine reports, for each solution, the tighter of this and its weights' bound.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "mhs/search/result.hpp"
+
+namespace mhs {
+
+/// The weights' schedule: after each solution, w <- 1 + decay * (w - 1), and 1 once within 2% of
+/// it, so a search from w = 3 runs at 3, 2, 1.5, 1.25, 1.125, 1.0625, 1.03, 1.
+struct anytime_schedule {
+  double decay = 0.5;
+  double lower(double w) const {
+    const double next = 1 + decay * (w - 1);
+    return next < 1.02 ? 1.0 : next;
+  }
+};
+
+namespace detail {
+
+inline constexpr std::uint8_t flag_closed_now = 1u << 3; ///< closed in this anytime round
+inline constexpr std::uint8_t flag_in_incons = 1u << 4;  ///< listed in INCONS
+
+/// The proven bound of a goal at cost g given the lower bound lb, no looser than `weights`.
+inline double proven_bound(double g, double lb, double weights) {
+  if (g <= lb) return 1.0; // lb is infinite when nothing is left open: the search is exhaustive
+  if (!(lb > 0)) return weights;
+  return std::min(weights, g / lb);
+}
+
+/// Records a solution unless it improves neither the cost nor the bound of the last one.
+inline void record_solution(std::vector<solution_record>& out, double time_ms, double cost,
+                            double bound, std::uint64_t expansions) {
+  if (!out.empty()) {
+    bound = std::min(bound, out.back().bound); // a cheaper path is within the old bound too
+    if (cost >= out.back().cost && bound >= out.back().bound) return;
+  }
+  out.push_back({time_ms, cost, bound, expansions});
+}
+
+} // namespace detail
+
+} // namespace mhs
