@@ -16,3 +16,8 @@ if(ompl_FOUND OR OMPL_FOUND)
   target_link_libraries(mhs_bench PRIVATE ${MHS_OMPL_LIBRARY})
   add_subdirectory(peers)
 endif()
+
+# Round robin against DTS on an ensemble of weak tile heuristics (a table from one run).
+add_executable(mhs_dts_tiles dts_tiles.cpp)
+target_link_libraries(mhs_dts_tiles PRIVATE mhs_puzzle)
+target_compile_definitions(mhs_dts_tiles PRIVATE MHS_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")

@@ -20,7 +20,8 @@ mhs_test(grid_tests grid/movingai_test.cpp grid/grid_search_test.cpp grid/bgl_te
 mhs_test(puzzle_tests puzzle/puzzle_test.cpp puzzle/anytime_puzzle_test.cpp)
 mhs_test(heuristics_tests heuristics/reeds_shepp_test.cpp heuristics/fast_atan2_test.cpp)
 mhs_test(parking_tests parking/parking_test.cpp parking/lot_test.cpp parking/shortcut_test.cpp
-         parking/environment_test.cpp parking/footprint_reachability_test.cpp)
+         parking/environment_test.cpp parking/footprint_reachability_test.cpp
+         parking/anytime_plan_test.cpp)
 mhs_test(lattice_tests lattice/lattice_test.cpp)
 mhs_test(arm_tests arm/arm_test.cpp)
 

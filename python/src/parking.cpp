@@ -90,6 +90,7 @@ void apply_settings(plan_options& o, map_options& m, const py::kwargs& settings)
     const std::string name = py::str(key);
     if (name == "bidirectional") o.bidirectional = value.cast<bool>();
     else if (name == "shortcut") o.shortcut = value.cast<bool>();
+    else if (name == "anytime") o.anytime = value.cast<bool>();
     else {
       double v;
       try {
@@ -296,6 +297,9 @@ void add_plan(py::module_& m) {
                              "(N, 4) array: x, y, theta, direction (+1 forward, -1 reverse)")
       .def_property_readonly("kpis", [](const python_plan& p) { return kpis_dict(p.result.kpis); })
       .def_property_readonly(
+          "solutions", [](const python_plan& p) { return solutions_list(p.result.solutions); },
+          "anytime plans: each solution's time_ms, cost, bound and expanded_states")
+      .def_property_readonly(
           "expanded",
           [](const python_plan& p) {
             py::array_t<double> a({static_cast<py::ssize_t>(p.result.expanded.size()), py::ssize_t{3}});
@@ -349,7 +353,7 @@ planner: "smha" | "imha" | "hybrid-astar".
 heuristics: up to 4 callables f(x, y, theta) -> float (file coordinates), each one more
     inadmissible SMHA*/IMHA* queue on the legs toward the goal; the anchor stays, so the
     w1*w2 bound holds. An exception raised in one stops the plan and is raised here.
-Settings (keywords, the CLI's flags): bidirectional, shortcut, w1, w2, hybrid_weight,
+Settings (keywords, the CLI's flags): bidirectional, shortcut, anytime, w1, w2, hybrid_weight,
     time_limit, max_expansions, max_memory (GiB), margin, reverse_factor, switch_penalty,
     xy_resolution, heading_bins, steering_angles, min_step, max_step (mhs.parking.SETTINGS
     lists their ranges and defaults).

@@ -76,7 +76,7 @@ void apply_plan_setting(plan_options& o, map_options& m, std::string_view name, 
   for (const auto& s : plan_settings())
     known += (known.empty() ? "" : ", ") + std::string(s.name);
   throw input_error("unknown setting '" + std::string(name) + "' (settings: " + known +
-                    ", bidirectional, shortcut)");
+                    ", bidirectional, shortcut, anytime)");
 }
 
 } // namespace mhs::parking

@@ -221,7 +221,7 @@ search_result<car_state, double> run_leg(const hybrid_domain& d, const car_state
   // sees obstacles, told which way the car faces) and max(h_rs, h_dir) (with the heading at the
   // goal, which h_dir lacks near it); then the caller's, on legs toward the goal.
   const auto builtin = std::tuple{hdir, max_of(hrs_cost, hdir)};
-  const mha_options mo{.w1 = o.w1, .w2 = o.w2, .stop = stop};
+  const mha_options mo{.w1 = o.w1, .w2 = o.w2, .stop = stop, .anytime = o.anytime};
   const std::size_t extras = d.options().time_reversed ? 0 : o.extra_heuristics.size();
   const auto with = [&]<std::size_t N>(std::integral_constant<std::size_t, N>) {
     return run_with_extras<N>(o.planner, d, start, goal_test, hrs, builtin, o, hooks.origin, mo,
@@ -363,6 +363,16 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
     std::optional<hybrid_domain> domain;
     search_result<car_state, double> result;
     bool cut = false; ///< a finer attempt ran out of its share (then no_solution proves nothing)
+    double started_ms = 0; ///< when its last attempt began, from the plan's start
+  };
+  // An anytime plan (one leg, from the start or from the goal) lists the solving leg's solutions,
+  // timed from the plan's start, and says what ended their improvement.
+  const auto take_solutions = [&](const leg& l) {
+    for (auto s : l.result.solutions) {
+      s.time_ms += l.started_ms;
+      result.solutions.push_back(s);
+    }
+    if (o.anytime) result.stopped_by = std::string(mhs::to_string(l.result.stats.stopped_by));
   };
   // Whether the footprint can get from the start to the goal at all, however it steers
   // (footprint_reachability.hpp): asked once per plan, when a leg's coarse lattice has run dry
@@ -405,6 +415,7 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
       out.domain.emplace(v, checker, root, target, o.sample_step, opts);
       const std::uint64_t left = expansions_left();
       const std::uint64_t budget = finer ? std::min(left, o.tight_expansions) : left;
+      out.started_ms = std::chrono::duration<double, std::milli>(clock_type::now() - t0).count();
       out.result = run_leg(*out.domain, from, goal_test, h, o, deadline, budget, hooks);
       add_stats(result.kpis, out.result.stats);
       auto& r = out.result;
@@ -447,6 +458,7 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
   const auto plan_forward = [&] {
     const leg only = solve_leg(o.domain, start_pose, goal_pose, start, is_goal, h_goal);
     if (!only.result.solved()) return fail(only.result);
+    take_solutions(only);
     result.path = sample_states(*only.domain, only.result.path, o.sample_step);
     return finish("solved");
   };
@@ -474,6 +486,7 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
       const holonomic_heuristic h_start(env.axle_cells(), start_pose);
       const leg back = solve_leg(back_opts, goal_pose, start_pose, goal_state, is_goal, h_start);
       if (!back.result.solved()) return fail(back.result);
+      take_solutions(back);
       result.path.emplace_back(start_pose, 0);
       append_reversed(back);
       return finish("solved");
@@ -562,6 +575,9 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
 } // namespace
 
 void check_plan_options(const plan_options& o) {
+  if (o.anytime && (o.bidirectional || o.planner != planner_kind::smha))
+    throw input_error("anytime: anytime plans are one-way SMHA* (not bidirectional, imha or "
+                      "hybrid-astar)");
   if (o.extra_heuristics.empty()) return;
   if (o.planner == planner_kind::hybrid_astar)
     throw input_error("heuristics: Hybrid A* has one queue; extra heuristics need smha or imha");

@@ -31,6 +31,15 @@ std::string plan_json(const plan_result& r, const std::string& planner,
                {"reverse_length_m", r.kpis.reverse_length_m},
                {"direction_changes", r.kpis.direction_changes},
                {"expansions_per_queue", r.kpis.expansions_per_queue}};
+  if (!r.solutions.empty()) {
+    auto list = nlohmann::json::array();
+    for (const auto& s : r.solutions)
+      list.push_back({{"time_ms", s.time_ms},
+                      {"cost", s.cost},
+                      {"bound", s.bound},
+                      {"expanded_states", s.expansions}});
+    j["solutions"] = std::move(list);
+  }
   return j.dump(1) + "\n";
 }
 

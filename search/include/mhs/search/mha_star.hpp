@@ -30,7 +30,8 @@ struct mha_options {
   double w1 = 1.0; ///< inflation of every heuristic in its queue's key
   double w2 = 1.0; ///< an inadmissible queue runs while its min key <= w2 * anchor min key
   stop_condition stop{};
-  /// Anytime: after each solution lower w1 and w2 toward 1 and go on (SMHA* only).
+  /// Anytime: after each solution lower w1 and w2 toward 1 and go on (SMHA* only; IMHA* runs
+  /// one round).
   bool anytime = false;
   anytime_schedule schedule_weights{};
   queue_schedule schedule = queue_schedule::round_robin; ///< which inadmissible queue is next
@@ -90,7 +91,7 @@ public:
   search_result<state, cost> run(const state& start) {
     const auto r = relax<true>(table_, problem_.key(start), start, cost{}, no_node, eval_h_);
     for (std::size_t q = 1; q < NQueues; ++q)
-      chooser_.start_at(q, static_cast<double>(table_[r.node].h[q]));
+      chooser_.start_at(q, static_cast<double>(table_[r.node].h[0]));
     reached(r.node);
     for (;;) {
       const round_end end = improve();
@@ -158,11 +159,11 @@ private:
       if (goal_g() <= open_[use].min_key()) return round_end::solution;
       ++result_.stats.iterations;
       const double least_h = expand(open_[use].top().node, use);
-      if (use == q && chooser_.adaptive()) chooser_.expanded(q, least_h);
+      if (chooser_.adaptive()) use == q ? chooser_.expanded(q, least_h) : chooser_.refused(q);
     }
   }
 
-  /// Expands node cur from queue `queue`; returns the least h_queue among improved successors.
+  /// Expands node cur from queue `queue`; returns the least anchor h among improved successors.
   double expand(node_index cur, std::size_t queue) {
     for (auto& o : open_)
       o.erase(cur);
@@ -177,7 +178,7 @@ private:
       const auto r = offer_successor<true>(problem_, table_, cur, g, next, c, result_.stats,
                                            visitor_, eval_h_);
       if (!r.improved) return;
-      least_h = std::min(least_h, static_cast<double>(table_[r.node].h[queue]));
+      least_h = std::min(least_h, static_cast<double>(table_[r.node].h[0]));
       reached(r.node);
     });
     return least_h;
@@ -297,16 +298,18 @@ imha_star(const P& problem, const typename P::state_type& start, const Goal& is_
     return best_goal[q] == no_node ? std::numeric_limits<double>::infinity()
                                    : static_cast<double>(tables[q][best_goal[q]].g);
   };
+  // Offers s to search q; returns the node when its g improved, no_node otherwise.
   const auto offer = [&](std::size_t q, const state& s, cost g, node_index parent) {
     auto& t = tables[q];
     const auto r = detail::relax<false>(t, problem.key(s), s, g, parent, eval_h);
-    if (!r.improved) return;
+    if (!r.improved) return no_node;
     const auto& n = t[r.node];
     open[q].push_or_update(r.node, key(n, q), static_cast<double>(n.g));
     if ((best_goal[q] == no_node || n.g < t[best_goal[q]].g) && is_goal(n.state)) {
       best_goal[q] = r.node;
       detail::notify_goal(visitor, n.state, n.g);
     }
+    return r.node;
   };
 
   for (std::size_t q = 0; q < n_queues; ++q)
@@ -319,34 +322,38 @@ imha_star(const P& problem, const typename P::state_type& start, const Goal& is_
     return n;
   };
 
+  detail::queue_chooser chooser(options.schedule, n_inad, options.seed, options.dts_memory);
+  for (std::size_t q = 1; q < n_queues; ++q)
+    chooser.start_at(q, static_cast<double>(tables[q][tables[q].find(problem.key(start))].h[0]));
   std::size_t winner = n_queues;
   bool stopped = false;
-  while (winner == n_queues && !stopped && !open[0].empty()) {
-    for (std::size_t q = 1; q < n_queues; ++q) {
-      if (open[0].empty()) break;
-      if (should_stop(watch, result.stats, total_nodes())) {
-        stopped = true;
-        break;
-      }
-      const std::size_t use = open[q].min_key() <= w2 * open[0].min_key() ? q : 0;
-      if (goal_g(use) <= open[use].min_key()) {
-        winner = use;
-        break;
-      }
-      ++result.stats.iterations;
-      auto& t = tables[use];
-      const node_index cur = open[use].pop();
-      // Plain variables, not a structured binding: the successor lambda captures them.
-      const auto expanded = detail::begin_expansion(t, cur, result.stats, use, visitor);
-      const auto& s = expanded.first;
-      const auto g = expanded.second;
-      problem.successors(s, [&](const state& next, cost c) {
-        ++result.stats.generated;
-        const cost g2 = static_cast<cost>(g + c);
-        detail::notify_generate(visitor, next, g2);
-        offer(use, next, g2, cur);
-      });
+  while (winner == n_queues && !open[0].empty()) {
+    if (should_stop(watch, result.stats, total_nodes())) {
+      stopped = true;
+      break;
     }
+    const std::size_t q = chooser.next();
+    const std::size_t use = open[q].min_key() <= w2 * open[0].min_key() ? q : 0;
+    if (goal_g(use) <= open[use].min_key()) {
+      winner = use;
+      break;
+    }
+    ++result.stats.iterations;
+    auto& t = tables[use];
+    const node_index cur = open[use].pop();
+    // Plain variables, not a structured binding: the successor lambda captures them.
+    const auto expanded = detail::begin_expansion(t, cur, result.stats, use, visitor);
+    const auto& s = expanded.first;
+    const auto g = expanded.second;
+    double least_h = std::numeric_limits<double>::infinity();
+    problem.successors(s, [&](const state& next, cost c) {
+      ++result.stats.generated;
+      const cost g2 = static_cast<cost>(g + c);
+      detail::notify_generate(visitor, next, g2);
+      const node_index n = offer(use, next, g2, cur);
+      if (n != no_node) least_h = std::min(least_h, static_cast<double>(t[n].h[0]));
+    });
+    if (chooser.adaptive()) use == q ? chooser.expanded(q, least_h) : chooser.refused(q);
   }
   if (winner == n_queues && !stopped) {
     // The anchor ran dry: return the best goal any search holds, if any.

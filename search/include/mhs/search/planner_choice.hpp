@@ -69,6 +69,14 @@ inline stop_condition stop_for(const planner_options& o, std::size_t bytes_per_n
   return stop;
 }
 
+/// What is wrong with a planner choice, or empty: anytime search is ARA* or anytime SMHA*, and
+/// IMHA* has no anytime form here.
+inline std::string_view invalid_choice(const planner_options& o) {
+  if (o.anytime && o.which == planner::imha)
+    return "anytime: IMHA* runs one round here; use smha (anytime SMHA*) or wastar (ARA*)";
+  return {};
+}
+
 /// Whether a planner choice runs an anytime engine (ARA* or anytime SMHA*).
 inline bool runs_anytime(const planner_options& o) {
   return o.which == planner::arastar ||

@@ -7,9 +7,12 @@
 //  - dts: Dynamic Thompson Sampling (Phillips, Narayanan, Aine, Likhachev, IJCAI 2015). Each
 //    queue keeps a Beta(alpha, beta) belief that expanding from it makes progress; the queue
 //    whose sample is largest is chosen. An expansion from q that reaches a state with a lower
-//    h_q than q has seen before is a success (alpha += 1), any other a failure (beta += 1), and
+//    anchor h than the search has seen before is a success (alpha += 1), any other a failure
+//    (beta += 1), as is
+//    a choice of q that the w2 test refuses (the anchor expands instead), and
 //    once alpha + beta exceeds `memory` both are scaled down to it, so old evidence fades and
-//    the choice follows the heuristic that makes progress now.
+//    the choice follows the heuristic that makes progress now. Samples are drawn afresh every
+//    16 steps and for a queue after each of its updates (a draw costs more than an expansion).
 #pragma once
 
 #include <cmath>
@@ -34,7 +37,8 @@ class queue_chooser {
 public:
   queue_chooser(queue_schedule s, std::size_t inadmissible, std::uint64_t seed, double memory)
       : schedule_(s), n_(inadmissible), alpha_(inadmissible + 1, 1.0),
-        beta_(inadmissible + 1, 1.0), best_h_(inadmissible + 1, std::numeric_limits<double>::infinity()),
+        beta_(inadmissible + 1, 1.0), sample_(inadmissible + 1, 0.5),
+        best_h_(inadmissible + 1, std::numeric_limits<double>::infinity()),
         rng_(seed), memory_(memory) {}
 
   bool adaptive() const { return schedule_ == queue_schedule::dts; }
@@ -45,31 +49,45 @@ public:
       last_ = last_ % n_ + 1;
       return last_;
     }
+    if (steps_++ % resample_every == 0)
+      for (std::size_t q = 1; q <= n_; ++q)
+        sample_[q] = sample_beta(alpha_[q], beta_[q]);
     std::size_t best = 1;
-    double best_sample = -1;
-    for (std::size_t q = 1; q <= n_; ++q) {
-      const double s = sample_beta(alpha_[q], beta_[q]);
-      if (s > best_sample) best_sample = s, best = q;
-    }
+    for (std::size_t q = 2; q <= n_; ++q)
+      if (sample_[q] > sample_[best]) best = q;
     return best;
   }
 
-  /// An expansion from q whose successors' least h_q was `least_h`.
+  /// An expansion from q whose successors' least anchor h was `least_h`.
   void expanded(std::size_t q, double least_h) {
-    const bool progress = least_h < best_h_[q];
-    if (progress) best_h_[q] = least_h;
+    const bool progress = least_h < best_h_[0];
+    if (progress) best_h_[0] = least_h;
+    reward(q, progress);
+  }
+
+  /// q was chosen but its least key failed the w2 test, so the anchor expanded instead: for q,
+  /// no progress (else a queue that cannot run would keep being chosen).
+  void refused(std::size_t q) { reward(q, false); }
+
+  /// Seeds the best anchor h with the start's.
+  void start_at(std::size_t, double h) { best_h_[0] = h; }
+
+private:
+  void reward(std::size_t q, bool progress) {
     (progress ? alpha_[q] : beta_[q]) += 1;
     const double total = alpha_[q] + beta_[q];
     if (total > memory_) {
       alpha_[q] *= memory_ / total;
       beta_[q] *= memory_ / total;
     }
+    sample_[q] = sample_beta(alpha_[q], beta_[q]);
   }
 
-  /// Seeds queue q's best h with the start's.
-  void start_at(std::size_t q, double h) { best_h_[q] = h; }
+  /// A Beta sample costs two gamma draws (about 0.1 us each), several times a tile expansion:
+  /// every queue is sampled afresh every `resample_every` steps, and a queue after each of its
+  /// own updates.
+  static constexpr std::uint64_t resample_every = 16;
 
-private:
   double sample_beta(double a, double b) {
     const double x = std::gamma_distribution<double>(a, 1.0)(rng_);
     const double y = std::gamma_distribution<double>(b, 1.0)(rng_);
@@ -78,7 +96,8 @@ private:
 
   queue_schedule schedule_;
   std::size_t n_, last_ = 0;
-  std::vector<double> alpha_, beta_, best_h_;
+  std::uint64_t steps_ = 0;
+  std::vector<double> alpha_, beta_, sample_, best_h_;
   std::mt19937_64 rng_;
   double memory_;
 };

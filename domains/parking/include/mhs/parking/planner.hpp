@@ -58,6 +58,9 @@ struct plan_options {
   /// car's footprint can get there at all (footprint_reachability.hpp), as a leg whose coarse
   /// lattice runs dry does; a no ends the plan with no_solution.
   std::uint64_t reachability_after_expansions = 10'000;
+  /// Anytime SMHA* (one-way plans): the search goes on improving its solution until it converges
+  /// or the time limit; the plan lists every solution and returns the last, shortcut.
+  bool anytime = false;
   /// Set from another thread to stop the plan: it then ends stopped, by "cancelled".
   const std::atomic<bool>* cancel = nullptr;
   /// More inadmissible SMHA*/IMHA* queues (up to max_extra_heuristics), each an estimate of the
@@ -87,10 +90,13 @@ struct plan_result {
   std::vector<std::pair<pose2d, int>> path; ///< file coordinates, with direction into each pose
   plan_kpis kpis;
   std::vector<pose2d> expanded; ///< file coordinates, when record_expansions
+  /// Anytime plans: each solution the search found (time from the plan's start, its search cost,
+  /// proven bound and expansions), costs non-increasing; the path is the last one's.
+  std::vector<solution_record> solutions;
 };
 
 /// Throws mhs::input_error when o cannot be planned with: more extra heuristics than
-/// max_extra_heuristics, or any with Hybrid A*.
+/// max_extra_heuristics, or any with Hybrid A*; anytime other than one-way SMHA*.
 void check_plan_options(const plan_options& o);
 
 /// Plans case s from scratch: builds its environment (collision map, checker, 2D raster), then
