@@ -40,6 +40,7 @@ class Plan:
     path: npt.NDArray[np.float64]
     kpis: dict[str, Any]
     expanded: npt.NDArray[np.float64]
+    solutions: list[dict[str, float]]
     planner: str
     case: str
     vehicle: Vehicle
@@ -67,6 +68,7 @@ def plan(
     record_expansions: bool = False,
     bidirectional: bool = ...,
     shortcut: bool = ...,
+    anytime: bool = ...,
     w1: float = ...,
     w2: float = ...,
     hybrid_weight: float = ...,

@@ -118,3 +118,13 @@ def test_plot_draws_a_plan(data, tmp_path):
     assert len(ax.patches) >= len(p.scenario.obstacles) + 2
     ax.figure.savefig(tmp_path / "plan.png")
     assert (tmp_path / "plan.png").stat().st_size > 1000
+
+
+def test_an_anytime_plan_lists_its_solutions(data):
+    p = mhs.parking.plan(data / "tpcap/Case1.csv", anytime=True, time_limit=2.0)
+    assert p.status == "solved" and p.solutions
+    costs = [s["cost"] for s in p.solutions]
+    assert costs == sorted(costs, reverse=True)
+    assert all(s["bound"] >= 1.0 for s in p.solutions)
+    assert json.loads(p.to_json())["solutions"] == p.solutions
+    assert problems(p, p.scenario) == []

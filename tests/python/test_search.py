@@ -101,3 +101,20 @@ def test_smha_uses_every_queue():
                    planner="smha", w1=2, w2=2)
     assert r.status == "solved" and r.cost <= 4 * 150 + 1e-9
     assert len(r.expansions_per_queue) == 3 and r.expansions_per_queue[1] > 0
+
+
+@pytest.mark.parametrize("planner,anytime", [("arastar", False), ("wastar", True), ("smha", True)])
+def test_anytime_solutions_keep_their_bounds(data, planner, anytime):
+    grid = Grid((data / "movingai/arena.map").read_text())
+    for start, goal, optimal in scenarios(data, "arena", 8):
+        r = mhs.search(start, grid.successors, lambda s, g=goal: s == g,
+                       lambda s, g=goal: octile(s, g),
+                       heuristics=[lambda s, g=goal: abs(s[0] - g[0]) + abs(s[1] - g[1])],
+                       planner=planner, w1=3, w2=1.5, anytime=anytime)
+        assert r.status == "solved" and r.solutions
+        tol = 1e-4 * optimal + 1e-3
+        for a, b in zip(r.solutions, r.solutions[1:]):
+            assert b["cost"] <= a["cost"] and b["bound"] <= a["bound"]
+        for s in r.solutions:
+            assert optimal - tol <= s["cost"] <= s["bound"] * optimal + tol
+        assert r.cost == pytest.approx(optimal, abs=tol) and r.bound == 1.0
