@@ -45,10 +45,13 @@ protected:
     scen = load_movingai_scen(data + GetParam() + ".map.scen", &map);
   }
   /// Every line of the two smallest maps, every 4th of the 256-cell cities, every 16th of the
-  /// large maps (each line runs up to eight rounds per engine).
+  /// large maps and every 128th of the maze, whose searches cover most of it (each line runs up
+  /// to eight rounds per engine).
   std::size_t stride() const {
     const std::string& n = GetParam();
-    return n == "arena" || n == "den312d" ? 1 : n.find("_256") != std::string::npos ? 4 : 16;
+    if (n == "arena" || n == "den312d") return 1;
+    if (n.find("_256") != std::string::npos) return 4;
+    return n.starts_with("maze") ? 128 : 16;
   }
   grid_map map;
   std::vector<scenario> scen;
