@@ -14,6 +14,7 @@
 #include <limits>
 #include <vector>
 
+#include "mhs/search/node_table.hpp"
 #include "mhs/search/result.hpp"
 
 namespace mhs {
@@ -40,14 +41,31 @@ inline double proven_bound(double g, double lb, double weights) {
   return std::min(weights, g / lb);
 }
 
-/// Records a solution unless it improves neither the cost nor the bound of the last one.
-inline void record_solution(std::vector<solution_record>& out, double time_ms, double cost,
-                            double bound, std::uint64_t expansions) {
+/// min over the entries of `open` and the nodes of `incons` of g + h[0]: the lower bound LB.
+template <class Table, class Open>
+double open_lower_bound(const Table& table, const Open& open, const std::vector<node_index>& incons) {
+  double lb = std::numeric_limits<double>::infinity();
+  const auto f = [&](node_index i) {
+    lb = std::min(lb, static_cast<double>(table[i].g) + static_cast<double>(table[i].h[0]));
+  };
+  for (const auto& e : open.entries())
+    f(e.node);
+  for (const node_index i : incons)
+    f(i);
+  return lb;
+}
+
+/// Records a goal at cost g, proven within min(weights, g / lb) and any earlier bound (a cheaper
+/// path is within it too), unless it improves neither the cost nor the bound of the last one.
+/// `weights` is infinite mid-round, where the round's weights are not proven yet.
+inline void record_solution(std::vector<solution_record>& out, double time_ms, double g,
+                            double lb, double weights, std::uint64_t expansions) {
+  double bound = proven_bound(g, lb, weights);
   if (!out.empty()) {
-    bound = std::min(bound, out.back().bound); // a cheaper path is within the old bound too
-    if (cost >= out.back().cost && bound >= out.back().bound) return;
+    bound = std::min(bound, out.back().bound);
+    if (g >= out.back().cost && bound >= out.back().bound) return;
   }
-  out.push_back({time_ms, cost, bound, expansions});
+  out.push_back({time_ms, g, bound, expansions});
 }
 
 } // namespace detail

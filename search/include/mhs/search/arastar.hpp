@@ -114,27 +114,14 @@ private:
     }
   }
 
-  /// min over OPEN and INCONS of g + h: a lower bound on the optimal cost (anytime.hpp).
-  double lower_bound() const {
-    double lb = std::numeric_limits<double>::infinity();
-    const auto f = [&](node_index i) {
-      lb = std::min(lb, static_cast<double>(table_[i].g) + static_cast<double>(table_[i].h[0]));
-    };
-    for (const auto& e : open_.entries())
-      f(e.node);
-    for (const node_index i : incons_)
-      f(i);
-    return lb;
-  }
-
   /// Records the best goal; `round_done` when a round has just ended, so that its weights'
   /// bound is proven (mid-round, only the lower bound and earlier solutions' bounds are).
   void record(bool round_done) {
     if (best_goal_ == no_node) return;
-    const double g = goal_g();
-    const double weights = round_done ? weight_ : std::numeric_limits<double>::infinity();
-    record_solution(result_.solutions, watch_.elapsed_ms(), g,
-                    proven_bound(g, lower_bound(), weights), result_.stats.expansions);
+    record_solution(result_.solutions, watch_.elapsed_ms(), goal_g(),
+                    open_lower_bound(table_, open_, incons_),
+                    round_done ? weight_ : std::numeric_limits<double>::infinity(),
+                    result_.stats.expansions);
   }
 
   /// CLOSED empties, INCONS joins OPEN, and OPEN is re-keyed with the new weight.

@@ -184,27 +184,14 @@ private:
     return least_h;
   }
 
-  /// min over the anchor's OPEN and INCONS of g + h_anchor: a lower bound on the optimal cost.
-  double lower_bound() const {
-    double lb = std::numeric_limits<double>::infinity();
-    const auto f = [&](node_index i) {
-      lb = std::min(lb, static_cast<double>(table_[i].g) + static_cast<double>(table_[i].h[0]));
-    };
-    for (const auto& e : open_[0].entries())
-      f(e.node);
-    for (const node_index i : incons_)
-      f(i);
-    return lb;
-  }
-
   /// Records the best goal; `round_done` when a round has just ended, so that its weights'
   /// bound is proven (mid-round, only the lower bound and earlier solutions' bounds are).
   void record(bool round_done) {
     if (best_goal_ == no_node) return;
-    const double g = goal_g();
-    const double weights = round_done ? w1_ * w2_ : std::numeric_limits<double>::infinity();
-    record_solution(result_.solutions, watch_.elapsed_ms(), g,
-                    proven_bound(g, lower_bound(), weights), result_.stats.expansions);
+    record_solution(result_.solutions, watch_.elapsed_ms(), goal_g(),
+                    open_lower_bound(table_, open_[0], incons_),
+                    round_done ? w1_ * w2_ : std::numeric_limits<double>::infinity(),
+                    result_.stats.expansions);
   }
 
   /// CLOSED empties: a state expanded in an earlier round may be expanded again once it is
