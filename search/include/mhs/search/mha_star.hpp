@@ -90,8 +90,7 @@ public:
 
   search_result<state, cost> run(const state& start) {
     const auto r = relax<true>(table_, problem_.key(start), start, cost{}, no_node, eval_h_);
-    for (std::size_t q = 1; q < NQueues; ++q)
-      chooser_.start_at(q, static_cast<double>(table_[r.node].h[0]));
+    chooser_.start_at(static_cast<double>(table_[r.node].h[0]));
     reached(r.node);
     for (;;) {
       const round_end end = improve();
@@ -310,8 +309,7 @@ imha_star(const P& problem, const typename P::state_type& start, const Goal& is_
   };
 
   detail::queue_chooser chooser(options.schedule, n_inad, options.seed, options.dts_memory);
-  for (std::size_t q = 1; q < n_queues; ++q)
-    chooser.start_at(q, static_cast<double>(tables[q][tables[q].find(problem.key(start))].h[0]));
+  chooser.start_at(static_cast<double>(tables[0][tables[0].find(problem.key(start))].h[0]));
   std::size_t winner = n_queues;
   bool stopped = false;
   while (winner == n_queues && !open[0].empty()) {

@@ -38,7 +38,6 @@ public:
   queue_chooser(queue_schedule s, std::size_t inadmissible, std::uint64_t seed, double memory)
       : schedule_(s), n_(inadmissible), alpha_(inadmissible + 1, 1.0),
         beta_(inadmissible + 1, 1.0), sample_(inadmissible + 1, 0.5),
-        best_h_(inadmissible + 1, std::numeric_limits<double>::infinity()),
         rng_(seed), memory_(memory) {}
 
   bool adaptive() const { return schedule_ == queue_schedule::dts; }
@@ -60,8 +59,8 @@ public:
 
   /// An expansion from q whose successors' least anchor h was `least_h`.
   void expanded(std::size_t q, double least_h) {
-    const bool progress = least_h < best_h_[0];
-    if (progress) best_h_[0] = least_h;
+    const bool progress = least_h < best_h_;
+    if (progress) best_h_ = least_h;
     reward(q, progress);
   }
 
@@ -70,7 +69,7 @@ public:
   void refused(std::size_t q) { reward(q, false); }
 
   /// Seeds the best anchor h with the start's.
-  void start_at(std::size_t, double h) { best_h_[0] = h; }
+  void start_at(double h) { best_h_ = h; }
 
 private:
   void reward(std::size_t q, bool progress) {
@@ -97,7 +96,8 @@ private:
   queue_schedule schedule_;
   std::size_t n_, last_ = 0;
   std::uint64_t steps_ = 0;
-  std::vector<double> alpha_, beta_, sample_, best_h_;
+  std::vector<double> alpha_, beta_, sample_;
+  double best_h_ = std::numeric_limits<double>::infinity(); ///< the least anchor h reached
   std::mt19937_64 rng_;
   double memory_;
 };
