@@ -341,6 +341,36 @@ TEST(Collision, ReferenceTrajectoriesKnownToCollideAreCaught) {
   }
 }
 
+// Plans that the planner returned before it certified motions between checked poses: every
+// sample and midpoint is free, yet one step clips an obstacle (tests/data/plans/SOURCE.md).
+TEST(Verifier, CatchesAStepThatCollidesOnlyBetweenSamples) {
+  const vehicle v = tpcap_vehicle();
+  for (const auto& [i, step] : {std::pair{4, 24}, std::pair{7, 60}}) {
+    const auto s = load_tpcap(case_path(i));
+    std::ifstream in(std::string(MHS_DATA_DIR) + "/plans/case" + std::to_string(i) +
+                     "_clips_between_samples.txt");
+    std::string hash, name;
+    double length = 0, reverse = 0;
+    int changes = 0;
+    in >> hash >> name >> length >> name >> reverse >> name >> changes;
+    std::vector<verify::sample> path;
+    for (verify::sample p; in >> p.x >> p.y >> p.theta >> p.dir;)
+      path.push_back(p);
+    ASSERT_GT(path.size(), 100u) << "case " << i;
+    const auto start = s.to_file(s.start), goal = s.to_file(s.goal);
+    const auto check = [&](double dense) {
+      return verify::check_path(as_car(v), obstacles_in_file_frame(s), path,
+                                {start.x, start.y, start.theta, 0}, {goal.x, goal.y, goal.theta, 0},
+                                0.1, length, reverse, changes, dense);
+    };
+    const auto errors = check(0.002);
+    ASSERT_EQ(errors.size(), 1u) << "case " << i;
+    EXPECT_EQ(errors[0], "step " + std::to_string(step) + " collides between its samples");
+    // Checked at its samples alone, the plan passes.
+    EXPECT_TRUE(check(1e9).empty()) << "case " << i;
+  }
+}
+
 struct planner_case {
   planner_kind kind;
   bool bidirectional;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace mhs::parking {
 
@@ -74,6 +75,48 @@ bool box_overlaps(const car_box& box, const polygon& poly) {
   return winding != 0;
 }
 
+/// A lower bound on the distance from the box to a simple polygon, if it is below `bound`; or -1
+/// when no positive bound is found (they may meet). Each edge is bounded by the larger of two
+/// gaps, each at most its distance to the box: its bounding box's from the box, and the box's
+/// from its line along its normal. When every edge lies away from the box, the box is wholly
+/// outside the polygon or wholly inside it, and the winding number of its centre tells which.
+double box_polygon_gap(const car_box& box, const polygon& poly, const double* inverse_lengths,
+                       double bound) {
+  const double hx = box.hx, hy = box.hy;
+  double least = bound;
+  int winding = 0;
+  point a = box.local(poly.back());
+  for (std::size_t e = 0; e < poly.size(); ++e) {
+    const point b = box.local(poly[e]);
+    const double gx = std::max(std::max(std::min(a.x, b.x) - hx, -hx - std::max(a.x, b.x)), 0.0);
+    const double gy = std::max(std::max(std::min(a.y, b.y) - hy, -hy - std::max(a.y, b.y)), 0.0);
+    if (gx * gx + gy * gy < least * least) {
+      const double nx = a.y - b.y, ny = b.x - a.x;
+      const double across =
+          (std::abs(nx * a.x + ny * a.y) - std::abs(nx) * hx - std::abs(ny) * hy) *
+          inverse_lengths[e];
+      const double gap = std::max(std::sqrt(gx * gx + gy * gy), across);
+      if (gap <= 0) return -1;
+      least = std::min(least, gap);
+    }
+    const double side = a.x * b.y - a.y * b.x; // > 0: the centre is left of ab
+    if (a.y <= 0) {
+      if (b.y > 0 && side > 0) ++winding;
+    } else if (b.y <= 0 && side < 0) {
+      --winding;
+    }
+    a = b;
+  }
+  return winding != 0 ? -1 : least;
+}
+
+/// The squared distance between two bounding boxes {x0, y0, x1, y1} (0 when they meet).
+double bounds_gap2(const std::array<double, 4>& a, const std::array<double, 4>& b) {
+  const double dx = std::max({a[0] - b[2], b[0] - a[2], 0.0});
+  const double dy = std::max({a[1] - b[3], b[1] - a[3], 0.0});
+  return dx * dx + dy * dy;
+}
+
 } // namespace
 
 std::array<point, 4> footprint(const vehicle& v, const pose2d& p, double inflate) {
@@ -93,20 +136,31 @@ collision_checker::collision_checker(const vehicle& v, const scenario& s,
   // room of free_room is measured from: the grown section's corner lies up to margin * sqrt 2
   // beyond the section's.
   cover_ = std::hypot(section / 2 + safety_margin, v.half_width() + safety_margin);
+  section_reach_ = std::hypot(section / 2, v.half_width());
   for (const double o : offsets_)
     farthest_ = std::max(farthest_, std::abs(o));
   region_lo_ = grid.origin();
   region_hi_ = {grid.origin().x + grid.width() * grid.resolution(),
                 grid.origin().y + grid.height() * grid.resolution()};
   for (const auto& p : s.obstacles) {
+    // Edge e runs from vertex e - 1 (the last, for e = 0) to vertex e.
+    edge_begin_.push_back(static_cast<std::uint32_t>(inverse_lengths_.size()));
+    point a = p.back();
+    for (const point& q : p) {
+      const double len = std::hypot(q.x - a.x, q.y - a.y);
+      inverse_lengths_.push_back(len > 0 ? 1 / len : 0.0); // a point edge: its ends bound it
+      a = q;
+    }
     std::array<double, 4> b{p[0].x, p[0].y, p[0].x, p[0].y};
     for (const auto& q : p)
       b = {std::min(b[0], q.x), std::min(b[1], q.y), std::max(b[2], q.x), std::max(b[3], q.y)};
     boxes_.push_back(b);
   }
   {
-    const car_box box = box_at(v, {}, 1, 0, safety_margin);
-    reach_ = std::hypot(box.hx, box.hy);
+    // The narrow phase's largest footprint, and room_reach_ beyond the exact one.
+    const car_box grown = box_at(v, {}, 1, 0, safety_margin + narrow_cover_);
+    const car_box exact = box_at(v, {}, 1, 0, 0.0);
+    reach_ = std::max(std::hypot(grown.hx, grown.hy), std::hypot(exact.hx, exact.hy) + room_reach_);
   }
   bucket_origin_ = grid.origin();
   buckets_x_ =
@@ -145,25 +199,58 @@ bool collision_checker::free(const pose2d& p) const {
   return free(p, std::cos(p.theta), std::sin(p.theta));
 }
 
-double collision_checker::free_room(const pose2d& p, double c, double s) const {
+collision_checker::pose_check collision_checker::check(const pose2d& p, double c, double s) const {
   bool all_clear = true;
-  double least = std::numeric_limits<double>::infinity();
+  double least = std::numeric_limits<double>::infinity(), nearest = least;
   for (const double o : offsets_) {
     const point q{p.x + c * o, p.y + s * o}; // the disk's centre
     const auto b = grid_->clearance(q);
-    if (!b.inside) return -1; // outside the planning region
-    if (b.upper < inner_) return -1;
+    if (!b.inside) return {-1, -1}; // outside the planning region
+    if (b.upper < inner_) return {-1, -1};
     if (b.lower <= radius_) all_clear = false;
     // The room ends where the disk centre could leave the region, or a clearance of cover_.
     const double border = std::min(std::min(q.x - region_lo_.x, region_hi_.x - q.x),
                                    std::min(q.y - region_lo_.y, region_hi_.y - q.y));
     least = std::min(least, std::min(b.lower - cover_, border - 1e-6));
+    nearest = std::min(nearest, b.lower);
   }
+  // Every section lies within section_reach_ of its disk's centre.
+  const double disks_bound = std::min(nearest - section_reach_, room_reach_);
   // A disk centre moved by at most the room stays in the region with a true clearance above
   // cover_, so the grown section it covers stays free: the pose there is free, and free would
   // say so.
-  if (all_clear) return std::max(0.0, least);
-  return box_meets_obstacle(p, c, s, margin_) ? -1.0 : 0.0;
+  if (all_clear) return {std::max(0.0, least), std::max(disks_bound, margin_)};
+  // The narrow phase, first with the footprint grown by the margin and the cover a motion
+  // check wants (grown by g, the footprint clears the obstacles by more than g): most poses that
+  // reach it pass at once, and the others are tested at the margin alone.
+  if (!box_meets_obstacle(p, c, s, margin_ + narrow_cover_))
+    return {0.0, std::max(disks_bound, margin_ + narrow_cover_)};
+  if (box_meets_obstacle(p, c, s, margin_)) return {-1, -1};
+  return {0.0, std::max(disks_bound, margin_)};
+}
+
+double collision_checker::footprint_room(const pose2d& p, double c, double s) const {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const double o : offsets_)
+    nearest = std::min(nearest, grid_->clearance({p.x + c * o, p.y + s * o}).lower);
+  if (nearest - section_reach_ >= room_reach_) return room_reach_;
+  return std::max(nearest - section_reach_, polygons_gap(p, c, s));
+}
+
+double collision_checker::polygons_gap(const pose2d& p, double c, double s) const {
+  // The obstacles listed near the footprint; the others lie farther than room_reach_ (reach_).
+  const car_box box = box_at(*vehicle_, p, c, s, 0.0);
+  const point mid = box.world(box.centre, 0);
+  const auto bounds = box.bounds();
+  double least = room_reach_;
+  const std::size_t k = static_cast<std::size_t>(bucket_y(mid.y)) * buckets_x_ + bucket_x(mid.x);
+  for (std::uint32_t j = bucket_begin_[k]; j < bucket_begin_[k + 1]; ++j) {
+    const std::uint32_t i = near_[j];
+    if (bounds_gap2(boxes_[i], bounds) >= least * least) continue;
+    least = box_polygon_gap(box, scenario_->obstacles[i], &inverse_lengths_[edge_begin_[i]], least);
+    if (least < 0) return -1;
+  }
+  return least;
 }
 
 bool collision_checker::surely_overlaps(const pose2d& p, double shrink) const {

@@ -71,37 +71,19 @@ pose2d hybrid_domain::arc_pose(const pose2d& p, int dir, double k, double d) con
 }
 
 bool hybrid_domain::drive(const car_state& s, std::int8_t dir, std::int8_t steer,
-                          const motion_limits& lim, car_state& out) const {
+                          const motion_limits& lim, double& start_room, car_state& out) const {
   const double k = curvatures_[static_cast<std::size_t>(steer)];
   // Checked twice as densely as the output samples (sample_motion), at the same points: every
   // output sample and every midpoint between two of them is a checked pose.
   // The start's sine and cosine are shared by every sample, and each sample's own go on to the
   // collision check: one sincos per checked pose.
-  const double s0 = std::sin(s.theta), c0 = std::cos(s.theta);
-  const auto room_at = [&](double d) {
-    const arc_point a = arc_pose(s.pose(), s0, c0, dir, k, d);
-    return checker_->free_room(a.pose, a.cos_theta, a.sin_theta);
+  const arc a{s.pose(), std::sin(s.theta), std::cos(s.theta), dir, k, &start_room};
+  const auto free_at = [&](double d) {
+    const arc_point p = a.at(d);
+    return checker_->free(p.pose, p.cos_theta, p.sin_theta);
   };
-  const auto free_at = [&](double d) { return room_at(d) >= 0; };
-  // No disk centre moves faster than this per metre of the rear axle's arc.
-  const double speed = std::sqrt(1 + k * k * checker_->farthest_disk() * checker_->farthest_disk());
-  // The checks fall every len / n. A check that the disks pass with room to spare proves the
-  // next ones free, as far as no disk centre has moved by the room: those are skipped, with
-  // the same outcome as checking them.
   const auto free_along = [&](double len, double& reached, double& blocked) {
-    const int n = 2 * samples_along(static_cast<float>(len));
-    const double per_check = len / n * speed;
-    reached = 0;
-    for (int i = 1; i <= n;) {
-      blocked = len * i / n;
-      const double room = room_at(blocked);
-      if (room < 0) return false;
-      const double skip = std::min<double>(n - i, room / per_check * (1 - 1e-9));
-      const int proven = i + static_cast<int>(skip);
-      reached = len * proven / n;
-      i = proven + 1;
-    }
-    return true;
+    return arc_free(a, len, 2 * samples_along(static_cast<float>(len)), reached, blocked);
   };
   double length = lim.step, reached = 0, blocked = 0;
   if (!free_along(length, reached, blocked)) {
@@ -117,9 +99,96 @@ bool hybrid_domain::drive(const car_state& s, std::int8_t dir, std::int8_t steer
     if (lo < lim.min_move || !free_along(lo, reached, blocked)) return false;
     length = lo;
   }
-  const pose2d p = arc_pose(s.pose(), dir, k, length);
+  const pose2d p = a.at(length).pose;
   out = {p.x, p.y, wrap_angle(p.theta), dir, steer, false, static_cast<float>(length)};
   return true;
+}
+
+bool hybrid_domain::arc_free(const arc& a, double length, int n, double& reached,
+                             double& blocked) const {
+  // No disk centre moves faster than disk_speed per metre of the arc, no footprint point
+  // faster than speed.
+  const double far = checker_->farthest_disk();
+  const double disk_speed = std::sqrt(1 + a.k * a.k * far * far);
+  const double speed = checker_->footprint_speed(a.k);
+  const double per_check = length / n * disk_speed;
+  // A pose whose disk centres are within a check's disk room has its grown sections free, so
+  // its exact footprint clears the obstacles by the margin: it proves a margin's cover more.
+  const double margin_cover = (checker_->safety_margin() - certified_clearance) / speed;
+  // The checks fall every length / n. A check that the disks pass with room to spare proves the
+  // next ones free, as far as no disk centre has moved by the room: those are skipped, with
+  // the same outcome as checking them.
+  proven_span last{0, 0, false}; // the start, measured if it is needed
+  reached = 0;
+  for (int i = 1; i <= n;) {
+    blocked = length * i / n;
+    const arc_point p = a.at(blocked);
+    const auto c = checker_->check(p.pose, p.cos_theta, p.sin_theta);
+    if (c.disk_room < 0) return false;
+    proven_span here{blocked,
+                     std::max(c.disk_room / disk_speed + margin_cover,
+                              (c.footprint_room - certified_clearance) / speed),
+                     false};
+    if (!bridge(a, speed, last, here)) return false;
+    const double skip = std::min<double>(n - i, c.disk_room / per_check * (1 - 1e-9));
+    const int proven = i + static_cast<int>(skip);
+    reached = length * proven / n;
+    i = proven + 1;
+    last = here;
+  }
+  return true;
+}
+
+double hybrid_domain::measured_cover(const arc& a, double d, double speed) const {
+  const auto measure = [&] {
+    const arc_point p = a.at(d);
+    return checker_->footprint_room(p.pose, p.cos_theta, p.sin_theta);
+  };
+  double room;
+  if (d == 0 && a.start_room) {
+    if (std::isnan(*a.start_room)) *a.start_room = measure();
+    room = *a.start_room;
+  } else {
+    room = measure();
+  }
+  return room > certified_clearance ? (room - certified_clearance) / speed : -1.0;
+}
+
+bool hybrid_domain::widen(const arc& a, double speed, proven_span& end, double want) const {
+  if (end.at == 0 && a.start_room) { // the start: measured once for every motion from it
+    end.cover = std::max(end.cover, measured_cover(a, 0, speed));
+    end.exact = true;
+    return end.cover >= want;
+  }
+  const double room = want * speed + certified_clearance;
+  if (room > checker_->clears_up_to()) return false;
+  const arc_point p = a.at(end.at);
+  if (!checker_->clears(p.pose, p.cos_theta, p.sin_theta, room)) return false;
+  end.cover = want;
+  return true;
+}
+
+bool hybrid_domain::bridge(const arc& a, double speed, proven_span& from, proven_span& to) const {
+  // A pose within `cover` of a proven one along the arc has no footprint point more than
+  // (room - certified_clearance) from where it was there, so it clears by certified_clearance.
+  const auto gap = [&] { return (to.at - to.cover) - (from.at + from.cover); };
+  if (gap() <= 0) return true;
+  // Does one end clear the obstacles by as much as would close the gap? The newest first; one
+  // narrow-phase test each.
+  for (proven_span* end : {&to, &from})
+    if (!end->exact && widen(a, speed, *end, end->cover + gap())) return true;
+  // Both ends measured, then the pose halfway between, and so on down. Every measured cover is
+  // positive, so halving ends; 0.1 mm apart, give up (and count the motion blocked).
+  for (proven_span* end : {&from, &to})
+    if (!end->exact) {
+      end->cover = std::max(end->cover, measured_cover(a, end->at, speed));
+      end->exact = true;
+    }
+  if (gap() <= 0) return true;
+  if (from.cover < 0 || to.cover < 0 || to.at - from.at < 1e-4) return false;
+  proven_span mid{(from.at + to.at) / 2, 0, true};
+  mid.cover = measured_cover(a, mid.at, speed);
+  return mid.cover >= 0 && bridge(a, speed, from, mid) && bridge(a, speed, mid, to);
 }
 
 double hybrid_domain::path_cost(int prev, const std::array<double, 5>& lengths) const {
@@ -172,6 +241,16 @@ bool hybrid_domain::path_free(const pose2d& from, const reeds_shepp_path& path) 
         const auto sample = samples[k];
         if (!checker_->free(sample.pose, sample.cos_theta, sample.sin_theta)) return false;
       }
+  // Free at every sample: now certified between them, each segment an arc checked at its own
+  // samples.
+  for (const rs_samples::segment& g : samples.segments()) {
+    const double k = g.type == rs_segment::left    ? 1 / path.radius
+                     : g.type == rs_segment::right ? -1 / path.radius
+                                                   : 0.0;
+    const arc a{g.start, g.sin_theta, g.cos_theta, g.length > 0 ? 1 : -1, k};
+    double reached, blocked;
+    if (!arc_free(a, std::abs(g.length) * path.radius, g.parts, reached, blocked)) return false;
+  }
   return true;
 }
 
@@ -209,12 +288,11 @@ hybrid_domain::rs_samples::rs_samples(const pose2d& from, const reeds_shepp_path
     : radius_(path.radius) {
   pose2d p = from;
   double c = std::cos(p.theta), s = std::sin(p.theta);
-  std::size_t used = 0;
   for (std::size_t i = 0; i < path.size(); ++i) {
     const double l = path.lengths[i], len = std::abs(l) * path.radius;
     if (len < 1e-9) continue;
     const int n = sub * std::max(1, static_cast<int>(std::ceil(len / step)));
-    segments_[used++] = {p, c, s, path.type[i], l, n};
+    segments_[used_++] = {p, c, s, path.type[i], l, n};
     total_ += n;
     p = reeds_shepp_path::advance(p, c, s, path.type[i], l * n / n, path.radius, c, s);
   }

@@ -4,12 +4,15 @@
 // collision when a disk inscribed in the rectangle reaches one. Otherwise the narrow phase tests
 // the exact rectangle against the nearby polygons (edge crossings and containment). The result
 // never calls a pose free whose rectangle overlaps an obstacle (touching counts as overlap).
+// Between checked poses, footprint_room and footprint_speed certify the motion (docs/parking.md,
+// "Collision-free between samples").
 // A checker holds nothing that its queries change, so threads may share one.
 #pragma once
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "mhs/parking/occupancy.hpp"
@@ -38,7 +41,39 @@ public:
   /// As free, and how far every disk centre may move with the footprint (grown by the safety
   /// margin) still certainly free: > 0 when the disks prove that with room to spare, 0 when the
   /// pose is free but no room is known, < 0 when it is not free.
-  double free_room(const pose2d& p, double cos_theta, double sin_theta) const;
+  double free_room(const pose2d& p, double cos_theta, double sin_theta) const {
+    return check(p, cos_theta, sin_theta).disk_room;
+  }
+  /// free_room's verdict, and for a free pose a lower bound on its footprint_room from the same
+  /// lookups: the disks' bound, and at least the margin (the grown footprint is free, so the
+  /// exact one clears every obstacle by more than the margin).
+  struct pose_check {
+    double disk_room;
+    double footprint_room;
+  };
+  pose_check check(const pose2d& p, double cos_theta, double sin_theta) const;
+  /// A lower bound on the distance from the exact footprint at p (no margin) to every obstacle,
+  /// up to room_reach(); < 0 when it meets one. What certifies the motion between two checked
+  /// poses: a footprint none of whose points has moved from where it is at p by this much meets
+  /// no obstacle. The disks answer where they can; the rest is exact, on the nearby polygons.
+  double footprint_room(const pose2d& p, double cos_theta, double sin_theta) const;
+  /// How far footprint_room looks: beyond it, the room is not measured.
+  double room_reach() const { return room_reach_; }
+  /// Does the exact footprint at p clear every obstacle by more than `room` (<= clears_up_to())?
+  /// One narrow-phase test, of the footprint grown by the room.
+  bool clears(const pose2d& p, double cos_theta, double sin_theta, double room) const {
+    return !box_meets_obstacle(p, cos_theta, sin_theta, room);
+  }
+  double clears_up_to() const { return room_reach_ / std::numbers::sqrt2; }
+  /// How fast a point of the footprint moves, at most, per metre of the rear axle's travel on an
+  /// arc of curvature k: |k| times the farthest corner's distance from the turning centre, or
+  /// 1 on a straight line.
+  double footprint_speed(double k) const {
+    const double across = 1 + std::abs(k) * vehicle_->half_width();
+    const double along = std::abs(k) * std::max(vehicle_->front(), -vehicle_->rear());
+    return std::sqrt(across * across + along * along);
+  }
+  double safety_margin() const { return margin_; }
   /// The largest distance of a disk centre from the rear axle: moving the rear axle by ds along
   /// an arc of curvature k moves no disk centre more than ds * sqrt(1 + (k * this)^2).
   double farthest_disk() const { return farthest_; }
@@ -59,6 +94,9 @@ private:
   /// Does the footprint at p (cos c, sin s), grown by `inflate` (negative: shrunk), meet one of
   /// the obstacles near it? The exact narrow phase.
   bool box_meets_obstacle(const pose2d& p, double c, double s, double inflate) const;
+  /// A lower bound on the exact footprint's distance to the polygons, up to room_reach_; -1
+  /// when none is positive.
+  double polygons_gap(const pose2d& p, double c, double s) const;
 
   const vehicle* vehicle_;
   const scenario* scenario_;
@@ -66,15 +104,24 @@ private:
   std::vector<double> offsets_; // disk centres along the car axis, from the rear axle
   double radius_ = 0, inner_ = 0, margin_ = 0;
   double cover_ = 0;            // the radius of a disk that covers its section grown by the margin
+  double section_reach_ = 0;    // the radius of a disk that covers its section, exactly
   double farthest_ = 0;         // max |offset|
   point region_lo_, region_hi_; // the planning region's corners
   std::vector<std::array<double, 4>> boxes_; // obstacle bounding boxes
+  // 1 / length of every obstacle edge, flat: obstacle i's from edge_begin_[i] (polygons_gap).
+  std::vector<double> inverse_lengths_;
+  std::vector<std::uint32_t> edge_begin_;
   // The narrow phase looks only at the polygons near the footprint (100,000 obstacles stay
   // fast): for each 2 m bucket of the region, the obstacles whose bounding box comes within
-  // reach_ of it, where reach_ is the footprint's (grown by the margin) circumradius. A footprint
-  // whose centre lies in a bucket can meet only the obstacles of that one bucket, each listed
-  // once. Stored flat: bucket b's obstacles are near_[bucket_begin_[b] .. bucket_begin_[b + 1]).
-  double bucket_size_ = 2.0, reach_ = 0;
+  // reach_ of it: the circumradius of the largest footprint the narrow phase tests (grown by
+  // the margin and narrow_cover_), or the exact one's plus room_reach_, whichever is larger. A
+  // footprint whose centre lies in a bucket can meet only the obstacles of that one bucket, each
+  // listed once, and the others lie more than room_reach_ from the exact one. Stored flat:
+  // bucket b's obstacles are near_[bucket_begin_[b] .. bucket_begin_[b + 1]).
+  double bucket_size_ = 2.0, reach_ = 0, room_reach_ = 0.1;
+  // The room beyond the margin that the narrow phase tries first: with it, two checks 5 cm
+  // apart prove the motion between them (docs/parking.md).
+  double narrow_cover_ = 0.03;
   int buckets_x_ = 0, buckets_y_ = 0;
   point bucket_origin_;
   std::vector<std::uint32_t> bucket_begin_, near_;

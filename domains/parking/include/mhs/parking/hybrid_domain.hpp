@@ -2,15 +2,18 @@
 // per cell of an (x, y, heading) lattice. Successors are the motion primitives — forward or
 // reverse at maximum left, straight, maximum right steering (more angles as an option) — whose
 // arc length adapts to the clearance (short near obstacles, long in free space), plus an analytic
-// Reeds-Shepp shot to the goal. Every motion is collision-checked along its whole length, sampled
-// no coarser than the collision grid. Costs: length, times `reverse_factor` when reversing, plus
-// `switch_penalty` at every change of direction; the same rules price the analytic shot.
+// Reeds-Shepp shot to the goal. Every motion is collision-checked at poses no farther apart than
+// the collision grid, and certified between them: every pose of an accepted motion clears every
+// obstacle by at least `certified_clearance` (docs/parking.md, "Collision-free between
+// samples"). Costs: length, times `reverse_factor` when reversing, plus `switch_penalty` at every
+// change of direction; the same rules price the analytic shot.
 #pragma once
 
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -77,10 +80,11 @@ public:
 
   template <class Sink> void successors(const car_state& s, Sink&& sink) const {
     const motion_limits lim = limits(s);
+    double start_room = std::numeric_limits<double>::quiet_NaN(); // measured once, if needed
     for (std::int8_t dir : {std::int8_t{1}, std::int8_t{-1}})
       for (std::size_t k = 0; k < curvatures_.size(); ++k) {
         car_state next;
-        if (!drive(s, dir, static_cast<std::int8_t>(k), lim, next)) continue;
+        if (!drive(s, dir, static_cast<std::int8_t>(k), lim, start_room, next)) continue;
         sink(next, motion_cost(s.dir, dir, next.length));
       }
     if (options_.analytic_expansion &&
@@ -110,9 +114,10 @@ public:
   /// The Reeds-Shepp word of least cost by that rule between two poses, entered after a motion
   /// in direction prev.
   reeds_shepp_path cheapest_between(const pose2d& from, const pose2d& to, int prev) const;
-  /// Is the Reeds-Shepp path from `from` collision-free, checked at half the sample step?
-  /// Coarse to fine: every 16th check first, then those halfway between, and so on, so a
-  /// blocked path (most shots are, often far along) is found out after a few checks.
+  /// Is the Reeds-Shepp path from `from` collision-free over its whole motion? Checked at half
+  /// the sample step, coarse to fine: every 16th check first, then those halfway between, and so
+  /// on, so a blocked path (most shots are, often far along) is found out after a few checks. A
+  /// path that passes is then certified segment by segment, as the primitives are.
   bool path_free(const pose2d& from, const reeds_shepp_path& path) const;
 
   /// Samples of the motion from `from` into `to` (excluding `from`), at most `step` apart, each
@@ -139,7 +144,6 @@ public:
     /// Appends every sample, in order, with its direction of travel.
     void append_to(std::vector<std::pair<pose2d, int>>& out) const;
 
-  private:
     struct segment {
       pose2d start;
       double cos_theta, sin_theta; ///< of the start's heading
@@ -147,7 +151,12 @@ public:
       double length; ///< in units of the radius, negative in reverse
       int parts;
     };
+    /// The path's segments of nonzero length, in order; their parts number the samples.
+    std::span<const segment> segments() const { return {segments_.data(), used_}; }
+
+  private:
     std::array<segment, 5> segments_{};
+    std::size_t used_ = 0;
     int total_ = 0;
     double radius_;
   };
@@ -156,6 +165,10 @@ public:
   const vehicle& car() const { return *vehicle_; }
   double turning_radius() const { return radius_; }
   const domain_options& options() const { return options_; }
+
+  /// Every pose of every motion the domain accepts clears every obstacle by at least this much,
+  /// metres: more than the error of a checker that interpolates between the output samples.
+  static constexpr double certified_clearance = 0.001;
 
 private:
   /// Output samples along a primitive of stored (float) length: equal parts no longer than
@@ -176,7 +189,7 @@ private:
     return checker_->clearance(s.pose()) - checker_->disk_radius();
   }
   bool drive(const car_state& s, std::int8_t dir, std::int8_t steer, const motion_limits& lim,
-             car_state& out) const;
+             double& start_room, car_state& out) const;
   bool shoot(const car_state& s, car_state& out, double& cost) const;
   pose2d arc_pose(const pose2d& p, int dir, double curvature, double d) const;
   /// The pose `d` metres along the arc from p, given p's sine and cosine, with its own.
@@ -186,6 +199,39 @@ private:
   };
   static arc_point arc_pose(const pose2d& p, double sin0, double cos0, int dir, double curvature,
                             double d);
+
+  /// One arc of a motion: from `from` (its heading's sine and cosine known), in direction dir,
+  /// of curvature k. `start_room`, if given, keeps the footprint_room of `from` once measured
+  /// (NaN before), for the other motions from the same state.
+  struct arc {
+    pose2d from;
+    double sin0, cos0;
+    int dir;
+    double k;
+    double* start_room = nullptr;
+    arc_point at(double d) const { return arc_pose(from, sin0, cos0, dir, k, d); }
+  };
+  /// A pose `at` metres along an arc that is free, and how far along the arc, either way, its
+  /// check proves every pose to clear the obstacles by certified_clearance. `exact`: the cover
+  /// comes from footprint_room itself, not from the bounds of the planner's check.
+  struct proven_span {
+    double at, cover;
+    bool exact;
+  };
+  /// Is the arc free over its whole motion, up to `length`? The planner's check runs at
+  /// length * i / n, i = 1..n, and skips what the disks' room proves; bridge certifies the motion
+  /// between. On failure, the checks passed up to `reached`, and the one at `blocked` failed (or
+  /// the motion before it could not be certified).
+  bool arc_free(const arc& a, double length, int n, double& reached, double& blocked) const;
+  /// Is the motion between two free poses of an arc proven free? Where their covers do not
+  /// meet, they are measured exactly, and then the pose halfway between is, and so on down; a
+  /// footprint point moves at most `speed` per metre of the arc.
+  bool bridge(const arc& a, double speed, proven_span& from, proven_span& to) const;
+  /// Does `end` clear the obstacles by enough for a cover of `want`? If so, that is its cover.
+  bool widen(const arc& a, double speed, proven_span& end, double want) const;
+  /// The cover of the pose d metres along the arc, from footprint_room; < 0 when that pose does
+  /// not clear the obstacles by certified_clearance.
+  double measured_cover(const arc& a, double d, double speed) const;
 
   /// The cheapest words to the goal from recently seen states (words_to_goal fills it,
   /// cheapest_shot reads it). Direct-mapped: a slot keeps the last state hashed to it, so a
