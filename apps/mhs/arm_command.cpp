@@ -28,7 +28,7 @@ int run_arm(const arm_args& a) {
                                             arm::planner_kind::smha, arm::planner_kind::imha};
   const int which = static_cast<int>(a.planner.which);
   const std::string name(planner_name(a.planner.which));
-  arm::plan_request req{kinds[which], a.planner.w1, a.planner.w2, stop_for(a.planner, 96 + 2 * env.link_lengths.size())};
+  arm::plan_request req{kinds[which], a.planner.w1, a.planner.w2, stop_for(a.planner)};
   const arm::plan_result r = arm::plan(env, req);
   if (!a.json_path.empty()) write_file(a.json_path, arm::plan_json(r, env, name));
   if (r.status == "invalid_input") {

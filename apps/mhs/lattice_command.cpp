@@ -80,31 +80,38 @@ int run_lattice(lattice_args& a) {
   if (a.cost.empty()) a.cost = env.format == "sbpl" ? "sbpl" : "length";
   a.costs.model = a.cost == "sbpl" ? lattice::cost_model::sbpl : lattice::cost_model::length;
   req.costs = a.costs;
-  if (!a.start.empty()) req.start = pose_option(a.start, "--start");
-  else if (env.start) req.start = *env.start;
-  else throw input_error(a.env_path + ": this map has no start: give --start X,Y,THETA");
-  if (!a.goal.empty()) req.goal = pose_option(a.goal, "--goal");
-  else if (env.goal) req.goal = *env.goal;
-  else throw input_error(a.env_path + ": this map has no goal: give --goal X,Y,THETA");
+  if (!a.start.empty())
+    req.start = pose_option(a.start, "--start");
+  else if (env.start)
+    req.start = *env.start;
+  else
+    throw input_error(a.env_path + ": this map has no start: give --start X,Y,THETA");
+  if (!a.goal.empty())
+    req.goal = pose_option(a.goal, "--goal");
+  else if (env.goal)
+    req.goal = *env.goal;
+  else
+    throw input_error(a.env_path + ": this map has no goal: give --goal X,Y,THETA");
   req.planner = kind_of(a.planner.which);
   req.w1 = a.planner.w1;
   req.w2 = a.planner.w2;
-  req.stop = stop_for(a.planner, 48);
+  req.stop = stop_for(a.planner);
   req.record_expanded = a.show_expanded;
   req.backward = a.backward;
   const lattice::plan_result r = lattice::plan(env, prims, req);
-  const lattice::report_context ctx{std::string(planner_name(a.planner.which)), a.primitives_path, a.cost, &env,
-                                    &prims, &req};
+  const lattice::report_context ctx{
+      std::string(planner_name(a.planner.which)), a.primitives_path, a.cost, &env, &prims, &req};
   if (!a.json_path.empty()) write_file(a.json_path, lattice::plan_json(r, ctx));
   if (r.status == "invalid_input") {
     std::cerr << "mhs: " << r.error << "\n";
     return 2;
   }
   if (!a.svg_path.empty()) write_file(a.svg_path, lattice::plan_svg(r, ctx, a.show_expanded));
-  std::cerr << std::fixed << std::setprecision(2) << "mhs lattice: " << a.env_path << ": " << r.status
-            << " with " << ctx.planner << "; cost " << std::setprecision(a.cost == "sbpl" ? 0 : 3)
-            << r.cost << std::setprecision(2) << ", path " << r.path_length_m << " m; "
-            << r.expanded_states << " expansions; " << r.time_ms << " ms"
+  std::cerr << std::fixed << std::setprecision(2) << "mhs lattice: " << a.env_path << ": "
+            << r.status << " with " << ctx.planner << "; cost "
+            << std::setprecision(a.cost == "sbpl" ? 0 : 3) << r.cost << std::setprecision(2)
+            << ", path " << r.path_length_m << " m; " << r.expanded_states << " expansions; "
+            << r.time_ms << " ms"
             << (env.resampled ? "; map resampled to the primitives' cells" : "")
             << (r.stopped_by.empty() ? "" : " (stopped by " + r.stopped_by + ")") << "\n";
   return r.status == "solved" ? 0 : 1;
@@ -116,12 +123,15 @@ command add_lattice_command(CLI::App& app) {
   auto a = std::make_shared<lattice_args>();
   CLI::App* cmd = app.add_subcommand(
       "lattice", "plan a mobile robot on an (x, y, heading) lattice of motion primitives");
-  cmd->add_option("ENV", a->env_path, "SBPL .cfg, ROS map_server .yaml or MovingAI .map")->required();
-  cmd->add_option("--primitives", a->primitives_path, "SBPL .mprim or Nav2 lattice .json")->required();
+  cmd->add_option("ENV", a->env_path, "SBPL .cfg, ROS map_server .yaml or MovingAI .map")
+      ->required();
+  cmd->add_option("--primitives", a->primitives_path, "SBPL .mprim or Nav2 lattice .json")
+      ->required();
   cmd->add_option("--start", a->start, "X,Y,THETA in the map frame (default: the .cfg's)");
   cmd->add_option("--goal", a->goal, "X,Y,THETA in the map frame (default: the .cfg's)");
   add_number(*cmd, "--radius", a->radius, 1e-6, 1e6, "a circular robot of this radius, metres");
-  cmd->add_option("--footprint", a->footprint, "a polygonal robot: x1,y1,x2,y2,... metres, x forward");
+  cmd->add_option("--footprint", a->footprint,
+                  "a polygonal robot: x1,y1,x2,y2,... metres, x forward");
   cmd->add_option("--cost", a->cost, "sbpl (default for .cfg) | length (default otherwise)")
       ->check(CLI::IsMember({"sbpl", "length"}));
   add_number(*cmd, "--reverse-penalty", a->costs.reverse_penalty, 1.0, 1e6,
@@ -131,7 +141,8 @@ command add_lattice_command(CLI::App& app) {
   cmd->add_flag("--allow-reverse", a->allow_reverse,
                 "also drive every primitive backwards (Nav2's reverse expansion)");
   add_planner_options(*cmd, a->planner, true);
-  cmd->add_flag("--backward", a->backward, "search from the goal back to the start (not with bidirectional)");
+  cmd->add_flag("--backward", a->backward,
+                "search from the goal back to the start (not with bidirectional)");
   cmd->add_option("--json", a->json_path, "write the plan as JSON");
   cmd->add_option("--svg", a->svg_path, "write a picture of the plan");
   cmd->add_flag("--show-expanded", a->show_expanded, "draw the expanded cells in the SVG");

@@ -1,3 +1,5 @@
+from typing import Any
+
 import numpy as np
 import numpy.typing as npt
 
@@ -11,6 +13,7 @@ class Plan:
     links: list[float]
     expanded_states: int
     time_ms: float
+    kpis: dict[str, Any]
     def to_json(self) -> str: ...
     def to_svg(self) -> str: ...
 

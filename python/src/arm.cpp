@@ -32,8 +32,7 @@ arm_plan plan_arm(const std::string& env_path, const std::string& planner, doubl
                                            planner_kind::smha, planner_kind::imha};
   out.result = run_without_gil([&](run_control& control) {
     o.cancel = &control.cancel();
-    const plan_request req{kinds[static_cast<int>(o.which)], w1, w2,
-                           stop_for(o, 96 + 2 * out.env->link_lengths.size())};
+    const plan_request req{kinds[static_cast<int>(o.which)], w1, w2, stop_for(o)};
     return arm::plan(*out.env, req);
   });
   return out;
@@ -47,14 +46,15 @@ void add_arm(py::module_& m) {
       .def_property_readonly("error", [](const arm_plan& p) { return p.result.error; })
       .def_property_readonly("stopped_by", [](const arm_plan& p) { return p.result.stopped_by; })
       .def_property_readonly("proof", [](const arm_plan& p) { return p.result.proof; })
-      .def_property_readonly("cost", [](const arm_plan& p) { return p.result.cost; },
-                             "joint steps")
+      .def_property_readonly(
+          "cost", [](const arm_plan& p) { return p.result.cost; }, "joint steps")
       .def_property_readonly(
           "path",
           [](const arm_plan& p) {
             const auto& path = p.result.path;
             const std::size_t links = p.env->link_lengths.size();
-            py::array_t<double> a({static_cast<py::ssize_t>(path.size()), static_cast<py::ssize_t>(links)});
+            py::array_t<double> a(
+                {static_cast<py::ssize_t>(path.size()), static_cast<py::ssize_t>(links)});
             auto v = a.mutable_unchecked<2>();
             for (std::size_t i = 0; i < path.size(); ++i)
               for (std::size_t j = 0; j < links; ++j)
@@ -63,10 +63,16 @@ void add_arm(py::module_& m) {
           },
           "(N, links) absolute joint angles, radians, start first")
       .def_property_readonly("links", [](const arm_plan& p) { return p.env->link_lengths; })
-      .def_property_readonly("expanded_states", [](const arm_plan& p) { return p.result.expanded_states; })
+      .def_property_readonly("expanded_states",
+                             [](const arm_plan& p) { return p.result.expanded_states; })
       .def_property_readonly("time_ms", [](const arm_plan& p) { return p.result.time_ms; })
-      .def("to_json", [](const arm_plan& p) { return plan_json(p.result, *p.env, p.planner); },
-           "The JSON text `mhs arm --json` writes.")
+      .def_property_readonly(
+          "kpis", [](const arm_plan& p) { return outcome_kpis(p.result); },
+          "the JSON's kpis: expanded_states, generated_states, time_ms, expansions_per_queue, "
+          "nodes, peak_memory_bytes")
+      .def(
+          "to_json", [](const arm_plan& p) { return plan_json(p.result, *p.env, p.planner); },
+          "The JSON text `mhs arm --json` writes.")
       .def("to_svg", [](const arm_plan& p) { return plan_svg(p.result, *p.env, p.planner); });
   m.def("plan", &plan_arm, py::arg("env"), py::kw_only(), py::arg("planner") = "smha",
         py::arg("w1") = 2.0, py::arg("w2") = 2.0, py::arg("time_limit") = 10.0,

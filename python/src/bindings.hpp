@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "mhs/common/input_error.hpp"
+#include "mhs/robot/plan_outcome.hpp"
 #include "mhs/search/planner_choice.hpp"
 
 namespace mhs::python {
@@ -48,8 +49,7 @@ private:
 
 /// Calls f with the GIL held (from C++ work that runs without it). A Python exception, or any
 /// other, is kept in `control` (which cancels the run) and `fallback` is returned instead.
-template <class F, class R>
-R call_python(run_control& control, R fallback, F&& f) {
+template <class F, class R> R call_python(run_control& control, R fallback, F&& f) {
   if (control.failed()) return fallback;
   py::gil_scoped_acquire gil;
   try {
@@ -121,5 +121,17 @@ void add_grid(py::module_& m);
 void add_puzzle(py::module_& m);
 void add_lattice(py::module_& m);
 void add_arm(py::module_& m);
+
+/// A robot plan's KPIs as a dict, with the keys of its JSON's `kpis`.
+inline py::dict outcome_kpis(const robot::plan_outcome& r) {
+  py::dict d;
+  d["expanded_states"] = r.expanded_states;
+  d["generated_states"] = r.generated;
+  d["time_ms"] = r.time_ms;
+  d["expansions_per_queue"] = r.expansions_per_queue;
+  d["nodes"] = r.nodes;
+  d["peak_memory_bytes"] = r.peak_memory_bytes;
+  return d;
+}
 
 } // namespace mhs::python

@@ -67,18 +67,24 @@ lattice_plan plan_lattice(const std::string& env_path, const std::string& primit
   match_resolution(*out.env, out.prims->resolution);
   plan_request& req = out.request;
   req.shape = shape_of(radius, footprint);
-  out.cost_model = cost.is_none() ? (out.env->format == "sbpl" ? "sbpl" : "length")
-                                  : cost.cast<std::string>();
+  out.cost_model =
+      cost.is_none() ? (out.env->format == "sbpl" ? "sbpl" : "length") : cost.cast<std::string>();
   if (out.cost_model != "sbpl" && out.cost_model != "length")
     throw input_error("cost: '" + out.cost_model + "' is not sbpl or length");
   req.costs = {out.cost_model == "sbpl" ? cost_model::sbpl : cost_model::length, reverse_penalty,
                rotation_penalty};
-  if (!start.is_none()) req.start = pose_of(start, "start");
-  else if (out.env->start) req.start = *out.env->start;
-  else throw input_error(env_path + ": this map has no start: give start=(x, y, theta)");
-  if (!goal.is_none()) req.goal = pose_of(goal, "goal");
-  else if (out.env->goal) req.goal = *out.env->goal;
-  else throw input_error(env_path + ": this map has no goal: give goal=(x, y, theta)");
+  if (!start.is_none())
+    req.start = pose_of(start, "start");
+  else if (out.env->start)
+    req.start = *out.env->start;
+  else
+    throw input_error(env_path + ": this map has no start: give start=(x, y, theta)");
+  if (!goal.is_none())
+    req.goal = pose_of(goal, "goal");
+  else if (out.env->goal)
+    req.goal = *out.env->goal;
+  else
+    throw input_error(env_path + ": this map has no goal: give goal=(x, y, theta)");
   static constexpr planner_kind kinds[] = {planner_kind::astar, planner_kind::wastar,
                                            planner_kind::smha, planner_kind::imha,
                                            planner_kind::bidirectional};
@@ -92,21 +98,11 @@ lattice_plan plan_lattice(const std::string& env_path, const std::string& primit
   out.result = run_without_gil([&](run_control& control) {
     o.cancel = &control.cancel();
     plan_request run = req;
-    run.stop = stop_for(o, 48);
+    run.stop = stop_for(o);
     return lattice::plan(*out.env, *out.prims, run);
   });
-  out.request.stop = stop_for(o, 48);
+  out.request.stop = stop_for(o);
   return out;
-}
-
-py::dict kpis_of(const robot::plan_outcome& r) {
-  py::dict d;
-  d["expanded_states"] = r.expanded_states;
-  d["generated"] = r.generated;
-  d["nodes"] = r.nodes;
-  d["time_ms"] = r.time_ms;
-  d["expansions_per_queue"] = r.expansions_per_queue;
-  return d;
 }
 
 } // namespace
@@ -115,11 +111,14 @@ void add_lattice(py::module_& m) {
   py::class_<lattice_plan>(m, "Plan", "A lattice plan, with the fields of `mhs lattice --json`.")
       .def_property_readonly("status", [](const lattice_plan& p) { return p.result.status; })
       .def_property_readonly("error", [](const lattice_plan& p) { return p.result.error; })
-      .def_property_readonly("stopped_by", [](const lattice_plan& p) { return p.result.stopped_by; })
-      .def_property_readonly("cost", [](const lattice_plan& p) { return p.result.cost; },
-                             "SBPL's integer cost under cost='sbpl', metres under 'length'")
+      .def_property_readonly("stopped_by",
+                             [](const lattice_plan& p) { return p.result.stopped_by; })
+      .def_property_readonly(
+          "cost", [](const lattice_plan& p) { return p.result.cost; },
+          "SBPL's integer cost under cost='sbpl', metres under 'length'")
       .def_property_readonly("bound", [](const lattice_plan& p) { return p.result.bound; })
-      .def_property_readonly("path_length_m", [](const lattice_plan& p) { return p.result.path_length_m; })
+      .def_property_readonly("path_length_m",
+                             [](const lattice_plan& p) { return p.result.path_length_m; })
       .def_property_readonly(
           "path",
           [](const lattice_plan& p) {
@@ -131,11 +130,18 @@ void add_lattice(py::module_& m) {
             return a;
           },
           "(N, 3) world poses x, y, theta along the primitives, at most a cell apart")
-      .def_property_readonly("resampled", [](const lattice_plan& p) { return p.env->resampled; },
-                             "the map was resampled to the primitives' cell size")
-      .def_property_readonly("kpis", [](const lattice_plan& p) { return kpis_of(p.result); })
-      .def("to_json", [](const lattice_plan& p) { return plan_json(p.result, p.context()); },
-           "The JSON text `mhs lattice --json` writes.")
+      .def_property_readonly(
+          "resampled", [](const lattice_plan& p) { return p.env->resampled; },
+          "the map was resampled to the primitives' cell size")
+      .def_property_readonly("kpis",
+                             [](const lattice_plan& p) {
+                               py::dict d = outcome_kpis(p.result);
+                               d["path_length_m"] = p.result.path_length_m;
+                               return d;
+                             })
+      .def(
+          "to_json", [](const lattice_plan& p) { return plan_json(p.result, p.context()); },
+          "The JSON text `mhs lattice --json` writes.")
       .def(
           "to_svg",
           [](const lattice_plan& p, bool show_expanded) {
@@ -143,7 +149,8 @@ void add_lattice(py::module_& m) {
           },
           py::arg("show_expanded") = false)
       .def("__repr__", [](const lattice_plan& p) {
-        return "lattice.Plan(status='" + p.result.status + "', cost=" + std::to_string(p.result.cost) + ")";
+        return "lattice.Plan(status='" + p.result.status +
+               "', cost=" + std::to_string(p.result.cost) + ")";
       });
   m.def("plan", &plan_lattice, py::arg("env"), py::arg("primitives"), py::kw_only(),
         py::arg("start") = py::none(), py::arg("goal") = py::none(), py::arg("radius") = 0.0,

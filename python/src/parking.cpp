@@ -59,6 +59,7 @@ py::dict kpis_dict(const plan_kpis& k) {
   d["reverse_length_m"] = k.reverse_length_m;
   d["direction_changes"] = k.direction_changes;
   d["expansions_per_queue"] = k.expansions_per_queue;
+  d["peak_memory_bytes"] = k.peak_memory_bytes;
   return d;
 }
 
@@ -88,9 +89,12 @@ planner_kind planner_of(const std::string& name) {
 void apply_settings(plan_options& o, map_options& m, const py::kwargs& settings) {
   for (const auto& [key, value] : settings) {
     const std::string name = py::str(key);
-    if (name == "bidirectional") o.bidirectional = value.cast<bool>();
-    else if (name == "shortcut") o.shortcut = value.cast<bool>();
-    else if (name == "anytime") o.anytime = value.cast<bool>();
+    if (name == "bidirectional")
+      o.bidirectional = value.cast<bool>();
+    else if (name == "shortcut")
+      o.shortcut = value.cast<bool>();
+    else if (name == "anytime")
+      o.anytime = value.cast<bool>();
     else {
       double v;
       try {
@@ -161,7 +165,8 @@ py::list sweep_cases(const py::object& cases, const std::vector<std::string>& pl
   plan_options base;
   map_options m;
   apply_settings(base, m, settings);
-  if (jobs < 1 || jobs > 256) throw input_error("jobs: " + std::to_string(jobs) + " is out of range [1, 256]");
+  if (jobs < 1 || jobs > 256)
+    throw input_error("jobs: " + std::to_string(jobs) + " is out of range [1, 256]");
   const vehicle v = vehicle_of(car);
   std::vector<sweep_planner> runs;
   sweep_table table;
@@ -180,7 +185,8 @@ py::list sweep_cases(const py::object& cases, const std::vector<std::string>& pl
     table.cases.push_back(std::filesystem::path(f).stem().string());
   };
   if (py::isinstance<py::str>(cases) || py::hasattr(cases, "__fspath__")) {
-    for (const auto& f : sweep_case_files({py::str(py::module_::import("os").attr("fspath")(cases))}))
+    for (const auto& f :
+         sweep_case_files({py::str(py::module_::import("os").attr("fspath")(cases))}))
       add_file(f);
   } else {
     for (const py::handle c : cases) {
@@ -188,7 +194,8 @@ py::list sweep_cases(const py::object& cases, const std::vector<std::string>& pl
         loaded.push_back(c.cast<scenario>());
         table.cases.push_back(loaded.back().name);
       } else {
-        for (const auto& f : sweep_case_files({py::str(py::module_::import("os").attr("fspath")(c))}))
+        for (const auto& f :
+             sweep_case_files({py::str(py::module_::import("os").attr("fspath")(c))}))
           add_file(f);
       }
     }
@@ -220,16 +227,19 @@ py::list sweep_cases(const py::object& cases, const std::vector<std::string>& pl
 }
 
 void add_scenario(py::module_& m) {
-  py::class_<scenario>(m, "Scenario", "A parking case: start and goal rear-axle poses and obstacle polygons.")
+  py::class_<scenario>(m, "Scenario",
+                       "A parking case: start and goal rear-axle poses and obstacle polygons.")
       .def_static("load", &load_tpcap, py::arg("path"),
                   "Reads a TPCAP case CSV. Raises mhs.InputError naming the file on bad input.")
       .def_static("parse", &parse_tpcap, py::arg("text"), py::arg("name") = "<text>",
                   "Parses TPCAP CSV text; `name` is used in error messages.")
       .def_readwrite("name", &scenario::name)
-      .def_property_readonly("start", [](const scenario& s) { return file_pose(s, s.start); },
-                             "(x, y, theta) in the file's coordinates")
-      .def_property_readonly("goal", [](const scenario& s) { return file_pose(s, s.goal); },
-                             "(x, y, theta) in the file's coordinates")
+      .def_property_readonly(
+          "start", [](const scenario& s) { return file_pose(s, s.start); },
+          "(x, y, theta) in the file's coordinates")
+      .def_property_readonly(
+          "goal", [](const scenario& s) { return file_pose(s, s.goal); },
+          "(x, y, theta) in the file's coordinates")
       .def_property_readonly(
           "obstacles",
           [](const scenario& s) {
@@ -271,30 +281,35 @@ void add_vehicle(py::module_& m) {
       .def_readonly("width", &vehicle::width)
       .def_readonly("max_steer", &vehicle::max_steer)
       .def_property_readonly("min_turning_radius", &vehicle::min_turning_radius)
-      .def("footprint",
-           [](const vehicle& v, double x, double y, double theta) {
-             py::array_t<double> a({py::ssize_t{4}, py::ssize_t{2}});
-             auto out = a.mutable_unchecked<2>();
-             const auto corners = footprint(v, {x, y, theta});
-             for (std::size_t i = 0; i < 4; ++i)
-               out(i, 0) = corners[i].x, out(i, 1) = corners[i].y;
-             return a;
-           },
-           py::arg("x"), py::arg("y"), py::arg("theta"),
-           "The footprint's four corners (4, 2) with the rear-axle centre at (x, y, theta).");
+      .def(
+          "footprint",
+          [](const vehicle& v, double x, double y, double theta) {
+            py::array_t<double> a({py::ssize_t{4}, py::ssize_t{2}});
+            auto out = a.mutable_unchecked<2>();
+            const auto corners = footprint(v, {x, y, theta});
+            for (std::size_t i = 0; i < 4; ++i)
+              out(i, 0) = corners[i].x, out(i, 1) = corners[i].y;
+            return a;
+          },
+          py::arg("x"), py::arg("y"), py::arg("theta"),
+          "The footprint's four corners (4, 2) with the rear-axle centre at (x, y, theta).");
 }
 
 void add_plan(py::module_& m) {
   py::class_<python_plan>(m, "Plan", "A parking plan, with the fields of `mhs plan --json`.")
-      .def_property_readonly("status", [](const python_plan& p) { return p.result.status; },
-                             "solved | no_solution | stopped | invalid_input")
+      .def_property_readonly(
+          "status", [](const python_plan& p) { return p.result.status; },
+          "solved | no_solution | stopped | invalid_input")
       .def_property_readonly("error", [](const python_plan& p) { return p.result.error; })
-      .def_property_readonly("stopped_by", [](const python_plan& p) { return p.result.stopped_by; },
-                             "time_limit | expansion_limit | memory_limit | cancelled")
-      .def_property_readonly("proof", [](const python_plan& p) { return p.result.proof; },
-                             "for no_solution: 2d_table | footprint, or empty")
-      .def_property_readonly("path", [](const python_plan& p) { return path_array(p.result); },
-                             "(N, 4) array: x, y, theta, direction (+1 forward, -1 reverse)")
+      .def_property_readonly(
+          "stopped_by", [](const python_plan& p) { return p.result.stopped_by; },
+          "time_limit | expansion_limit | memory_limit | cancelled")
+      .def_property_readonly(
+          "proof", [](const python_plan& p) { return p.result.proof; },
+          "for no_solution: 2d_table | footprint, or empty")
+      .def_property_readonly(
+          "path", [](const python_plan& p) { return path_array(p.result); },
+          "(N, 4) array: x, y, theta, direction (+1 forward, -1 reverse)")
       .def_property_readonly("kpis", [](const python_plan& p) { return kpis_dict(p.result.kpis); })
       .def_property_readonly(
           "solutions", [](const python_plan& p) { return solutions_list(p.result.solutions); },
@@ -302,7 +317,8 @@ void add_plan(py::module_& m) {
       .def_property_readonly(
           "expanded",
           [](const python_plan& p) {
-            py::array_t<double> a({static_cast<py::ssize_t>(p.result.expanded.size()), py::ssize_t{3}});
+            py::array_t<double> a(
+                {static_cast<py::ssize_t>(p.result.expanded.size()), py::ssize_t{3}});
             auto v = a.mutable_unchecked<2>();
             for (std::size_t i = 0; i < p.result.expanded.size(); ++i)
               v(i, 0) = p.result.expanded[i].x, v(i, 1) = p.result.expanded[i].y,
@@ -322,8 +338,8 @@ void add_plan(py::module_& m) {
           },
           py::arg("show_expanded") = false, "The SVG picture `mhs plan --svg` writes.")
       .def("__repr__", [](const python_plan& p) {
-        return "Plan(status='" + p.result.status + "', path_length_m=" +
-               std::to_string(p.result.kpis.path_length_m) + ")";
+        return "Plan(status='" + p.result.status +
+               "', path_length_m=" + std::to_string(p.result.kpis.path_length_m) + ")";
       });
 }
 
@@ -378,9 +394,12 @@ file or setting; a start or goal that collides gives status "invalid_input".)");
       "lot",
       [](const std::string& layout, int slots, double aisle, const py::object& car) {
         lot_options o;
-        if (layout == "parallel") o.layout = lot_layout::parallel;
-        else if (layout == "perpendicular") o.layout = lot_layout::perpendicular;
-        else throw input_error("layout: '" + layout + "' is not parallel or perpendicular");
+        if (layout == "parallel")
+          o.layout = lot_layout::parallel;
+        else if (layout == "perpendicular")
+          o.layout = lot_layout::perpendicular;
+        else
+          throw input_error("layout: '" + layout + "' is not parallel or perpendicular");
         check_range("slots", slots, 1, 400);
         if (aisle != 0) check_range("aisle", aisle, 3, 30);
         o.slots = slots;

@@ -33,6 +33,16 @@ for planner in smha imha hybrid-astar; do
   read -r why ms n < <(field "$tmp/m.json")
   [ "$why" = memory_limit ] || { echo "FAIL: $planner --max-memory: $why"; fail=1; }
 done
+# The memory budget in the robot domains, and the peak it reports: within one expansion of it.
+budget=107374 # 0.0001 GiB
+for cmd in "lattice $data/sbpl/nav3d/cubicle-25mm-inflated-env.cfg --primitives $data/sbpl/mprim/pr2.mprim" \
+           "arm $data/sbpl/robarm/env1_20d.cfg --planner astar" "plan $hard --planner smha"; do
+  "$mhs" $cmd --max-memory 0.0001 --json "$tmp/r.json" 2>/dev/null; rc=$?
+  read -r why peak < <(python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(d.get('stopped_by',''), d['kpis']['peak_memory_bytes'])" "$tmp/r.json")
+  if [ $rc != 1 ] || [ "$why" != memory_limit ] || [ "$peak" -lt $budget ] || [ "$peak" -gt $((budget + 8192)) ]; then
+    echo "FAIL: ${cmd%% *} --max-memory 0.0001: rc=$rc stopped_by=$why peak_memory_bytes=$peak"; fail=1
+  fi
+done
 # Puzzle: the CSV's own time column against the limit (the grid command shares the engines).
 for planner in astar smha imha; do
   line=$("$mhs" puzzle "$data/korf100/korf100.txt" --ids 88 --planner $planner --time-limit 1 2>"$tmp/err" | tail -1); rc=$?

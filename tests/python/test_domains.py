@@ -64,3 +64,20 @@ def test_arm_plan(data):
     assert p.status == "solved" and p.path.shape[1] == len(p.links) == 6
     assert p.cost == len(p.path) - 1
     assert json.loads(p.to_json())["status"] == "solved"
+
+
+def test_a_small_memory_budget_stops_every_robot_and_the_peak_is_reported(data):
+    budget = int(0.0001 * 2**30)
+    case = str(data / "tpcap/Case7.csv")
+    env, prims = str(data / "sbpl/nav3d/cubicle-25mm-inflated-env.cfg"), str(data / "sbpl/mprim/pr2.mprim")
+    arm = str(data / "sbpl/robarm/env1_20d.cfg")
+    plans = [lambda **kw: mhs.parking.plan(case, **kw),
+             lambda **kw: mhs.lattice.plan(env, prims, planner="smha", **kw),
+             lambda **kw: mhs.arm.plan(arm, **kw)]
+    for plan in plans:
+        full = plan()
+        assert full.status == "solved" and full.kpis["peak_memory_bytes"] > 0
+        small = plan(max_memory=0.0001)
+        assert small.status == "stopped" and small.stopped_by == "memory_limit"
+        # The search stops before the expansion that would start past the budget.
+        assert budget <= small.kpis["peak_memory_bytes"] <= budget + 8192

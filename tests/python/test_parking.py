@@ -17,7 +17,7 @@ def test_plan_contract(data):
     assert p.status == "solved"
     assert isinstance(p.path, np.ndarray) and p.path.ndim == 2 and p.path.shape[1] == 4
     assert set(np.unique(p.path[:, 3])) <= {1.0, -1.0}
-    assert set(p.kpis) == {"expanded_states", "iterations", "time_ms", "path_length_m",
+    assert set(p.kpis) == {"expanded_states", "iterations", "time_ms", "path_length_m", "peak_memory_bytes",
                            "reverse_length_m", "direction_changes", "expansions_per_queue"}
     doc = json.loads(p.to_json())
     assert doc["status"] == "solved" and doc["planner"] == "smha-bidirectional"

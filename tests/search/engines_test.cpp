@@ -214,6 +214,35 @@ TYPED_TEST(EngineInvariants, ExpansionLimitStops) {
   EXPECT_LE(r.stats.expansions, 5u);
 }
 
+// The node budget stops the search with node_limit (the CLI's memory_limit), and the peak memory
+// reported is the nodes at their engine's cost per node: what the budget was counted in.
+TYPED_TEST(EngineInvariants, NodeBudgetStopsAndPeakMemoryIsReported) {
+  const auto g = make_graph<TypeParam>(2000, 3, 5);
+  const auto d = dijkstra(g, 0);
+  std::uint32_t far = 0;
+  for (std::uint32_t i = 0; i < d.size(); ++i)
+    if (std::isfinite(d[i]) && d[i] > d[far]) far = i;
+  const auto full = TypeParam::run(g, 0, far, 1, 1);
+  ASSERT_TRUE(full.solved());
+  ASSERT_GT(full.stats.nodes, 60u);
+  EXPECT_GT(full.stats.peak_memory_bytes, full.stats.nodes * sizeof(std::uint32_t));
+  EXPECT_EQ(full.stats.peak_memory_bytes % full.stats.nodes, 0u);
+  const auto r = TypeParam::run(g, 0, far, 1, 1, {.max_nodes = 50});
+  EXPECT_EQ(r.status, mhs::status::stopped);
+  EXPECT_EQ(r.stats.stopped_by, mhs::stop_reason::node_limit);
+  // A search looks at the budget before each expansion, so it ends at most one expansion's
+  // successors past it (this graph's out-degree is 3).
+  EXPECT_GE(r.stats.nodes, 50u);
+  EXPECT_LE(r.stats.nodes, 50u + 2 * 3);
+  const std::size_t per_node = full.stats.peak_memory_bytes / full.stats.nodes;
+  EXPECT_EQ(r.stats.peak_memory_bytes, r.stats.nodes * per_node);
+  // The same budget in bytes, as --max-memory gives it.
+  const auto m = TypeParam::run(g, 0, far, 1, 1, {.max_memory_bytes = 50 * per_node});
+  EXPECT_EQ(m.stats.stopped_by, mhs::stop_reason::node_limit);
+  EXPECT_GE(m.stats.peak_memory_bytes, 50 * per_node);
+  EXPECT_LE(m.stats.peak_memory_bytes, (50 + 2 * 3) * per_node);
+}
+
 TYPED_TEST(EngineInvariants, CancelStops) {
   const auto g = make_graph<TypeParam>(2000, 3, 5);
   std::atomic<bool> cancel{true};

@@ -8,7 +8,8 @@
 
 namespace mhs::arm {
 
-std::string plan_json(const plan_result& r, const arm_environment& env, const std::string& planner) {
+std::string plan_json(const plan_result& r, const arm_environment& env,
+                      const std::string& planner) {
   nlohmann::ordered_json j;
   write_plan_header(j, r, planner);
   j["environment"] = env.source;
@@ -17,11 +18,7 @@ std::string plan_json(const plan_result& r, const arm_environment& env, const st
   j["bound"] = r.bound;
   j["goal_cell"] = {env.goal_x, env.goal_y};
   j["path"] = r.path;
-  j["kpis"] = {{"expanded_states", r.expanded_states},
-               {"generated_states", r.generated},
-               {"time_ms", r.time_ms},
-               {"expansions_per_queue", r.expansions_per_queue},
-               {"nodes", r.nodes}};
+  r.write_kpis(j["kpis"]);
   return j.dump(1) + "\n";
 }
 
@@ -41,8 +38,10 @@ std::string plan_svg(const plan_result& r, const arm_environment& env, const std
       out.push_back({p.x * env.cell, p.y * env.cell});
     return out;
   };
-  svg.polygon(metres({{env.goal_x + 0.0, env.goal_y + 0.0}, {env.goal_x + 1.0, env.goal_y + 0.0},
-                      {env.goal_x + 1.0, env.goal_y + 1.0}, {env.goal_x + 0.0, env.goal_y + 1.0}}),
+  svg.polygon(metres({{env.goal_x + 0.0, env.goal_y + 0.0},
+                      {env.goal_x + 1.0, env.goal_y + 0.0},
+                      {env.goal_x + 1.0, env.goal_y + 1.0},
+                      {env.goal_x + 0.0, env.goal_y + 1.0}}),
               "#1f77b4", "#1f77b4");
   std::vector<robot::point2> trace;
   for (const auto& q : r.path)

@@ -22,7 +22,7 @@ search_result<std::uint32_t, double> scenario_solver::solve(const scenario& s) c
     const octile_distance to_start{{problem.layout(), s.start_x, s.start_y}};
     return bidirectional_search(problem, problem, start, goal, to_goal, to_start,
                                 same_key_connector<grid_problem<connectivity::eight>>{&problem},
-                                {.weight = options_.w1, .stop = stop_for(options_, 64)});
+                                {.weight = options_.w1, .stop = stop_for(options_)});
   }
   if (pivots_)
     return run_planner(options_, problem, start, is_goal, to_goal,

@@ -32,8 +32,10 @@ std::string plan_json(const plan_result& r, const report_context& c) {
   j["environment"] = c.env ? c.env->source : "";
   j["primitives"] = c.primitives_file;
   j["cost_model"] = c.cost_model;
-  if (c.cost_model == "sbpl") j["cost"] = static_cast<long long>(std::llround(r.cost));
-  else j["cost"] = r.cost;
+  if (c.cost_model == "sbpl")
+    j["cost"] = static_cast<long long>(std::llround(r.cost));
+  else
+    j["cost"] = r.cost;
   j["bound"] = r.bound;
   if (c.env) {
     j["map"] = {{"format", c.env->format},
@@ -49,12 +51,8 @@ std::string plan_json(const plan_result& r, const report_context& c) {
   for (const pose2& p : r.path)
     path.push_back({p.x, p.y, p.theta});
   j["path"] = std::move(path);
-  j["kpis"] = {{"expanded_states", r.expanded_states},
-               {"generated_states", r.generated},
-               {"time_ms", r.time_ms},
-               {"path_length_m", r.path_length_m},
-               {"expansions_per_queue", r.expansions_per_queue},
-               {"nodes", r.nodes}};
+  r.write_kpis(j["kpis"]);
+  j["kpis"]["path_length_m"] = r.path_length_m;
   return j.dump(1) + "\n";
 }
 
@@ -79,7 +77,8 @@ std::string plan_svg(const plan_result& r, const report_context& c, bool show_ex
         poly.push_back({p.x + co * v.x - si * v.y, p.y + si * v.x + co * v.y});
       svg.polygon(poly, colour, "none");
     } else {
-      svg.circle({p.x, p.y}, f.shape == robot::footprint::kind::circle ? f.radius : 2 * cell, colour, "none");
+      svg.circle({p.x, p.y}, f.shape == robot::footprint::kind::circle ? f.radius : 2 * cell,
+                 colour, "none");
     }
   };
   const bool point = f.shape == robot::footprint::kind::point;
@@ -101,8 +100,8 @@ std::string plan_svg(const plan_result& r, const report_context& c, bool show_ex
   }
   svg.dot({c.request->start.x, c.request->start.y}, 3, "#2ca02c");
   svg.dot({c.request->goal.x, c.request->goal.y}, 3, "#1f77b4");
-  std::string title = c.planner + " on " + env.source.substr(env.source.find_last_of('/') + 1) + ": " +
-                      r.status;
+  std::string title =
+      c.planner + " on " + env.source.substr(env.source.find_last_of('/') + 1) + ": " + r.status;
   if (r.status == "solved")
     title += ", cost " + robot::rounded(r.cost, c.cost_model == "sbpl" ? 0 : 2) + ", " +
              robot::rounded(r.path_length_m, 1) + " m, " + std::to_string(r.expanded_states) +

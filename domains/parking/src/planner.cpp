@@ -170,10 +170,9 @@ struct extra_heuristic {
 
 /// SMHA* or IMHA* with the given queues.
 template <class Goal, class Anchor, class Queues>
-search_result<car_state, double> run_mha(planner_kind k, const hybrid_domain& d,
-                                         const car_state& start, const Goal& goal_test,
-                                         const Anchor& anchor, const Queues& queues,
-                                         const mha_options& mo, leg_visitor& rec) {
+search_result<car_state, double>
+run_mha(planner_kind k, const hybrid_domain& d, const car_state& start, const Goal& goal_test,
+        const Anchor& anchor, const Queues& queues, const mha_options& mo, leg_visitor& rec) {
   if (k == planner_kind::imha) return imha_star(d, start, goal_test, anchor, queues, mo, rec);
   return smha_star(d, start, goal_test, anchor, queues, mo, rec);
 }
@@ -203,10 +202,7 @@ search_result<car_state, double> run_leg(const hybrid_domain& d, const car_state
   stop.time_limit = std::chrono::duration<double>(
       std::max(0.0, std::chrono::duration<double>(deadline - clock_type::now()).count()));
   stop.max_expansions = max_exp;
-  // Each queue keeps its own table in IMHA*; SMHA* and Hybrid A* share one.
-  using table = node_table<hybrid_domain, 3>;
-  stop.max_nodes =
-      static_cast<std::size_t>(o.max_memory_bytes / static_cast<double>(table::bytes_per_node));
+  stop.max_memory_bytes = static_cast<std::size_t>(o.max_memory_bytes);
   stop.check_every = 16;
   std::atomic<bool> cancel{false};
   stop.cancel = &cancel;
@@ -240,6 +236,7 @@ search_result<car_state, double> run_leg(const hybrid_domain& d, const car_state
 void add_stats(plan_kpis& k, const search_stats& s) {
   k.expanded_states += s.expansions;
   k.iterations += s.iterations;
+  k.peak_memory_bytes = std::max(k.peak_memory_bytes, s.peak_memory_bytes);
   if (k.expansions_per_queue.size() < s.expansions_per_queue.size())
     k.expansions_per_queue.resize(s.expansions_per_queue.size(), 0);
   for (std::size_t i = 0; i < s.expansions_per_queue.size(); ++i)

@@ -30,7 +30,8 @@ std::string plan_json(const plan_result& r, const std::string& planner,
                {"path_length_m", r.kpis.path_length_m},
                {"reverse_length_m", r.kpis.reverse_length_m},
                {"direction_changes", r.kpis.direction_changes},
-               {"expansions_per_queue", r.kpis.expansions_per_queue}};
+               {"expansions_per_queue", r.kpis.expansions_per_queue},
+               {"peak_memory_bytes", r.kpis.peak_memory_bytes}};
   if (!r.solutions.empty()) {
     auto list = nlohmann::json::array();
     for (const auto& s : r.solutions)

@@ -39,9 +39,9 @@ template <int N> instance_result solve(const puzzle_instance& inst, const planne
   }
   search_result<state, int> r;
   if (o.which == planner::bidirectional) {
-    r = bidirectional_search(problem, problem, start, goal, manhattan{}, manhattan_to_board<N>{start},
-                             same_key_connector<sliding_puzzle<N>>{&problem},
-                             {.weight = o.w1, .stop = stop_for(o, 64)});
+    r = bidirectional_search(
+        problem, problem, start, goal, manhattan{}, manhattan_to_board<N>{start},
+        same_key_connector<sliding_puzzle<N>>{&problem}, {.weight = o.w1, .stop = stop_for(o)});
   } else {
     const auto is_goal = [&goal](const state& s) { return s == goal; };
     r = run_planner(o, problem, start, is_goal, manhattan{},

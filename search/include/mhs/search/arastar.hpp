@@ -57,8 +57,8 @@ public:
       record(false); // the best goal when a limit struck mid-round, with the bound proven now
       result_.status = status::solved;
     } else {
-      result_.status = result_.stats.stopped_by == stop_reason::none ? status::no_solution
-                                                                      : status::stopped;
+      result_.status =
+          result_.stats.stopped_by == stop_reason::none ? status::no_solution : status::stopped;
     }
     finish(result_, table_, best_goal_, table_.size(), watch_);
     return std::move(result_);
@@ -98,7 +98,9 @@ private:
     for (;;) {
       if (goal_g() <= open_.min_key()) return round_end::solution;
       if (open_.empty()) return best_goal_ == no_node ? round_end::exhausted : round_end::solution;
-      if (should_stop(watch_, result_.stats, table_.size())) return round_end::stopped;
+      if (should_stop(watch_, result_.stats, table_.size(),
+                      table_.size() * table_type::bytes_per_node))
+        return round_end::stopped;
       ++result_.stats.iterations;
       const node_index cur = open_.pop();
       table_[cur].flags |= flag_closed_now;
@@ -118,10 +120,9 @@ private:
   /// bound is proven (mid-round, only the lower bound and earlier solutions' bounds are).
   void record(bool round_done) {
     if (best_goal_ == no_node) return;
-    record_solution(result_.solutions, watch_.elapsed_ms(), goal_g(),
-                    open_lower_bound(table_, open_, incons_),
-                    round_done ? weight_ : std::numeric_limits<double>::infinity(),
-                    result_.stats.expansions);
+    record_solution(
+        result_.solutions, watch_.elapsed_ms(), goal_g(), open_lower_bound(table_, open_, incons_),
+        round_done ? weight_ : std::numeric_limits<double>::infinity(), result_.stats.expansions);
   }
 
   /// CLOSED empties, INCONS joins OPEN, and OPEN is re-keyed with the new weight.
@@ -167,8 +168,8 @@ arastar(const P& problem, const typename P::state_type& start, const Goal& is_go
   MHS_CHECK_HEURISTIC(H, P);
   MHS_CHECK_GOAL(Goal, P);
   if constexpr (search_problem<P>) {
-    detail::arastar_search<P, Goal, H, std::remove_reference_t<Visitor>> search(
-        problem, is_goal, h, options, visitor);
+    detail::arastar_search<P, Goal, H, std::remove_reference_t<Visitor>> search(problem, is_goal, h,
+                                                                                options, visitor);
     return search.run(start);
   } else {
     return {};

@@ -78,7 +78,8 @@ public:
         result.status = status::no_solution;
         break;
       }
-      if (should_stop(watch, result.stats, table.size())) {
+      if (should_stop(watch, result.stats, table.size(),
+                      table.size() * node_table<P, 1>::bytes_per_node)) {
         result.status = status::stopped;
         break;
       }
@@ -123,7 +124,7 @@ astar(const P& problem, const typename P::state_type& start, const Goal& is_goal
   MHS_CHECK_GOAL(Goal, P);
   if constexpr (search_problem<P>) {
     return astar_engine<P, Open>(problem).solve(start, is_goal, h, options,
-                                          std::forward<Visitor>(visitor));
+                                                std::forward<Visitor>(visitor));
   } else {
     return {};
   }

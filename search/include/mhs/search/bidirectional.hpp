@@ -155,7 +155,9 @@ bidirectional_search(const P& forward, const B& backward, const typename P::stat
           mu < std::numeric_limits<double>::infinity() ? status::solved : status::no_solution;
       break;
     }
-    if (should_stop(watch, result.stats, fwd_table.size() + bwd_table.size())) {
+    if (should_stop(watch, result.stats, fwd_table.size() + bwd_table.size(),
+                    fwd_table.size() * decltype(fwd_table)::bytes_per_node +
+                        bwd_table.size() * decltype(bwd_table)::bytes_per_node)) {
       result.status = status::stopped;
       break;
     }
@@ -177,6 +179,8 @@ bidirectional_search(const P& forward, const B& backward, const typename P::stat
     result.cost = static_cast<cost>(fwd_table[meet_fwd].g + bwd_table[meet_bwd].g + meet_join.cost);
   }
   result.stats.nodes = fwd_table.size() + bwd_table.size();
+  result.stats.peak_memory_bytes = fwd_table.size() * decltype(fwd_table)::bytes_per_node +
+                                   bwd_table.size() * decltype(bwd_table)::bytes_per_node;
   result.stats.time_ms = watch.elapsed_ms();
   return result;
 }

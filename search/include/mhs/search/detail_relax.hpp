@@ -96,6 +96,7 @@ void finish(Result& result, const Table& table, node_index goal, std::size_t nod
     result.cost = table[goal].g;
   }
   result.stats.nodes = nodes;
+  result.stats.peak_memory_bytes = nodes * Table::bytes_per_node;
   result.stats.time_ms = watch.elapsed_ms();
 }
 

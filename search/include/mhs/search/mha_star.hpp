@@ -13,8 +13,8 @@
 #include <limits>
 #include <tuple>
 #include <type_traits>
-#include <vector>
 #include <utility>
+#include <vector>
 
 #include "mhs/search/anytime.hpp"
 #include "mhs/search/concepts.hpp"
@@ -101,12 +101,13 @@ public:
       w2_ = options_.schedule_weights.lower(w2_);
       next_round();
     }
-    if (best_goal_ != no_node && (options_.anytime || result_.stats.stopped_by == stop_reason::none)) {
+    if (best_goal_ != no_node &&
+        (options_.anytime || result_.stats.stopped_by == stop_reason::none)) {
       if (options_.anytime) record(false); // a limit may have struck mid-round
       result_.status = status::solved;
     } else {
-      result_.status = result_.stats.stopped_by == stop_reason::none ? status::no_solution
-                                                                      : status::stopped;
+      result_.status =
+          result_.stats.stopped_by == stop_reason::none ? status::no_solution : status::stopped;
     }
     finish(result_, table_, best_goal_, table_.size(), watch_);
     return std::move(result_);
@@ -151,8 +152,11 @@ private:
   /// most the least key of the queue about to be expanded.
   round_end improve() {
     for (;;) {
-      if (open_[0].empty()) return best_goal_ == no_node ? round_end::exhausted : round_end::solution;
-      if (should_stop(watch_, result_.stats, table_.size())) return round_end::stopped;
+      if (open_[0].empty())
+        return best_goal_ == no_node ? round_end::exhausted : round_end::solution;
+      if (should_stop(watch_, result_.stats, table_.size(),
+                      table_.size() * table_type::bytes_per_node))
+        return round_end::stopped;
       const std::size_t q = chooser_.next();
       const std::size_t use = open_[q].min_key() <= w2_ * open_[0].min_key() ? q : 0;
       if (goal_g() <= open_[use].min_key()) return round_end::solution;
@@ -313,7 +317,8 @@ imha_star(const P& problem, const typename P::state_type& start, const Goal& is_
   std::size_t winner = n_queues;
   bool stopped = false;
   while (winner == n_queues && !open[0].empty()) {
-    if (should_stop(watch, result.stats, total_nodes())) {
+    if (should_stop(watch, result.stats, total_nodes(),
+                    total_nodes() * node_table<P, n_queues>::bytes_per_node)) {
       stopped = true;
       break;
     }

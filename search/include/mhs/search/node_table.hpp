@@ -133,7 +133,8 @@ private:
     return static_cast<std::uint32_t>(h >> 32 ^ h);
   }
 
-  template <class Keys> node_index probe_old(std::uint32_t tag, const Key& k, const Keys& keys) const {
+  template <class Keys>
+  node_index probe_old(std::uint32_t tag, const Key& k, const Keys& keys) const {
     const std::size_t mask = old_.size() - 1;
     for (std::size_t i = tag & mask;; i = (i + 1) & mask) {
       const slot& s = old_[i];
@@ -210,7 +211,7 @@ public:
   static constexpr bool reassigns_keys = true;
 
   /// Memory one node costs across the engine (node, key, hash slots at <= 3/4 load, and an
-  /// open-list entry plus position per queue), for turning a memory budget into max_nodes.
+  /// open-list entry plus position per queue): what stop_condition::max_memory_bytes counts.
   static constexpr std::size_t bytes_per_node = sizeof(node) + sizeof(key_type) +
                                                 4 * sizeof(node_index) +
                                                 NumHeuristics * (24 + sizeof(std::uint32_t));
@@ -289,7 +290,7 @@ public:
   static_assert(std::is_trivially_destructible_v<node>);
 
   /// Memory one reached node costs (node, stamp, and an open-list entry plus position per
-  /// queue), for turning a memory budget into max_nodes.
+  /// queue): what stop_condition::max_memory_bytes counts.
   static constexpr std::size_t bytes_per_node =
       sizeof(node) + sizeof(std::uint32_t) + NumHeuristics * (24 + sizeof(std::uint32_t));
 

@@ -58,13 +58,12 @@ struct planner_options {
   queue_schedule schedule = queue_schedule::round_robin; ///< SMHA*/IMHA*'s choice of queue
 };
 
-/// The stop condition for one problem; the memory budget becomes a node count.
-inline stop_condition stop_for(const planner_options& o, std::size_t bytes_per_node) {
+/// The stop condition for one problem.
+inline stop_condition stop_for(const planner_options& o) {
   stop_condition stop;
   if (o.time_limit_s > 0) stop.time_limit = std::chrono::duration<double>(o.time_limit_s);
   stop.max_expansions = o.max_expansions;
-  stop.max_nodes =
-      static_cast<std::size_t>(o.max_memory_gib * (1u << 30) / static_cast<double>(bytes_per_node));
+  stop.max_memory_bytes = static_cast<std::size_t>(o.max_memory_gib * (1u << 30));
   stop.cancel = o.cancel;
   return stop;
 }
@@ -89,12 +88,10 @@ inline bool runs_anytime(const planner_options& o) {
 template <class P, class Goal, class Anchor, class... Inad>
 auto run_planner(const planner_options& o, const P& problem, const typename P::state_type& start,
                  const Goal& goal, const Anchor& anchor, const std::tuple<Inad...>& inadmissible) {
-  // The keyed table's figure: it is the larger of the two forms, and the one SMHA* always uses.
-  const std::size_t node_bytes = keyed_node_table<P, 1 + sizeof...(Inad)>::bytes_per_node;
   if constexpr (sizeof...(Inad) > 0) {
     const mha_options mo{.w1 = o.w1,
                          .w2 = o.w2,
-                         .stop = stop_for(o, node_bytes),
+                         .stop = stop_for(o),
                          .anytime = o.anytime && o.which == planner::smha,
                          .schedule = o.schedule};
     if (o.which == planner::smha) return smha_star(problem, start, goal, anchor, inadmissible, mo);
@@ -102,9 +99,8 @@ auto run_planner(const planner_options& o, const P& problem, const typename P::s
   }
   const double weight = o.which == planner::astar ? 1.0 : o.w1 * o.w2;
   if (runs_anytime(o))
-    return arastar(problem, start, goal, anchor,
-                   {.initial_weight = weight, .stop = stop_for(o, node_bytes)});
-  return astar(problem, start, goal, anchor, {.weight = weight, .stop = stop_for(o, node_bytes)});
+    return arastar(problem, start, goal, anchor, {.initial_weight = weight, .stop = stop_for(o)});
+  return astar(problem, start, goal, anchor, {.weight = weight, .stop = stop_for(o)});
 }
 
 /// The suboptimality bound a planner guarantees with these weights (an anytime engine's first

@@ -46,6 +46,10 @@ struct search_stats {
   std::uint64_t iterations = 0; ///< main-loop rounds: queue pops, including discarded ones
   std::vector<std::uint64_t> expansions_per_queue; ///< anchor first, then each inadmissible queue
   std::size_t nodes = 0;                           ///< search nodes allocated
+  /// nodes times what one costs across the engine (its table's bytes_per_node): the memory that
+  /// the node budget (planner_options::max_memory_gib) bounds. Tables never shrink during a
+  /// search, so this is its peak.
+  std::size_t peak_memory_bytes = 0;
   double time_ms = 0.0;
   stop_reason stopped_by = stop_reason::none;
 };
@@ -56,6 +60,9 @@ struct stop_condition {
   std::optional<std::chrono::duration<double>> time_limit{};
   std::uint64_t max_expansions = std::numeric_limits<std::uint64_t>::max();
   std::size_t max_nodes = std::numeric_limits<std::size_t>::max();
+  /// The budget for search nodes, counted at their engine's full cost each (bytes_per_node of
+  /// the engine's table: the node, its key and hash slots, its open-list entries).
+  std::size_t max_memory_bytes = std::numeric_limits<std::size_t>::max();
   const std::atomic<bool>* cancel = nullptr;
   std::uint32_t check_every = 64;
 };
@@ -79,10 +86,12 @@ public:
     return std::chrono::duration<double, std::milli>(clock::now() - begin_).count();
   }
 
-  /// Returns the reason to stop now, or stop_reason::none.
-  stop_reason check(std::uint64_t expansions, std::size_t nodes) {
+  /// Returns the reason to stop now, or stop_reason::none, for a search that holds `nodes`
+  /// nodes taking `memory_bytes` in all.
+  stop_reason check(std::uint64_t expansions, std::size_t nodes, std::size_t memory_bytes) {
     if (expansions >= cond_->max_expansions) return stop_reason::expansion_limit;
-    if (nodes >= cond_->max_nodes) return stop_reason::node_limit;
+    if (nodes >= cond_->max_nodes || memory_bytes >= cond_->max_memory_bytes)
+      return stop_reason::node_limit;
     if (++tick_ < cond_->check_every) return stop_reason::none;
     tick_ = 0;
     if (cond_->cancel && cond_->cancel->load(std::memory_order_relaxed))
@@ -99,8 +108,9 @@ private:
 };
 
 /// Checks the stop condition; on a stop, records the reason in `stats` and returns true.
-inline bool should_stop(stop_watch& watch, search_stats& stats, std::size_t nodes) {
-  const stop_reason why = watch.check(stats.expansions, nodes);
+inline bool should_stop(stop_watch& watch, search_stats& stats, std::size_t nodes,
+                        std::size_t memory_bytes) {
+  const stop_reason why = watch.check(stats.expansions, nodes, memory_bytes);
   if (why == stop_reason::none) return false;
   stats.stopped_by = why;
   return true;

@@ -77,6 +77,9 @@ struct plan_kpis {
   double time_ms = 0, path_length_m = 0, reverse_length_m = 0;
   int direction_changes = 0;
   std::vector<std::uint64_t> expansions_per_queue;
+  /// The most any one leg's search nodes took (legs run one after another, each within
+  /// --max-memory).
+  std::size_t peak_memory_bytes = 0;
 };
 
 struct plan_result {

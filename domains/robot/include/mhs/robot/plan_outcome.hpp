@@ -21,7 +21,8 @@ struct plan_outcome {
   std::uint64_t expanded_states = 0, generated = 0;
   std::vector<std::uint64_t> expansions_per_queue;
   std::size_t nodes = 0;
-  double time_ms = 0.0; ///< all work after the files are read
+  std::size_t peak_memory_bytes = 0; ///< of the search nodes (search_stats)
+  double time_ms = 0.0;              ///< all work after the files are read
 
   /// Copies a finished search's status, reason and counters (and its cost, when solved).
   template <class State, class Cost> void take_search(const search_result<State, Cost>& r) {
@@ -31,12 +32,22 @@ struct plan_outcome {
     generated = r.stats.generated;
     expansions_per_queue = r.stats.expansions_per_queue;
     nodes = r.stats.nodes;
+    peak_memory_bytes = r.stats.peak_memory_bytes;
     if (r.solved()) cost = static_cast<double>(r.cost);
   }
   /// Marks the plan unsolvable, proved by `why` before any search.
   void proved_unsolvable(std::string why) {
     status = "no_solution";
     proof = std::move(why);
+  }
+  /// The search's KPIs into a JSON object (nlohmann's, a parameter as in report_header.hpp).
+  template <class Json> void write_kpis(Json& kpis) const {
+    kpis["expanded_states"] = expanded_states;
+    kpis["generated_states"] = generated;
+    kpis["time_ms"] = time_ms;
+    kpis["expansions_per_queue"] = expansions_per_queue;
+    kpis["nodes"] = nodes;
+    kpis["peak_memory_bytes"] = peak_memory_bytes;
   }
   /// Marks the plan invalid input, with a one-line message.
   void invalid(std::string message) {
