@@ -14,6 +14,7 @@ option(MHS_BUILD_TESTS "Build the tests" ON)
 option(MHS_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
 option(MHS_BUILD_APPS "Build the mhs command-line tool" ON)
 option(MHS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MHS_TSAN "Build with ThreadSanitizer (the threaded tests: tsan preset)" OFF)
 option(MHS_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(MHS_BUILD_PYTHON "Build the Python package (skipped with a message when pybind11 is missing)" ON)
 
@@ -24,6 +25,10 @@ endif()
 if(MHS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(MHS_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 include(GNUInstallDirs)
@@ -98,7 +103,9 @@ if(MHS_BUILD_APPS)
   add_subdirectory(apps/mhs)
 endif()
 if(MHS_BUILD_PYTHON AND NOT MHS_SANITIZE AND NOT MHS_FUZZ)
-  add_subdirectory(python) # a sanitized extension would not load into a plain interpreter
+  # An ASan extension would not load into a plain interpreter; a TSan one loads with libtsan
+  # preloaded (the Python.Threads test).
+  add_subdirectory(python)
 endif()
 
 # Install and export

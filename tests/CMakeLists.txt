@@ -62,6 +62,15 @@ if(MHS_PYTHON_BUILT)
     message(STATUS "mhs: Python tests skipped: ${Python3_EXECUTABLE} has no pytest "
                    "(apt-get install python3-pytest)")
   else()
+    if(MHS_TSAN) # the extension's threads under ThreadSanitizer, in an interpreter that preloads it
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libtsan.so
+                      OUTPUT_VARIABLE tsan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+      add_test(NAME Python.Threads
+               COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                       ${CMAKE_CURRENT_SOURCE_DIR}/python/test_behaviour.py -k "threads or ctrl_c")
+      set_tests_properties(Python.Threads PROPERTIES LABELS "threads" ENVIRONMENT
+        "LD_PRELOAD=${tsan_runtime};TSAN_OPTIONS=halt_on_error=1;PYTHONPATH=${CMAKE_BINARY_DIR}/python;MHS_TEST_DATA=${MHS_TEST_DATA};MHS_CLI=$<TARGET_FILE:mhs_cli>")
+    endif()
     add_test(NAME Python.Package
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
     set_tests_properties(Python.Package PROPERTIES LABELS "unit" ENVIRONMENT
