@@ -21,7 +21,7 @@ namespace {
 struct plan_args {
   std::string case_path, vehicle = "tpcap", json_path, svg_path;
   std::string planner = "smha";
-  bool show_expanded = false;
+  bool show_expanded = false, telemetry = false;
   parking::plan_options options;
   parking::map_options maps;
 };
@@ -33,6 +33,7 @@ int run_plan(plan_args& a) {
       {"hybrid-astar", parking::planner_kind::hybrid_astar}};
   a.options.planner = kinds.at(a.planner);
   a.options.record_expansions = a.show_expanded;
+  a.options.record_telemetry = a.telemetry;
   // Check the outputs can be written before planning.
   for (const auto& p : {a.json_path, a.svg_path})
     if (!p.empty() && !std::ofstream(p, std::ios::app))
@@ -108,7 +109,11 @@ command add_plan_command(CLI::App& app) {
   add_plan_options(*cmd, a->options, a->maps);
   cmd->add_option("--json", a->json_path, "write the plan JSON here");
   cmd->add_option("--svg", a->svg_path, "write an SVG picture here");
-  cmd->add_flag("--show-expanded", a->show_expanded, "draw expanded states in the SVG");
+  cmd->add_flag("--show-expanded", a->show_expanded,
+                "draw expanded states in the SVG, coloured by the queue that expanded them");
+  cmd->add_flag("--telemetry", a->telemetry,
+                "write what each queue did into the JSON: expansions per queue over time, with "
+                "heuristic values, and the queue that expanded each state of the path");
   return [a] { return run_plan(*a); };
 }
 

@@ -371,6 +371,52 @@ TEST(Verifier, CatchesAStepThatCollidesOnlyBetweenSamples) {
   }
 }
 
+// Telemetry: the samples add up to the KPIs' expansions per queue, time and counts never fall,
+// every state on a leg's path but its last was expanded by a queue, and recording changes
+// nothing of the plan.
+TEST(Telemetry, SamplesAddUpAndEveryPathStateHasItsQueue) {
+  const vehicle v = tpcap_vehicle();
+  for (int i : {1, 7}) {
+    const auto s = load_tpcap(case_path(i));
+    for (const auto kind : {planner_kind::smha, planner_kind::imha, planner_kind::hybrid_astar})
+      for (const bool both_ways : {false, true}) {
+        plan_options o;
+        o.planner = kind;
+        o.bidirectional = both_ways;
+        const auto plain = plan(s, v, o);
+        o.record_telemetry = true;
+        const auto r = plan(s, v, o);
+        const std::string what = "case " + std::to_string(i) + " " + to_string(kind) +
+                                 (both_ways ? " bidirectional" : "");
+        ASSERT_EQ(r.status, "solved") << what;
+        EXPECT_EQ(r.kpis.expanded_states, plain.kpis.expanded_states) << what;
+        EXPECT_EQ(r.kpis.path_length_m, plain.kpis.path_length_m) << what;
+        const auto& t = r.telemetry;
+        ASSERT_EQ(t.queues.size(), r.kpis.expansions_per_queue.size()) << what;
+        ASSERT_FALSE(t.expansions_over_time.empty()) << what;
+        for (std::size_t k = 1; k < t.expansions_over_time.size(); ++k) {
+          const auto &a = t.expansions_over_time[k - 1], &b = t.expansions_over_time[k];
+          EXPECT_LE(a.time_ms, b.time_ms) << what;
+          for (std::size_t q = 0; q < a.expansions.size(); ++q)
+            EXPECT_LE(a.expansions[q], b.expansions[q]) << what;
+          EXPECT_EQ(b.h.size(), t.queues.size()) << what;
+        }
+        auto last = t.expansions_over_time.back().expansions;
+        last.resize(t.queues.size(), 0);
+        EXPECT_EQ(last, r.kpis.expansions_per_queue) << what;
+        ASSERT_FALSE(t.path_queues.empty()) << what;
+        for (const auto& leg : t.path_queues) {
+          ASSERT_FALSE(leg.empty()) << what;
+          for (std::size_t k = 0; k + 1 < leg.size(); ++k) {
+            EXPECT_GE(leg[k], 0) << what;
+            EXPECT_LT(leg[k], static_cast<int>(t.queues.size())) << what;
+          }
+        }
+        EXPECT_TRUE(plain.telemetry.queues.empty() && plain.telemetry.path_queues.empty());
+      }
+  }
+}
+
 struct planner_case {
   planner_kind kind;
   bool bidirectional;

@@ -10,6 +10,7 @@
 #include <limits>
 #include <queue>
 #include <random>
+#include <span>
 #include <vector>
 
 #include "mhs/search/astar.hpp"
@@ -257,6 +258,37 @@ TYPED_TEST(EngineInvariants, StartIsGoal) {
   ASSERT_TRUE(r.solved());
   EXPECT_EQ(r.cost, 0.0);
   EXPECT_EQ(r.path, std::vector<std::uint32_t>{7});
+}
+
+// Telemetry's hook: on_expand with four arguments gets the expanded state's heuristic values,
+// the anchor's first, then each queue's, the same values the heuristics give for that state.
+TEST(Visitor, ExpansionsCarryTheStatesHeuristicValues) {
+  const random_graph g = random_graph::make(400, 4, 11);
+  const std::uint32_t t = 17;
+  struct recorder {
+    const random_graph* g;
+    std::uint32_t t;
+    std::vector<std::size_t> per_queue = std::vector<std::size_t>(3, 0);
+    int checked = 0;
+    void on_expand(std::uint32_t s, double, std::size_t queue, std::span<const double> h) {
+      ASSERT_EQ(h.size(), 3u);
+      EXPECT_DOUBLE_EQ(h[0], g->dist(s, t));
+      EXPECT_DOUBLE_EQ(h[1], 3.0 * g->dist(s, t));
+      EXPECT_DOUBLE_EQ(h[2], 0.0);
+      ++per_queue[queue];
+      ++checked;
+    }
+  };
+  recorder shared{&g, t}, independent{&g, t};
+  const auto goal = [t](std::uint32_t x) { return x == t; };
+  const auto queues = std::tuple{scaled{{&g, t}}, zero{}};
+  const auto a = mhs::smha_star(g, 0u, goal, to_node{&g, t}, queues, {.w1 = 2, .w2 = 2}, shared);
+  const auto b = mhs::imha_star(g, 0u, goal, to_node{&g, t}, queues, {.w1 = 2, .w2 = 2}, independent);
+  for (const auto& [r, rec] : {std::pair{&a, &shared}, std::pair{&b, &independent}}) {
+    EXPECT_GT(rec->checked, 0);
+    for (std::size_t q = 0; q < 3; ++q)
+      EXPECT_EQ(rec->per_queue[q], r->stats.expansions_per_queue[q]);
+  }
 }
 
 TEST(Visitor, EventsFireInDocumentedOrder) {

@@ -9,8 +9,10 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <string>
 #include <tuple>
+#include <unordered_map>
 #include <utility>
 
 #include "mhs/common/input_error.hpp"
@@ -143,18 +145,58 @@ struct leg_hooks {
   std::function<bool()> ask;
   const std::atomic<bool>* cancel = nullptr;
   point origin; ///< the lot's local frame in the file's coordinates
+  std::vector<std::uint8_t>* expanded_queues = nullptr; ///< with `expanded`
+  plan_telemetry* telemetry = nullptr;
+  clock_type::time_point t0{}; ///< when the plan began (telemetry's clock)
 };
 
+/// What a leg's searches tell the plan: expanded poses and queues, the telemetry's samples and
+/// which queue expanded which state, the caller's cancel, and the reachability question.
 struct leg_visitor {
   const leg_hooks* hooks;
   std::atomic<bool>* cancel;
+  const hybrid_domain* domain;
   std::uint64_t count = 0;
-  void on_expand(const car_state& s, double, std::size_t) {
-    if (hooks->expanded) hooks->expanded->push_back(s.pose());
+  std::vector<std::uint64_t> per_queue{};                          ///< telemetry: plan so far
+  std::unordered_map<hybrid_domain::key_type, int> expanded_by{}; ///< telemetry: last queue
+  std::vector<double> last_h{}; ///< telemetry: the heuristic values of the last state expanded
+
+  void on_expand(const car_state& s, double, std::size_t queue, std::span<const double> h) {
+    if (hooks->expanded) {
+      hooks->expanded->push_back(s.pose());
+      hooks->expanded_queues->push_back(static_cast<std::uint8_t>(queue));
+    }
+    if (hooks->telemetry) record(s, queue, h);
     if (hooks->cancel && hooks->cancel->load(std::memory_order_relaxed))
       cancel->store(true, std::memory_order_relaxed);
     if (++count == hooks->ask_after && hooks->ask && hooks->ask())
       cancel->store(true, std::memory_order_relaxed);
+  }
+  void record(const car_state& s, std::size_t queue, std::span<const double> h) {
+    auto& t = *hooks->telemetry;
+    if (per_queue.empty() && !t.expansions_over_time.empty())
+      per_queue = t.expansions_over_time.back().expansions; // the legs before this one
+    if (per_queue.size() <= queue) per_queue.resize(queue + 1, 0);
+    ++per_queue[queue];
+    expanded_by[domain->key(s)] = static_cast<int>(queue);
+    last_h.assign(h.begin(), h.end());
+    if ((count + 1) % plan_telemetry::sample_every == 0) sample();
+  }
+  void sample() {
+    hooks->telemetry->expansions_over_time.push_back(
+        {std::chrono::duration<double, std::milli>(clock_type::now() - hooks->t0).count(),
+         per_queue, last_h});
+  }
+  /// At the leg's end: its last sample, and the queues along its path.
+  void finish(const std::vector<car_state>& path) {
+    if (!hooks->telemetry || count == 0) return;
+    sample();
+    if (path.empty()) return;
+    auto& queues = hooks->telemetry->path_queues.emplace_back();
+    for (const car_state& s : path) {
+      const auto it = expanded_by.find(domain->key(s));
+      queues.push_back(it == expanded_by.end() ? -1 : it->second);
+    }
   }
 };
 
@@ -189,24 +231,16 @@ run_with_extras(planner_kind k, const hybrid_domain& d, const car_state& start,
   return run_mha(k, d, start, goal_test, anchor, queues, mo, rec);
 }
 
-/// One leg: the chosen engine from `start` until `goal_test`, toward `target`.
+/// The chosen engine on one leg, with the limits and visitor run_leg set up.
 template <class Goal>
-search_result<car_state, double> run_leg(const hybrid_domain& d, const car_state& start,
-                                         const Goal& goal_test, const holonomic_heuristic& h2d,
-                                         const plan_options& o, clock_type::time_point deadline,
-                                         std::uint64_t max_exp, const leg_hooks& hooks) {
+search_result<car_state, double> search_leg(const hybrid_domain& d, const car_state& start,
+                                            const Goal& goal_test, const holonomic_heuristic& h2d,
+                                            const plan_options& o, const stop_condition& stop,
+                                            leg_visitor& rec) {
   rs_heuristic::cache rs_cache{.with_cost = o.planner != planner_kind::hybrid_astar};
   const rs_heuristic hrs{&d, &rs_cache};
   const rs_heuristic hrs_cost{&d, &rs_cache, true};
-  stop_condition stop;
-  stop.time_limit = std::chrono::duration<double>(
-      std::max(0.0, std::chrono::duration<double>(deadline - clock_type::now()).count()));
-  stop.max_expansions = max_exp;
-  stop.max_memory_bytes = static_cast<std::size_t>(o.max_memory_bytes);
-  stop.check_every = 16;
-  std::atomic<bool> cancel{false};
-  stop.cancel = &cancel;
-  leg_visitor rec{&hooks, &cancel};
+  const leg_hooks& hooks = *rec.hooks;
   // A U-turn costs about half a circle at full lock.
   const directed_heuristic hdir{&h2d, d.options().reverse_factor,
                                 std::numbers::pi * d.turning_radius(), d.options().time_reversed};
@@ -231,6 +265,35 @@ search_result<car_state, double> run_leg(const hybrid_domain& d, const car_state
   case 4: return with(std::integral_constant<std::size_t, 4>{});
   default: return run_mha(o.planner, d, start, goal_test, hrs, builtin, mo, rec);
   }
+}
+
+/// One leg: the chosen engine from `start` until `goal_test`, toward `target`.
+template <class Goal>
+search_result<car_state, double> run_leg(const hybrid_domain& d, const car_state& start,
+                                         const Goal& goal_test, const holonomic_heuristic& h2d,
+                                         const plan_options& o, clock_type::time_point deadline,
+                                         std::uint64_t max_exp, const leg_hooks& hooks) {
+  stop_condition stop;
+  stop.time_limit = std::chrono::duration<double>(
+      std::max(0.0, std::chrono::duration<double>(deadline - clock_type::now()).count()));
+  stop.max_expansions = max_exp;
+  stop.max_memory_bytes = static_cast<std::size_t>(o.max_memory_bytes);
+  stop.check_every = 16;
+  std::atomic<bool> cancel{false};
+  stop.cancel = &cancel;
+  leg_visitor rec{&hooks, &cancel, &d};
+  auto result = search_leg(d, start, goal_test, h2d, o, stop, rec);
+  rec.finish(result.path);
+  return result;
+}
+
+/// The heuristic of each queue, by name, in kpis.expansions_per_queue's order.
+std::vector<std::string> queue_names(const plan_options& o) {
+  if (o.planner == planner_kind::hybrid_astar) return {"max(h_rs, h_2d)"};
+  std::vector<std::string> names{"h_rs (anchor)", "h_dir", "max(c_rs, h_dir)"};
+  for (std::size_t i = 0; i < o.extra_heuristics.size(); ++i)
+    names.push_back("caller's " + std::to_string(i + 1));
+  return names;
 }
 
 void add_stats(plan_kpis& k, const search_stats& s) {
@@ -381,8 +444,12 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
   };
   // A search that runs long asks too: a goal the car cannot get to at all may lie beyond a lot
   // that the coarse lattice takes far longer than the time limit to exhaust.
-  const leg_hooks hooks{rec, o.reachability_after_expansions, ask_reachability, o.cancel,
-                        lot.origin};
+  plan_telemetry* telemetry = o.record_telemetry ? &result.telemetry : nullptr;
+  if (telemetry) telemetry->queues = queue_names(o);
+  const leg_hooks hooks{rec,       o.reachability_after_expansions,
+                        ask_reachability, o.cancel,
+                        lot.origin, rec ? &result.expanded_queues : nullptr,
+                        telemetry, t0};
   // A search that ran dry when some attempt had run out of its share proves nothing: it stopped
   // (unless the footprint cannot get there at all).
   const auto unproven = [&](search_result<car_state, double>& r) {
@@ -447,7 +514,7 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
     out.domain.emplace(v, checker, root, target, o.sample_step, opts);
     out.result = run_leg(*out.domain, from, is_goal, h_goal, o, deadline,
                          std::min(expansions_left(), o.pocket_probe_expansions),
-                         leg_hooks{nullptr, 0, {}, o.cancel, lot.origin});
+                         leg_hooks{nullptr, 0, {}, o.cancel, lot.origin, nullptr, telemetry, t0});
     add_stats(result.kpis, out.result.stats);
     return out;
   };

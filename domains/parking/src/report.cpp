@@ -41,8 +41,28 @@ std::string plan_json(const plan_result& r, const std::string& planner,
                       {"expanded_states", s.expansions}});
     j["solutions"] = std::move(list);
   }
+  if (!r.telemetry.queues.empty()) {
+    const plan_telemetry& t = r.telemetry;
+    auto samples = nlohmann::json::array();
+    for (const auto& s : t.expansions_over_time)
+      samples.push_back({{"time_ms", s.time_ms}, {"expansions", s.expansions}, {"h", s.h}});
+    j["telemetry"] = {{"queues", t.queues},
+                      {"sample_every", plan_telemetry::sample_every},
+                      {"expansions_over_time", std::move(samples)},
+                      {"path_queues", t.path_queues}};
+  }
   return j.dump(1) + "\n";
 }
+
+namespace {
+/// The colour of queue q's expanded states in a picture: the anchor orange, as when one queue
+/// drew them all.
+const char* queue_colour(std::size_t q) {
+  static constexpr const char* colours[] = {"#f0a030", "#3070e0", "#30a050",
+                                            "#b040c0", "#d03030", "#808020", "#20a0a0"};
+  return colours[std::min(q, std::size(colours) - 1)];
+}
+} // namespace
 
 std::string plan_svg(const plan_result& r, const scenario& s, const vehicle& v,
                      bool show_expanded) {
@@ -69,12 +89,23 @@ std::string plan_svg(const plan_result& r, const scenario& s, const vehicle& v,
   };
   for (const auto& p : s.obstacles)
     poly(p, "fill:#888;stroke:#333;stroke-width:1");
-  if (show_expanded)
-    for (const auto& e : r.expanded) {
-      const auto p = local(e);
-      o << "<circle cx='" << X(p.x) << "' cy='" << Y(p.y)
-        << "' r='1.5' fill='#f0a030' opacity='0.5'/>\n";
+  if (show_expanded) {
+    // Coloured by the queue that expanded each state, so the picture shows which heuristic
+    // did the work where.
+    std::size_t queues = 1;
+    for (std::size_t i = 0; i < r.expanded.size(); ++i) {
+      const auto p = local(r.expanded[i]);
+      const std::size_t q = i < r.expanded_queues.size() ? r.expanded_queues[i] : 0;
+      queues = std::max(queues, q + 1);
+      o << "<circle cx='" << X(p.x) << "' cy='" << Y(p.y) << "' r='1.5' fill='" << queue_colour(q)
+        << "' opacity='0.5'/>\n";
     }
+    if (queues > 1)
+      for (std::size_t q = 0; q < queues; ++q)
+        o << "<text x='10' y='" << 40 + 14 * q << "' font-family='sans-serif' font-size='12' fill='"
+          << queue_colour(q) << "'>" << (q == 0 ? "expanded by the anchor" : "expanded by queue ")
+          << (q == 0 ? "" : std::to_string(q)) << "</text>\n";
+  }
   poly(footprint(v, s.start), "fill:none;stroke:#2a7;stroke-width:2");
   poly(footprint(v, s.goal), "fill:none;stroke:#c22;stroke-width:2");
   double since = 1e9;

@@ -83,7 +83,7 @@ auto begin_expansion(Table& table, node_index cur, Stats& stats, std::size_t que
   table[cur].flags |= flag_expanded;
   ++stats.expansions;
   ++stats.expansions_per_queue[queue];
-  notify_expand(visitor, table[cur].state, table[cur].g, queue);
+  notify_expand(visitor, table[cur].state, table[cur].g, queue, table[cur].h);
   return std::pair{table[cur].state, table[cur].g};
 }
 

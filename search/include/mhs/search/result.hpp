@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -140,6 +141,9 @@ template <class State, class Cost> struct search_result {
 /// Visitor protocol. Every member is optional and detected at compile time:
 ///   on_generate(const state&, cost g)          a successor was produced (before any pruning)
 ///   on_expand(const state&, cost g, queue)     a state is about to be expanded by queue q
+///   on_expand(const state&, cost g, queue, h)  the same, with the state's cached heuristic
+///                                              values (std::span<const cost>: the anchor's
+///                                              first, then each queue's); telemetry
 ///   on_goal(const state&, cost g)              a goal state was found with a new best g
 /// For one expansion the order is on_expand, then on_generate for each successor, then on_goal
 /// if one of them is the best goal so far.
@@ -149,8 +153,12 @@ namespace detail {
 template <class V, class S, class C> void notify_generate(V& v, const S& s, C g) {
   if constexpr (requires { v.on_generate(s, g); }) v.on_generate(s, g);
 }
-template <class V, class S, class C> void notify_expand(V& v, const S& s, C g, std::size_t queue) {
-  if constexpr (requires { v.on_expand(s, g, queue); }) v.on_expand(s, g, queue);
+template <class V, class S, class C, class H>
+void notify_expand(V& v, const S& s, C g, std::size_t queue, const H& h) {
+  if constexpr (requires { v.on_expand(s, g, queue, std::span<const C>(h)); })
+    v.on_expand(s, g, queue, std::span<const C>(h));
+  else if constexpr (requires { v.on_expand(s, g, queue); })
+    v.on_expand(s, g, queue);
 }
 template <class V, class S, class C> void notify_goal(V& v, const S& s, C g) {
   if constexpr (requires { v.on_goal(s, g); }) v.on_goal(s, g);
