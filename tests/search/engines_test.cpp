@@ -161,6 +161,15 @@ template <class E> typename E::graph make_graph(std::uint32_t n, int degree, uns
   return typename E::graph{random_graph::make(n, degree, seed)};
 }
 
+/// The vertex reachable from vertex 0 that lies farthest from it.
+std::uint32_t farthest_from_0(const random_graph& g) {
+  const auto d = dijkstra(g, 0);
+  std::uint32_t far = 0;
+  for (std::uint32_t i = 0; i < d.size(); ++i)
+    if (std::isfinite(d[i]) && d[i] > d[far]) far = i;
+  return far;
+}
+
 template <class E> class EngineInvariants : public ::testing::Test {};
 using engines =
     ::testing::Types<astar_engine<random_graph>, smha_engine<random_graph>,
@@ -204,11 +213,7 @@ TYPED_TEST(EngineInvariants, CostWithinBoundAndPathIsReal) {
 
 TYPED_TEST(EngineInvariants, ExpansionLimitStops) {
   const auto g = make_graph<TypeParam>(2000, 3, 5);
-  // Find a far, reachable pair.
-  const auto d = dijkstra(g, 0);
-  std::uint32_t far = 0;
-  for (std::uint32_t i = 0; i < d.size(); ++i)
-    if (std::isfinite(d[i]) && d[i] > d[far]) far = i;
+  const std::uint32_t far = farthest_from_0(g);
   const auto r = TypeParam::run(g, 0, far, 1, 1, {.max_expansions = 5});
   EXPECT_EQ(r.status, mhs::status::stopped);
   EXPECT_EQ(r.stats.stopped_by, mhs::stop_reason::expansion_limit);
@@ -219,10 +224,7 @@ TYPED_TEST(EngineInvariants, ExpansionLimitStops) {
 // reported is the nodes at their engine's cost per node: what the budget was counted in.
 TYPED_TEST(EngineInvariants, NodeBudgetStopsAndPeakMemoryIsReported) {
   const auto g = make_graph<TypeParam>(2000, 3, 5);
-  const auto d = dijkstra(g, 0);
-  std::uint32_t far = 0;
-  for (std::uint32_t i = 0; i < d.size(); ++i)
-    if (std::isfinite(d[i]) && d[i] > d[far]) far = i;
+  const std::uint32_t far = farthest_from_0(g);
   const auto full = TypeParam::run(g, 0, far, 1, 1);
   ASSERT_TRUE(full.solved());
   ASSERT_GT(full.stats.nodes, 60u);

@@ -56,6 +56,14 @@ bool segment_meets_box(point a, point b, double hx, double hy) {
   return std::abs(nx * a.x + ny * a.y) <= std::abs(nx) * hx + std::abs(ny) * hy;
 }
 
+/// Edge ab's part in the winding number of the origin about a polygon: +1 when it crosses the
+/// ray x > 0 upwards with the origin on its left, -1 downwards with it on its right, else 0.
+int crossing(point a, point b) {
+  const double side = a.x * b.y - a.y * b.x; // > 0: the origin is left of ab
+  if (a.y <= 0) return b.y > 0 && side > 0 ? 1 : 0;
+  return b.y <= 0 && side < 0 ? -1 : 0;
+}
+
 /// Closed box (in its frame) and simple polygon overlap: an edge meets the box, or else the box
 /// lies wholly inside (the winding number of its centre) or wholly outside.
 bool box_overlaps(const car_box& box, const polygon& poly) {
@@ -64,12 +72,7 @@ bool box_overlaps(const car_box& box, const polygon& poly) {
   for (const point& q : poly) {
     const point b = box.local(q);
     if (segment_meets_box(a, b, box.hx, box.hy)) return true;
-    const double side = a.x * b.y - a.y * b.x; // > 0: the origin is left of ab
-    if (a.y <= 0) {
-      if (b.y > 0 && side > 0) ++winding;
-    } else if (b.y <= 0 && side < 0) {
-      --winding;
-    }
+    winding += crossing(a, b);
     a = b;
   }
   return winding != 0;
@@ -99,12 +102,7 @@ double box_polygon_gap(const car_box& box, const polygon& poly, const double* in
       if (gap <= 0) return -1;
       least = std::min(least, gap);
     }
-    const double side = a.x * b.y - a.y * b.x; // > 0: the centre is left of ab
-    if (a.y <= 0) {
-      if (b.y > 0 && side > 0) ++winding;
-    } else if (b.y <= 0 && side < 0) {
-      --winding;
-    }
+    winding += crossing(a, b);
     a = b;
   }
   return winding != 0 ? -1 : least;
