@@ -1,6 +1,7 @@
 """mhs.grid, mhs.puzzle, mhs.lattice and mhs.arm against the published optima, and as the CLI."""
 
 import json
+import math
 import subprocess
 
 import numpy as np
@@ -49,14 +50,58 @@ def test_lattice_plan_returns_sbpls_optimum(data, cli, tmp_path):
     assert a == b
 
 
+def read_pgm(path):
+    """A P5 PGM as (width, height, bytes), rows top first; written here, apart from mhs."""
+    raw = path.read_bytes()
+    fields, pos = [], 2
+    while len(fields) < 3:
+        while raw[pos:pos + 1].isspace():
+            pos += 1
+        if raw[pos:pos + 1] == b"#":
+            pos = raw.index(b"\n", pos) + 1
+            continue
+        end = pos
+        while not raw[end:end + 1].isspace():
+            end += 1
+        fields.append(int(raw[pos:end]))
+        pos = end
+    w, h, _ = fields
+    return w, h, raw[pos + 1:pos + 1 + w * h]
+
+
 def test_lattice_on_a_ros_map_with_nav2_primitives(data):
-    maps = sorted((data / "nav2/maps").glob("*.yaml"))
-    prims = sorted((data / "nav2/lattice").rglob("*.json"))
-    assert maps and prims
-    p = mhs.lattice.plan(str(maps[0]), str(prims[0]), start=(0.0, 0.0, 0.0), goal=(0.5, 0.0, 0.0),
-                         radius=0.1, time_limit=5)
-    assert p.status in ("solved", "no_solution", "invalid_input")
-    assert isinstance(p.to_json(), str)
+    # tb3_sandbox.yaml: 5 cm cells, origin (-10, -10), negate 0, occupied above 0.65.
+    w, h, pixels = read_pgm(data / "nav2/maps/tb3_sandbox.pgm")
+    res, ox, oy, radius = 0.05, -10.0, -10.0, 0.15
+    occupied = {(i % w, i // w) for i, v in enumerate(pixels) if (255 - v) / 255 > 0.65}
+    assert occupied
+    p = mhs.lattice.plan(str(data / "nav2/maps/tb3_sandbox.yaml"),
+                         str(data / "nav2/lattice/diff_5cm_0.5m.json"),
+                         start=(-2.0, -0.5, 0.0), goal=(1.5, 0.5, 0.0), radius=radius)
+    assert p.status == "solved" and not p.resampled
+    assert math.hypot(*(p.path[0][:2] - (-2.0, -0.5))) < res
+    assert math.hypot(*(p.path[-1][:2] - (1.5, 0.5))) < res
+    assert p.path_length_m >= math.hypot(3.5, 1.0)
+
+    def disk_free(x, y):
+        # Every occupied pixel whose square comes within the radius of (x, y) blocks it.
+        cx, cy = (x - ox) / res, (h - 1) - (y - oy) / res  # pixel column, and row from the top
+        reach = radius / res + 1
+        for px in range(int(cx - reach), int(cx + reach) + 1):
+            for py in range(int(cy - reach), int(cy + reach) + 1):
+                if (px, py) not in occupied:
+                    continue
+                # The pixel's square, in map coordinates, and its nearest point to (x, y).
+                x0, y0 = ox + px * res, oy + (h - 1 - py) * res
+                nx, ny = min(max(x, x0), x0 + res), min(max(y, y0), y0 + res)
+                if math.hypot(x - nx, y - ny) < radius:
+                    return False
+        return True
+
+    for a, b in zip(p.path, p.path[1:]):
+        for t in (0.0, 0.25, 0.5, 0.75):
+            assert disk_free(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]))
+    assert disk_free(*p.path[-1][:2])
 
 
 def test_arm_plan(data):
