@@ -26,9 +26,13 @@ int run_arm(const arm_args& a) {
   const arm::arm_environment env = arm::load_robarm(a.env_path);
   static const arm::planner_kind kinds[] = {arm::planner_kind::astar, arm::planner_kind::wastar,
                                             arm::planner_kind::smha, arm::planner_kind::imha};
-  const int which = static_cast<int>(a.planner.which);
+  if (const auto why = invalid_choice(a.planner); !why.empty()) throw input_error(std::string(why));
+  // ARA* is weighted A* made anytime.
+  const planner search = a.planner.which == planner::arastar ? planner::wastar : a.planner.which;
   const std::string name(planner_name(a.planner.which));
-  arm::plan_request req{kinds[which], a.planner.w1, a.planner.w2, stop_for(a.planner)};
+  const arm::plan_request req{kinds[static_cast<int>(search)], a.planner.w1,
+                              a.planner.w2,                    stop_for(a.planner),
+                              runs_anytime(a.planner),         a.planner.schedule};
   const arm::plan_result r = arm::plan(env, req);
   if (!a.json_path.empty()) write_file(a.json_path, arm::plan_json(r, env, name));
   if (r.status == "invalid_input") {
@@ -51,7 +55,7 @@ command add_arm_command(CLI::App& app) {
   auto a = std::make_shared<arm_args>();
   CLI::App* cmd = app.add_subcommand("arm", "plan a planar N-link arm (SBPL robarm .cfg files)");
   cmd->add_option("ENV", a->env_path, "SBPL EnvironmentROBARM .cfg file")->required();
-  add_planner_options(*cmd, a->planner, false);
+  add_planner_options(*cmd, a->planner, false, true);
   cmd->add_option("--json", a->json_path, "write the plan as JSON");
   cmd->add_option("--svg", a->svg_path, "write a picture of the plan");
   cmd->footer("Defaults: --planner smha --w1 2 --w2 2.");

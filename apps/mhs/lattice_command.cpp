@@ -62,12 +62,13 @@ lattice::planner_kind kind_of(planner p) {
   case planner::smha: return lattice::planner_kind::smha;
   case planner::imha: return lattice::planner_kind::imha;
   case planner::bidirectional: return lattice::planner_kind::bidirectional;
-  case planner::arastar: break; // not offered by this command's --planner
+  case planner::arastar: return lattice::planner_kind::wastar; // made anytime: ARA*
   }
   return lattice::planner_kind::astar;
 }
 
 int run_lattice(lattice_args& a) {
+  if (const auto why = invalid_choice(a.planner); !why.empty()) throw input_error(std::string(why));
   for (const auto& p : {a.json_path, a.svg_path})
     if (!p.empty() && !std::ofstream(p, std::ios::app))
       throw make_input_error(p, 0, "cannot open output file for writing");
@@ -98,6 +99,8 @@ int run_lattice(lattice_args& a) {
   req.stop = stop_for(a.planner);
   req.record_expanded = a.show_expanded;
   req.backward = a.backward;
+  req.anytime = runs_anytime(a.planner);
+  req.schedule = a.planner.schedule;
   const lattice::plan_result r = lattice::plan(env, prims, req);
   const lattice::report_context ctx{
       std::string(planner_name(a.planner.which)), a.primitives_path, a.cost, &env, &prims, &req};
@@ -140,7 +143,7 @@ command add_lattice_command(CLI::App& app) {
              "length cost: metres per radian turned in place (default 0.2)");
   cmd->add_flag("--allow-reverse", a->allow_reverse,
                 "also drive every primitive backwards (Nav2's reverse expansion)");
-  add_planner_options(*cmd, a->planner, true);
+  add_planner_options(*cmd, a->planner, true, true);
   cmd->add_flag("--backward", a->backward,
                 "search from the goal back to the start (not with bidirectional)");
   cmd->add_option("--json", a->json_path, "write the plan as JSON");

@@ -71,6 +71,19 @@ TEST(ArmPlans, WithinBoundOfAStar) {
     EXPECT_GE(r.cost, opt.cost);
     EXPECT_LE(r.cost, 3 * opt.cost);
   }
+  // Anytime SMHA* and ARA* run to convergence: every solution within its bound of A*'s optimum,
+  // the last one optimal, every path verified.
+  for (const auto p : {planner_kind::smha, planner_kind::wastar}) {
+    const auto r = plan(env, {.planner = p, .w1 = 3, .w2 = 2, .anytime = true});
+    ASSERT_EQ(r.status, "solved");
+    ASSERT_FALSE(r.solutions.empty());
+    for (const auto& sol : r.solutions) {
+      EXPECT_GE(sol.cost, opt.cost);
+      EXPECT_LE(sol.cost, sol.bound * opt.cost + 1e-9);
+    }
+    EXPECT_EQ(r.cost, opt.cost);
+    EXPECT_EQ(arm_test::check_arm_path(env, r.path), "");
+  }
   // The anchor at the start is a lower bound: at least the king-move distance, never above.
   const arm_domain d(env);
   const auto [x, y] = d.end_cell(d.start());

@@ -175,6 +175,48 @@ TEST(LatticeSbpl, EveryPlannerWithinItsBound) {
   EXPECT_LE(smha.cost, 4 * static_cast<double>(sbpl_optimum("nav3d/env1.cfg", "pr2.mprim")));
 }
 
+// Anytime SMHA* and ARA*, run to convergence: every solution lies within its proven bound of
+// SBPL's optimum, costs never rise, and the last is SBPL's optimum with bound 1. DTS keeps
+// SMHA* within w1 * w2.
+TEST(LatticeSbpl, AnytimeSolutionsStayWithinTheirBoundsAndConvergeToSbplsOptimum) {
+  const auto q = load("sbpl/nav3d/env1.cfg", "sbpl/mprim/pr2.mprim");
+  const double opt = static_cast<double>(sbpl_optimum("nav3d/env1.cfg", "pr2.mprim"));
+  for (const planner_kind p : {planner_kind::smha, planner_kind::wastar}) {
+    plan_request r;
+    r.start = *q.env.start;
+    r.goal = *q.env.goal;
+    r.planner = p;
+    r.w1 = 3;
+    r.w2 = p == planner_kind::smha ? 2 : 1;
+    r.anytime = true;
+    const auto out = plan(q.env, q.prims, r);
+    ASSERT_EQ(out.status, "solved");
+    ASSERT_FALSE(out.solutions.empty());
+    for (std::size_t i = 0; i < out.solutions.size(); ++i) {
+      const auto& s = out.solutions[i];
+      EXPECT_GE(s.cost, opt - 1e-9);
+      EXPECT_LE(s.cost, s.bound * opt + 1e-9);
+      if (i > 0) {
+        EXPECT_LE(s.cost, out.solutions[i - 1].cost);
+      }
+    }
+    EXPECT_EQ(std::llround(out.cost), std::llround(opt));
+    EXPECT_DOUBLE_EQ(out.bound, 1.0);
+    expect_verified(q, out, *q.env.start, *q.env.goal);
+  }
+  plan_request dts;
+  dts.start = *q.env.start;
+  dts.goal = *q.env.goal;
+  dts.planner = planner_kind::smha;
+  dts.w1 = 2;
+  dts.w2 = 2;
+  dts.schedule = mhs::queue_schedule::dts;
+  const auto r = plan(q.env, q.prims, dts);
+  ASSERT_EQ(r.status, "solved");
+  EXPECT_LE(r.cost, 4 * opt + 1e-9);
+  expect_verified(q, r, *q.env.start, *q.env.goal);
+}
+
 TEST(LatticeHeuristics, AnchorIsConsistentAndAdmissible) {
   // Consistency on every edge out of a sample of states, and admissibility against A*'s costs.
   const auto q = load("sbpl/nav3d/env1.cfg", "sbpl/mprim/pr2.mprim");

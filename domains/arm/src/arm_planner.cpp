@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "mhs/heuristics/grid_dijkstra.hpp"
+#include "mhs/search/arastar.hpp"
 #include "mhs/search/astar.hpp"
 #include "mhs/search/mha_star.hpp"
 
@@ -114,12 +115,19 @@ plan_result plan(const arm_environment& env, const plan_request& req) {
   case planner_kind::astar:
   case planner_kind::wastar: {
     const double w = req.planner == planner_kind::astar ? 1.0 : req.w1 * req.w2;
-    take(astar(d, start, is_goal, anchor, {.weight = w, .stop = stop}), d, out);
+    if (req.anytime && req.planner == planner_kind::wastar)
+      take(arastar(d, start, is_goal, anchor, {.initial_weight = w, .stop = stop}), d, out);
+    else
+      take(astar(d, start, is_goal, anchor, {.weight = w, .stop = stop}), d, out);
     break;
   }
   case planner_kind::smha:
   case planner_kind::imha: {
-    const mha_options o{.w1 = req.w1, .w2 = req.w2, .stop = stop};
+    const mha_options o{.w1 = req.w1,
+                        .w2 = req.w2,
+                        .stop = stop,
+                        .anytime = req.anytime && req.planner == planner_kind::smha,
+                        .schedule = req.schedule};
     const auto queues = std::tuple{sbpl_2d, king};
     if (req.planner == planner_kind::smha) take(smha_star(d, start, is_goal, anchor, queues, o), d, out);
     else take(imha_star(d, start, is_goal, anchor, queues, o), d, out);

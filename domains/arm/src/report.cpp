@@ -19,6 +19,7 @@ std::string plan_json(const plan_result& r, const arm_environment& env,
   j["goal_cell"] = {env.goal_x, env.goal_y};
   j["path"] = r.path;
   r.write_kpis(j["kpis"]);
+  write_solutions(j, r.solutions);
   return j.dump(1) + "\n";
 }
 

@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "mhs/lattice/lattice_heuristics.hpp"
+#include "mhs/search/arastar.hpp"
 #include "mhs/search/astar.hpp"
 #include "mhs/search/bidirectional.hpp"
 #include "mhs/search/mha_star.hpp"
@@ -95,7 +96,11 @@ void multi_heuristic(const query& q, const Problem& problem, lattice_domain::sta
   const turn_aware_cost_to_go<Table> turning(q.d, table);
   const free_space_cost_to_go near(q.d, tx, ty, th, from_source);
   const auto heading_aware = [&](lattice_domain::state_type s) { return std::max(table(s), near(s)); };
-  const mha_options o{.w1 = q.req.w1, .w2 = q.req.w2, .stop = q.req.stop};
+  const mha_options o{.w1 = q.req.w1,
+                      .w2 = q.req.w2,
+                      .stop = q.req.stop,
+                      .anytime = q.req.anytime && q.req.planner == planner_kind::smha,
+                      .schedule = q.req.schedule};
   const auto queues = std::tuple{std::cref(turning), heading_aware};
   if (q.req.planner == planner_kind::smha) take(smha_star(problem, from, is_goal, table, queues, o, q.rec), out);
   else take(imha_star(problem, from, is_goal, table, queues, o, q.rec), out);
@@ -113,6 +118,12 @@ void one_way(const query& q, const Problem& problem, lattice_domain::state_type 
   if (req.planner == planner_kind::astar) {
     // The table is consistent, so A*'s keys never fall: the radix-heap open list serves.
     take(astar<monotone_open_list>(problem, from, is_goal, anchor, {.stop = req.stop}, q.rec), out);
+    return;
+  }
+  if (req.planner == planner_kind::wastar && req.anytime) {
+    take(arastar(problem, from, is_goal, anchor,
+                 {.initial_weight = req.w1 * req.w2, .stop = req.stop}, q.rec),
+         out);
     return;
   }
   if (req.planner == planner_kind::wastar) {
@@ -145,7 +156,7 @@ double bound_of(planner_kind p, double w1, double w2) {
 plan_result plan(const environment& env, const primitive_set& prims, const plan_request& req) {
   const auto t0 = std::chrono::steady_clock::now();
   plan_result out;
-  out.bound = bound_of(req.planner, req.w1, req.w2);
+  out.bound = bound_of(req.planner, req.w1, req.w2); // an anytime plan's: its last solution's
   out.reversible = prims.reversible();
   const auto invalid = [&](const std::string& msg) {
     out.invalid(env.source + ": " + msg);

@@ -53,6 +53,7 @@ std::string plan_json(const plan_result& r, const report_context& c) {
   j["path"] = std::move(path);
   r.write_kpis(j["kpis"]);
   j["kpis"]["path_length_m"] = r.path_length_m;
+  write_solutions(j, r.solutions);
   return j.dump(1) + "\n";
 }
 

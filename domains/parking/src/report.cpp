@@ -32,15 +32,7 @@ std::string plan_json(const plan_result& r, const std::string& planner,
                {"direction_changes", r.kpis.direction_changes},
                {"expansions_per_queue", r.kpis.expansions_per_queue},
                {"peak_memory_bytes", r.kpis.peak_memory_bytes}};
-  if (!r.solutions.empty()) {
-    auto list = nlohmann::json::array();
-    for (const auto& s : r.solutions)
-      list.push_back({{"time_ms", s.time_ms},
-                      {"cost", s.cost},
-                      {"bound", s.bound},
-                      {"expanded_states", s.expansions}});
-    j["solutions"] = std::move(list);
-  }
+  write_solutions(j, r.solutions);
   if (!r.telemetry.queues.empty()) {
     const plan_telemetry& t = r.telemetry;
     auto samples = nlohmann::json::array();

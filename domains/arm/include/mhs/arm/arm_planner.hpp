@@ -15,6 +15,7 @@
 #include "mhs/arm/arm_domain.hpp"
 #include "mhs/arm/robarm.hpp"
 #include "mhs/robot/plan_outcome.hpp"
+#include "mhs/search/queue_schedule.hpp"
 #include "mhs/search/result.hpp"
 
 namespace mhs::arm {
@@ -25,6 +26,9 @@ struct plan_request {
   planner_kind planner = planner_kind::smha;
   double w1 = 1.0, w2 = 1.0;
   stop_condition stop{};
+  /// As lattice::plan_request's: ARA* for wastar, anytime SMHA* for smha.
+  bool anytime = false;
+  queue_schedule schedule = queue_schedule::round_robin;
 };
 
 /// cost counts joint steps.

@@ -1,5 +1,5 @@
 // The fields every plan's JSON opens with, for every domain: status, then error, stopped_by and
-// proof where set, then the planner. Json is nlohmann's ordered_json, left a parameter so that
+// proof where set, then the planner; and the list of an anytime search's solutions. Json is nlohmann's ordered_json, left a parameter so that
 // this header needs no JSON library of its own.
 #pragma once
 
@@ -14,6 +14,19 @@ void write_plan_header(Json& j, const Result& r, const std::string& planner) {
   if (!r.stopped_by.empty()) j["stopped_by"] = r.stopped_by;
   if (!r.proof.empty()) j["proof"] = r.proof;
   j["planner"] = planner;
+}
+
+/// An anytime search's solutions (search/result.hpp's solution_record), as the plans' JSON lists
+/// them; nothing for a search that is not anytime.
+template <class Json, class Solutions> void write_solutions(Json& j, const Solutions& solutions) {
+  if (solutions.empty()) return;
+  auto list = Json::array();
+  for (const auto& s : solutions)
+    list.push_back({{"time_ms", s.time_ms},
+                    {"cost", s.cost},
+                    {"bound", s.bound},
+                    {"expanded_states", s.expansions}});
+  j["solutions"] = std::move(list);
 }
 
 } // namespace mhs

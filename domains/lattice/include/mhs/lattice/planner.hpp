@@ -15,6 +15,7 @@
 #include "mhs/lattice/primitives.hpp"
 #include "mhs/robot/footprint.hpp"
 #include "mhs/robot/plan_outcome.hpp"
+#include "mhs/search/queue_schedule.hpp"
 #include "mhs/search/result.hpp"
 
 namespace mhs::lattice {
@@ -30,6 +31,10 @@ struct plan_request {
   stop_condition stop{};
   bool record_expanded = false;       ///< keep the expanded cells, for pictures
   bool backward = false;              ///< search from the goal over predecessors (one-way planners)
+  /// Improve the solution until a limit: wastar runs as ARA* from w1 * w2, smha as anytime SMHA*
+  /// (the others ignore it; planner_choice.hpp's invalid_choice refuses imha).
+  bool anytime = false;
+  queue_schedule schedule = queue_schedule::round_robin; ///< SMHA*'s and IMHA*'s
 };
 
 /// cost is SBPL's integer cost under sbpl, metres under length.

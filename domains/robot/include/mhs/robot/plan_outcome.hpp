@@ -23,6 +23,8 @@ struct plan_outcome {
   std::size_t nodes = 0;
   std::size_t peak_memory_bytes = 0; ///< of the search nodes (search_stats)
   double time_ms = 0.0;              ///< all work after the files are read
+  /// Anytime searches: every solution, costs non-increasing; `bound` is then the last one's.
+  std::vector<solution_record> solutions;
 
   /// Copies a finished search's status, reason and counters (and its cost, when solved).
   template <class State, class Cost> void take_search(const search_result<State, Cost>& r) {
@@ -34,6 +36,8 @@ struct plan_outcome {
     nodes = r.stats.nodes;
     peak_memory_bytes = r.stats.peak_memory_bytes;
     if (r.solved()) cost = static_cast<double>(r.cost);
+    solutions = r.solutions;
+    if (!solutions.empty()) bound = solutions.back().bound;
   }
   /// Marks the plan unsolvable, proved by `why` before any search.
   void proved_unsolvable(std::string why) {
