@@ -83,11 +83,12 @@ mhs_domain(parking
           domains/parking/src/hybrid_domain.cpp domains/parking/src/shortcut.cpp
           domains/parking/src/planner.cpp domains/parking/src/report.cpp domains/parking/src/lot.cpp
           domains/parking/src/sweep.cpp domains/parking/src/plan_settings.cpp
-  LINKS mhs_search mhs_heuristics mhs_common PRIVATE_LINKS nlohmann_json::nlohmann_json)
+  LINKS mhs_search mhs_heuristics mhs_common PRIVATE_LINKS mhs_robot nlohmann_json::nlohmann_json)
 # What every robot domain shares: costmap, swept cells, footprints, pictures, plan outcome.
 mhs_domain(robot
   SOURCES domains/robot/src/costmap.cpp domains/robot/src/swept_cells.cpp
           domains/robot/src/footprint.cpp domains/robot/src/svg_map.cpp
+          domains/robot/src/distance_transform.cpp
   LINKS mhs_search mhs_common PRIVATE_LINKS mhs_grid)
 mhs_domain(lattice
   SOURCES domains/lattice/src/primitives.cpp domains/lattice/src/environment.cpp
