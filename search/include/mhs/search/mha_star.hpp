@@ -162,11 +162,12 @@ private:
       if (goal_g() <= open_[use].min_key()) return round_end::solution;
       ++result_.stats.iterations;
       const double least_h = expand(open_[use].top().node, use);
-      if (chooser_.adaptive()) use == q ? chooser_.expanded(q, least_h) : chooser_.refused(q);
+      if (adaptive_) use == q ? chooser_.expanded(q, least_h) : chooser_.refused(q);
     }
   }
 
-  /// Expands node cur from queue `queue`; returns the least anchor h among improved successors.
+  /// Expands node cur from queue `queue`; returns the least anchor h among improved successors
+  /// (for DTS; infinity under round robin, which does not look at it).
   double expand(node_index cur, std::size_t queue) {
     for (auto& o : open_)
       o.erase(cur);
@@ -181,7 +182,7 @@ private:
       const auto r = offer_successor<true>(problem_, table_, cur, g, next, c, result_.stats,
                                            visitor_, eval_h_);
       if (!r.improved) return;
-      least_h = std::min(least_h, static_cast<double>(table_[r.node].h[0]));
+      if (adaptive_) least_h = std::min(least_h, static_cast<double>(table_[r.node].h[0]));
       reached(r.node);
     });
     return least_h;
@@ -228,6 +229,7 @@ private:
   std::vector<node_index> incons_, closed_; ///< anytime only
   stop_watch watch_;
   queue_chooser chooser_;
+  bool adaptive_ = chooser_.adaptive(); ///< DTS: the successors' least anchor h is its reward
   search_result<state, cost> result_;
   double w1_, w2_;
   node_index best_goal_ = no_node;
@@ -313,12 +315,13 @@ imha_star(const P& problem, const typename P::state_type& start, const Goal& is_
   };
 
   detail::queue_chooser chooser(options.schedule, n_inad, options.seed, options.dts_memory);
+  const bool adaptive = chooser.adaptive();
   chooser.start_at(static_cast<double>(tables[0][tables[0].find(problem.key(start))].h[0]));
   std::size_t winner = n_queues;
   bool stopped = false;
   while (winner == n_queues && !open[0].empty()) {
-    if (should_stop(watch, result.stats, total_nodes(),
-                    total_nodes() * node_table<P, n_queues>::bytes_per_node)) {
+    const std::size_t nodes = total_nodes();
+    if (should_stop(watch, result.stats, nodes, nodes * node_table<P, n_queues>::bytes_per_node)) {
       stopped = true;
       break;
     }
@@ -335,15 +338,15 @@ imha_star(const P& problem, const typename P::state_type& start, const Goal& is_
     const auto expanded = detail::begin_expansion(t, cur, result.stats, use, visitor);
     const auto& s = expanded.first;
     const auto g = expanded.second;
-    double least_h = std::numeric_limits<double>::infinity();
+    double least_h = std::numeric_limits<double>::infinity(); // DTS's reward only
     problem.successors(s, [&](const state& next, cost c) {
       ++result.stats.generated;
       const cost g2 = static_cast<cost>(g + c);
       detail::notify_generate(visitor, next, g2);
       const node_index n = offer(use, next, g2, cur);
-      if (n != no_node) least_h = std::min(least_h, static_cast<double>(t[n].h[0]));
+      if (n != no_node && adaptive) least_h = std::min(least_h, static_cast<double>(t[n].h[0]));
     });
-    if (chooser.adaptive()) use == q ? chooser.expanded(q, least_h) : chooser.refused(q);
+    if (adaptive) use == q ? chooser.expanded(q, least_h) : chooser.refused(q);
   }
   if (winner == n_queues && !stopped) {
     // The anchor ran dry: return the best goal any search holds, if any.

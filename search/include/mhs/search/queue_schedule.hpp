@@ -45,7 +45,7 @@ public:
   /// The next inadmissible queue, 1..n.
   std::size_t next() {
     if (schedule_ == queue_schedule::round_robin) {
-      last_ = last_ % n_ + 1;
+      last_ = last_ == n_ ? 1 : last_ + 1; // no division on the hot path
       return last_;
     }
     if (steps_++ % resample_every == 0)
