@@ -41,6 +41,7 @@ class Plan:
     kpis: dict[str, Any]
     expanded: npt.NDArray[np.float64]
     solutions: list[dict[str, float]]
+    telemetry: dict[str, Any] | None
     planner: str
     case: str
     vehicle: Vehicle
@@ -66,6 +67,7 @@ def plan(
     planner: str = "smha",
     heuristics: Sequence[Callable[[float, float, float], float]] = ...,
     record_expansions: bool = False,
+    telemetry: bool = False,
     bidirectional: bool = ...,
     shortcut: bool = ...,
     anytime: bool = ...,

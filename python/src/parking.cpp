@@ -50,6 +50,25 @@ py::array_t<double> path_array(const plan_result& r) {
   return a;
 }
 
+/// The JSON's telemetry as a dict, or None when the plan did not record it.
+py::object telemetry_dict(const plan_telemetry& t) {
+  if (t.queues.empty()) return py::none();
+  py::list samples;
+  for (const auto& s : t.expansions_over_time) {
+    py::dict d;
+    d["time_ms"] = s.time_ms;
+    d["expansions"] = s.expansions;
+    d["h"] = s.h;
+    samples.append(d);
+  }
+  py::dict d;
+  d["queues"] = t.queues;
+  d["sample_every"] = plan_telemetry::sample_every;
+  d["expansions_over_time"] = samples;
+  d["path_queues"] = t.path_queues;
+  return d;
+}
+
 py::dict kpis_dict(const plan_kpis& k) {
   py::dict d;
   d["expanded_states"] = k.expanded_states;
@@ -125,13 +144,14 @@ std::function<double(const pose2d&)> extra_queue(py::handle f, std::size_t index
 
 python_plan plan_case(const py::object& c, const py::object& car, const std::string& planner,
                       const std::vector<py::object>& heuristics, bool record_expansions,
-                      const py::kwargs& settings) {
+                      bool telemetry, const py::kwargs& settings) {
   python_plan out;
   plan_options o;
   map_options m;
   o.planner = planner_of(planner);
   apply_settings(o, m, settings);
   o.record_expansions = record_expansions;
+  o.record_telemetry = telemetry;
   out.car = vehicle_of(car);
   out.lot = case_of(c);
   out.case_name = out.lot->name;
@@ -315,6 +335,10 @@ void add_plan(py::module_& m) {
           "solutions", [](const python_plan& p) { return solutions_list(p.result.solutions); },
           "anytime plans: each solution's time_ms, cost, bound and expanded_states")
       .def_property_readonly(
+          "telemetry", [](const python_plan& p) { return telemetry_dict(p.result.telemetry); },
+          "with telemetry=True: queues, sample_every, expansions_over_time (time_ms, "
+          "expansions per queue, h) and path_queues, as in the JSON; else None")
+      .def_property_readonly(
           "expanded",
           [](const python_plan& p) {
             py::array_t<double> a(
@@ -361,7 +385,7 @@ void add_parking(py::module_& m) {
   m.attr("SETTINGS") = names;
   m.def("plan", &plan_case, py::arg("case"), py::kw_only(), py::arg("vehicle") = "tpcap",
         py::arg("planner") = "smha", py::arg("heuristics") = std::vector<py::object>{},
-        py::arg("record_expansions") = false,
+        py::arg("record_expansions") = false, py::arg("telemetry") = false,
         R"(Plans a parking case, as `mhs plan` does.
 
 case: a TPCAP CSV path or a Scenario. vehicle: "tpcap", "leon", a vehicle JSON path or a Vehicle.
@@ -369,6 +393,9 @@ planner: "smha" | "imha" | "hybrid-astar".
 heuristics: up to 4 callables f(x, y, theta) -> float (file coordinates), each one more
     inadmissible SMHA*/IMHA* queue on the legs toward the goal; the anchor stays, so the
     w1*w2 bound holds. An exception raised in one stops the plan and is raised here.
+record_expansions: keep the expanded poses (Plan.expanded; to_svg(show_expanded=True) colours
+    them by queue). telemetry: record what each queue did (Plan.telemetry, and the JSON's
+    "telemetry"), as `mhs plan --telemetry`.
 Settings (keywords, the CLI's flags): bidirectional, shortcut, anytime, w1, w2, hybrid_weight,
     time_limit, max_expansions, max_memory (GiB), margin, reverse_factor, switch_penalty,
     xy_resolution, heading_bins, steering_angles, min_step, max_step (mhs.parking.SETTINGS

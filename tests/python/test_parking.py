@@ -128,3 +128,22 @@ def test_an_anytime_plan_lists_its_solutions(data):
     assert all(s["bound"] >= 1.0 for s in p.solutions)
     assert json.loads(p.to_json())["solutions"] == p.solutions
     assert problems(p, p.scenario) == []
+
+
+def test_telemetry_adds_up_and_matches_the_cli(data, cli, tmp_path):
+    case = str(data / "tpcap/Case7.csv")
+    p = mhs.parking.plan(case, telemetry=True)
+    t = p.telemetry
+    assert mhs.parking.plan(case).telemetry is None
+    assert t["queues"][0] == "h_rs (anchor)" and len(t["queues"]) == len(p.kpis["expansions_per_queue"])
+    samples = t["expansions_over_time"]
+    assert samples[-1]["expansions"] == p.kpis["expansions_per_queue"]
+    assert all(a["time_ms"] <= b["time_ms"] for a, b in zip(samples, samples[1:]))
+    assert all(0 <= q < len(t["queues"]) for leg in t["path_queues"] for q in leg[:-1])
+    out = tmp_path / "t.json"
+    subprocess.run([cli, "plan", case, "--telemetry", "--json", str(out)], check=True,
+                   capture_output=True)
+    doc = json.loads(out.read_text())["telemetry"]
+    assert doc["queues"] == t["queues"] and doc["path_queues"] == t["path_queues"]
+    assert [s["expansions"] for s in doc["expansions_over_time"]] == [s["expansions"] for s in samples]
+    assert json.loads(p.to_json())["telemetry"]["path_queues"] == t["path_queues"]
