@@ -142,9 +142,9 @@ struct rs_heuristic {
 struct leg_hooks {
   std::vector<pose2d>* expanded = nullptr;
   std::uint64_t ask_after = 0;
-  std::function<bool()> ask;
+  std::function<bool()> ask{};
   const std::atomic<bool>* cancel = nullptr;
-  point origin; ///< the lot's local frame in the file's coordinates
+  point origin{}; ///< the lot's local frame in the file's coordinates
   std::vector<std::uint8_t>* expanded_queues = nullptr; ///< with `expanded`
   plan_telemetry* telemetry = nullptr;
   clock_type::time_point t0{}; ///< when the plan began (telemetry's clock)
@@ -446,10 +446,14 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
   // that the coarse lattice takes far longer than the time limit to exhaust.
   plan_telemetry* telemetry = o.record_telemetry ? &result.telemetry : nullptr;
   if (telemetry) telemetry->queues = queue_names(o);
-  const leg_hooks hooks{rec,       o.reachability_after_expansions,
-                        ask_reachability, o.cancel,
-                        lot.origin, rec ? &result.expanded_queues : nullptr,
-                        telemetry, t0};
+  const leg_hooks hooks{.expanded = rec,
+                        .ask_after = o.reachability_after_expansions,
+                        .ask = ask_reachability,
+                        .cancel = o.cancel,
+                        .origin = lot.origin,
+                        .expanded_queues = rec ? &result.expanded_queues : nullptr,
+                        .telemetry = telemetry,
+                        .t0 = t0};
   // A search that ran dry when some attempt had run out of its share proves nothing: it stopped
   // (unless the footprint cannot get there at all).
   const auto unproven = [&](search_result<car_state, double>& r) {
@@ -514,7 +518,10 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
     out.domain.emplace(v, checker, root, target, o.sample_step, opts);
     out.result = run_leg(*out.domain, from, is_goal, h_goal, o, deadline,
                          std::min(expansions_left(), o.pocket_probe_expansions),
-                         leg_hooks{nullptr, 0, {}, o.cancel, lot.origin, nullptr, telemetry, t0});
+                         leg_hooks{.cancel = o.cancel,
+                                   .origin = lot.origin,
+                                   .telemetry = telemetry,
+                                   .t0 = t0});
     add_stats(result.kpis, out.result.stats);
     return out;
   };
