@@ -24,16 +24,9 @@ int run_arm(const arm_args& a) {
     if (!p.empty() && !std::ofstream(p, std::ios::app))
       throw make_input_error(p, 0, "cannot open output file for writing");
   const arm::arm_environment env = arm::load_robarm(a.env_path);
-  static const arm::planner_kind kinds[] = {arm::planner_kind::astar, arm::planner_kind::wastar,
-                                            arm::planner_kind::smha, arm::planner_kind::imha};
   if (const auto why = invalid_choice(a.planner); !why.empty()) throw input_error(std::string(why));
-  // ARA* is weighted A* made anytime.
-  const planner search = a.planner.which == planner::arastar ? planner::wastar : a.planner.which;
   const std::string name(planner_name(a.planner.which));
-  const arm::plan_request req{kinds[static_cast<int>(search)], a.planner.w1,
-                              a.planner.w2,                    stop_for(a.planner),
-                              runs_anytime(a.planner),         a.planner.schedule};
-  const arm::plan_result r = arm::plan(env, req);
+  const arm::plan_result r = arm::plan(env, arm::request_for(a.planner));
   if (!a.json_path.empty()) write_file(a.json_path, arm::plan_json(r, env, name));
   if (r.status == "invalid_input") {
     std::cerr << "mhs: " << r.error << "\n";

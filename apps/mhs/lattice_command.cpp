@@ -55,18 +55,6 @@ robot::footprint shape_of(const lattice_args& a) {
   return robot::footprint::make_polygon(std::move(pts));
 }
 
-lattice::planner_kind kind_of(planner p) {
-  switch (p) {
-  case planner::astar: return lattice::planner_kind::astar;
-  case planner::wastar: return lattice::planner_kind::wastar;
-  case planner::smha: return lattice::planner_kind::smha;
-  case planner::imha: return lattice::planner_kind::imha;
-  case planner::bidirectional: return lattice::planner_kind::bidirectional;
-  case planner::arastar: return lattice::planner_kind::wastar; // made anytime: ARA*
-  }
-  return lattice::planner_kind::astar;
-}
-
 int run_lattice(lattice_args& a) {
   if (const auto why = invalid_choice(a.planner); !why.empty()) throw input_error(std::string(why));
   for (const auto& p : {a.json_path, a.svg_path})
@@ -76,7 +64,7 @@ int run_lattice(lattice_args& a) {
   if (a.allow_reverse) lattice::add_reverse_primitives(prims);
   lattice::environment env = lattice::load_environment(a.env_path, prims.resolution);
   lattice::match_resolution(env, prims.resolution);
-  lattice::plan_request req;
+  lattice::plan_request req = lattice::request_for(a.planner);
   req.shape = shape_of(a);
   if (a.cost.empty()) a.cost = env.format == "sbpl" ? "sbpl" : "length";
   a.costs.model = a.cost == "sbpl" ? lattice::cost_model::sbpl : lattice::cost_model::length;
@@ -93,14 +81,8 @@ int run_lattice(lattice_args& a) {
     req.goal = *env.goal;
   else
     throw input_error(a.env_path + ": this map has no goal: give --goal X,Y,THETA");
-  req.planner = kind_of(a.planner.which);
-  req.w1 = a.planner.w1;
-  req.w2 = a.planner.w2;
-  req.stop = stop_for(a.planner);
   req.record_expanded = a.show_expanded;
   req.backward = a.backward;
-  req.anytime = runs_anytime(a.planner);
-  req.schedule = a.planner.schedule;
   const lattice::plan_result r = lattice::plan(env, prims, req);
   const lattice::report_context ctx{
       std::string(planner_name(a.planner.which)), a.primitives_path, a.cost, &env, &prims, &req};

@@ -9,6 +9,8 @@ class Plan:
     stopped_by: str
     proof: str
     cost: float
+    bound: float
+    solutions: list[dict[str, Any]]
     path: npt.NDArray[np.float64]
     links: list[float]
     expanded_states: int
@@ -26,4 +28,6 @@ def plan(
     time_limit: float | None = 10.0,
     max_expansions: int | None = None,
     max_memory: float = 4.0,
+    anytime: bool = False,
+    schedule: str = "round-robin",
 ) -> Plan: ...

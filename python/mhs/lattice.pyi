@@ -9,6 +9,7 @@ class Plan:
     stopped_by: str
     cost: float
     bound: float
+    solutions: list[dict[str, Any]]
     path_length_m: float
     path: npt.NDArray[np.float64]
     resampled: bool
@@ -36,4 +37,6 @@ def plan(
     max_memory: float = 4.0,
     backward: bool = False,
     record_expanded: bool = False,
+    anytime: bool = False,
+    schedule: str = "round-robin",
 ) -> Plan: ...

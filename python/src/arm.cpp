@@ -22,18 +22,16 @@ struct arm_plan {
 
 arm_plan plan_arm(const std::string& env_path, const std::string& planner, double w1, double w2,
                   const py::object& time_limit, const py::object& max_expansions,
-                  double max_memory) {
-  planner_options o =
-      make_planner_options(planner, w1, w2, time_limit, max_expansions, max_memory, {});
+                  double max_memory, bool anytime, const std::string& schedule) {
+  planner_options o = make_planner_options(planner, w1, w2, time_limit, max_expansions, max_memory,
+                                           {.anytime = true});
+  set_anytime(o, anytime, schedule);
   arm_plan out;
   out.env = std::make_shared<arm_environment>(load_robarm(env_path));
   out.planner = std::string(planner_name(o.which));
-  static constexpr planner_kind kinds[] = {planner_kind::astar, planner_kind::wastar,
-                                           planner_kind::smha, planner_kind::imha};
   out.result = run_without_gil([&](run_control& control) {
     o.cancel = &control.cancel();
-    const plan_request req{kinds[static_cast<int>(o.which)], w1, w2, stop_for(o)};
-    return arm::plan(*out.env, req);
+    return arm::plan(*out.env, request_for(o));
   });
   return out;
 }
@@ -48,6 +46,10 @@ void add_arm(py::module_& m) {
       .def_property_readonly("proof", [](const arm_plan& p) { return p.result.proof; })
       .def_property_readonly(
           "cost", [](const arm_plan& p) { return p.result.cost; }, "joint steps")
+      .def_property_readonly("bound", [](const arm_plan& p) { return p.result.bound; })
+      .def_property_readonly(
+          "solutions", [](const arm_plan& p) { return solutions_list(p.result.solutions); },
+          "anytime plans: each solution's time_ms, cost, bound and expanded_states")
       .def_property_readonly(
           "path",
           [](const arm_plan& p) {
@@ -77,8 +79,10 @@ void add_arm(py::module_& m) {
   m.def("plan", &plan_arm, py::arg("env"), py::kw_only(), py::arg("planner") = "smha",
         py::arg("w1") = 2.0, py::arg("w2") = 2.0, py::arg("time_limit") = 10.0,
         py::arg("max_expansions") = py::none(), py::arg("max_memory") = 4.0,
+        py::arg("anytime") = false, py::arg("schedule") = "round-robin",
         "Plans an arm to its end-effector goal cell, as `mhs arm` does (SBPL robarm .cfg). "
-        "planner: astar | wastar | smha | imha.");
+        "planner: astar | wastar | smha | imha | arastar. anytime and schedule as in "
+        "mhs.lattice.plan.");
 }
 
 } // namespace mhs::python

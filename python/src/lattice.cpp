@@ -54,10 +54,12 @@ lattice_plan plan_lattice(const std::string& env_path, const std::string& primit
                           double reverse_penalty, double rotation_penalty, bool allow_reverse,
                           const std::string& planner, double w1, double w2,
                           const py::object& time_limit, const py::object& max_expansions,
-                          double max_memory, bool backward, bool record_expanded) {
+                          double max_memory, bool backward, bool record_expanded, bool anytime,
+                          const std::string& schedule) {
   lattice_plan out;
   planner_options o =
-      make_planner_options(planner, w1, w2, time_limit, max_expansions, max_memory, {true, false});
+      make_planner_options(planner, w1, w2, time_limit, max_expansions, max_memory, {true, true});
+  set_anytime(o, anytime, schedule);
   if (radius != 0) check_range("radius", radius, 1e-6, 1e6);
   check_range("reverse_penalty", reverse_penalty, 1, 1e6);
   check_range("rotation_penalty", rotation_penalty, 0, 1e6);
@@ -66,6 +68,7 @@ lattice_plan plan_lattice(const std::string& env_path, const std::string& primit
   out.env = std::make_shared<environment>(load_environment(env_path, out.prims->resolution));
   match_resolution(*out.env, out.prims->resolution);
   plan_request& req = out.request;
+  req = request_for(o);
   req.shape = shape_of(radius, footprint);
   out.cost_model =
       cost.is_none() ? (out.env->format == "sbpl" ? "sbpl" : "length") : cost.cast<std::string>();
@@ -85,12 +88,6 @@ lattice_plan plan_lattice(const std::string& env_path, const std::string& primit
     req.goal = *out.env->goal;
   else
     throw input_error(env_path + ": this map has no goal: give goal=(x, y, theta)");
-  static constexpr planner_kind kinds[] = {planner_kind::astar, planner_kind::wastar,
-                                           planner_kind::smha, planner_kind::imha,
-                                           planner_kind::bidirectional};
-  req.planner = kinds[static_cast<int>(o.which)];
-  req.w1 = w1;
-  req.w2 = w2;
   req.record_expanded = record_expanded;
   req.backward = backward;
   out.planner = std::string(planner_name(o.which));
@@ -117,6 +114,9 @@ void add_lattice(py::module_& m) {
           "cost", [](const lattice_plan& p) { return p.result.cost; },
           "SBPL's integer cost under cost='sbpl', metres under 'length'")
       .def_property_readonly("bound", [](const lattice_plan& p) { return p.result.bound; })
+      .def_property_readonly(
+          "solutions", [](const lattice_plan& p) { return solutions_list(p.result.solutions); },
+          "anytime plans: each solution's time_ms, cost, bound and expanded_states")
       .def_property_readonly("path_length_m",
                              [](const lattice_plan& p) { return p.result.path_length_m; })
       .def_property_readonly(
@@ -159,14 +159,17 @@ void add_lattice(py::module_& m) {
         py::arg("allow_reverse") = false, py::arg("planner") = "astar", py::arg("w1") = 1.0,
         py::arg("w2") = 1.0, py::arg("time_limit") = 10.0, py::arg("max_expansions") = py::none(),
         py::arg("max_memory") = 4.0, py::arg("backward") = false,
-        py::arg("record_expanded") = false,
+        py::arg("record_expanded") = false, py::arg("anytime") = false,
+        py::arg("schedule") = "round-robin",
         R"(Plans a lattice query, as `mhs lattice` does.
 
 env: an SBPL .cfg, a ROS map_server .yaml or a MovingAI .map. primitives: an SBPL .mprim or a Nav2
 lattice .json. start, goal: (x, y, theta) in the map frame (default: the .cfg's own).
 The robot: a point (default), radius=R, or footprint=[(x, y), ...] (metres, x forward).
 cost: "sbpl" (SBPL's action cost; the default for .cfg) or "length" (metres, with reverse_penalty
-and rotation_penalty). planner: astar | wastar | smha | imha | bidirectional.)");
+and rotation_penalty). planner: astar | wastar | smha | imha | bidirectional | arastar.
+anytime: wastar runs as ARA*, smha as anytime SMHA*, improving until the time limit (Plan.solutions
+lists each solution). schedule: "round-robin" | "dts", SMHA*/IMHA*'s choice of queue.)");
 }
 
 } // namespace mhs::python

@@ -111,6 +111,35 @@ def test_arm_plan(data):
     assert json.loads(p.to_json())["status"] == "solved"
 
 
+def test_anytime_lattice_and_arm_plans_converge_to_the_optimum(data, tmp_path):
+    env, prims = str(data / "sbpl/nav3d/env1.cfg"), str(data / "sbpl/mprim/pr2.mprim")
+    # Three links round a wall: small enough for A* to prove the arm's optimum.
+    rows = ["0 0 0 1 0 0 0 0 0 0 0 0" if 3 <= y <= 7 else " ".join(["0"] * 12) for y in range(12)]
+    arm = tmp_path / "wall.cfg"
+    arm.write_text("environmentsize(meters): 12.0 12.0\ndiscretization(cells): 12 12\nbasex(cells): 6\n"
+                   "linklengths(meters): 3.0 2.0 2.0\nlinkstartangles(degrees): 90 90 0\n"
+                   "endeffectorgoal(cells): 1 6\nenvironment:\n" + "\n".join(rows) + "\n")
+    arm = str(arm)
+    exact = mhs.arm.plan(arm, planner="astar")
+    assert exact.status == "solved"
+    optimal_arm = exact.cost
+    runs = [(lambda **kw: mhs.lattice.plan(env, prims, w1=2, w2=2, **kw), 8348),  # SBPL's optimum
+            (lambda **kw: mhs.arm.plan(arm, w1=3, w2=2, **kw), optimal_arm)]
+    for plan, optimal in runs:
+        for planner, anytime in (("smha", True), ("arastar", False), ("wastar", True)):
+            p = plan(planner=planner, anytime=anytime, time_limit=5)
+            costs = [s["cost"] for s in p.solutions]
+            assert p.status == "solved" and len(costs) >= 1, planner
+            assert costs == sorted(costs, reverse=True)
+            for s in p.solutions:
+                assert optimal - 1e-9 <= s["cost"] <= s["bound"] * optimal + 1e-9
+            assert p.cost == costs[-1] == pytest.approx(optimal) and p.bound == 1.0
+    with pytest.raises(mhs.InputError, match="IMHA"):
+        mhs.arm.plan(arm, planner="imha", anytime=True)
+    with pytest.raises(mhs.InputError, match="schedule"):
+        mhs.lattice.plan(env, prims, schedule="fastest")
+
+
 def test_a_small_memory_budget_stops_every_robot_and_the_peak_is_reported(data):
     budget = int(0.0001 * 2**30)
     case = str(data / "tpcap/Case7.csv")

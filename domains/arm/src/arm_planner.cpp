@@ -67,6 +67,14 @@ template <class Result> void take(const Result& r, const arm_domain& d, plan_res
 
 } // namespace
 
+plan_request request_for(const planner_options& o) {
+  const planner_kind kind = o.which == planner::astar  ? planner_kind::astar
+                            : o.which == planner::smha ? planner_kind::smha
+                            : o.which == planner::imha ? planner_kind::imha
+                                                       : planner_kind::wastar; // wastar, arastar
+  return {kind, o.w1, o.w2, stop_for(o), runs_anytime(o), o.schedule};
+}
+
 plan_result plan(const arm_environment& env, const plan_request& req) {
   const auto t0 = std::chrono::steady_clock::now();
   plan_result out;

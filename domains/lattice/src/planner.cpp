@@ -153,6 +153,21 @@ double bound_of(planner_kind p, double w1, double w2) {
   }
 }
 
+plan_request request_for(const planner_options& o) {
+  static constexpr planner_kind kinds[] = {planner_kind::astar, planner_kind::wastar,
+                                           planner_kind::smha,  planner_kind::imha,
+                                           planner_kind::bidirectional,
+                                           planner_kind::wastar}; // by mhs::planner; arastar last
+  plan_request r;
+  r.planner = kinds[static_cast<int>(o.which)];
+  r.w1 = o.w1;
+  r.w2 = o.w2;
+  r.stop = stop_for(o);
+  r.anytime = runs_anytime(o);
+  r.schedule = o.schedule;
+  return r;
+}
+
 plan_result plan(const environment& env, const primitive_set& prims, const plan_request& req) {
   const auto t0 = std::chrono::steady_clock::now();
   plan_result out;

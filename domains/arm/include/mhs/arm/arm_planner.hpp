@@ -15,6 +15,7 @@
 #include "mhs/arm/arm_domain.hpp"
 #include "mhs/arm/robarm.hpp"
 #include "mhs/robot/plan_outcome.hpp"
+#include "mhs/search/planner_choice.hpp"
 #include "mhs/search/queue_schedule.hpp"
 #include "mhs/search/result.hpp"
 
@@ -37,5 +38,9 @@ struct plan_result : robot::plan_outcome {
 };
 
 plan_result plan(const arm_environment& env, const plan_request& req);
+
+/// The request for a choice by name (the command line's and the Python package's): arastar is
+/// wastar made anytime. The arm has no bidirectional planner: callers refuse it first.
+plan_request request_for(const planner_options& o);
 
 } // namespace mhs::arm

@@ -15,6 +15,7 @@
 #include "mhs/lattice/primitives.hpp"
 #include "mhs/robot/footprint.hpp"
 #include "mhs/robot/plan_outcome.hpp"
+#include "mhs/search/planner_choice.hpp"
 #include "mhs/search/queue_schedule.hpp"
 #include "mhs/search/result.hpp"
 
@@ -52,5 +53,10 @@ plan_result plan(const environment& env, const primitive_set& prims, const plan_
 
 /// The suboptimality bound of a planner with these weights.
 double bound_of(planner_kind p, double w1, double w2);
+
+/// A request with the planner, weights, limits, anytime and schedule of a choice by name (the
+/// command line's and the Python package's): arastar is wastar made anytime. The caller fills in
+/// the query (start, goal, shape, costs).
+plan_request request_for(const planner_options& o);
 
 } // namespace mhs::lattice
