@@ -24,7 +24,6 @@ int run_arm(const arm_args& a) {
     if (!p.empty() && !std::ofstream(p, std::ios::app))
       throw make_input_error(p, 0, "cannot open output file for writing");
   const arm::arm_environment env = arm::load_robarm(a.env_path);
-  if (const auto why = invalid_choice(a.planner); !why.empty()) throw input_error(std::string(why));
   const std::string name(planner_name(a.planner.which));
   const arm::plan_result r = arm::plan(env, arm::request_for(a.planner));
   if (!a.json_path.empty()) write_file(a.json_path, arm::plan_json(r, env, name));

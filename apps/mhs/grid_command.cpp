@@ -23,7 +23,6 @@ struct grid_args {
 };
 
 int run_grid(const grid_args& a) {
-  if (const auto why = invalid_choice(a.planner); !why.empty()) throw input_error(std::string(why));
   const grid::grid_map map = grid::load_movingai_map(a.map_path);
   const auto scen = grid::load_movingai_scen(a.scen_path, &map);
   std::ofstream csv_file;

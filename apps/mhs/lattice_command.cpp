@@ -56,7 +56,6 @@ robot::footprint shape_of(const lattice_args& a) {
 }
 
 int run_lattice(lattice_args& a) {
-  if (const auto why = invalid_choice(a.planner); !why.empty()) throw input_error(std::string(why));
   for (const auto& p : {a.json_path, a.svg_path})
     if (!p.empty() && !std::ofstream(p, std::ios::app))
       throw make_input_error(p, 0, "cannot open output file for writing");

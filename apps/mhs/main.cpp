@@ -32,8 +32,9 @@ void add_planner_options(CLI::App& cmd, planner_options& o, bool with_bidirectio
              "memory for search nodes, GiB (default 4)");
   if (!with_anytime) return;
   cmd.add_flag("--anytime", o.anytime,
-               "improve the solution until the time limit: wastar runs as ARA*, smha as anytime "
-               "SMHA* (w1 and w2 fall toward 1 after each solution); the best is returned");
+               "improve the solution until the time limit: wastar runs as ARA*, smha and imha as "
+               "anytime SMHA* and IMHA* (w1 and w2 fall toward 1 after each solution); the best "
+               "is returned");
   cmd.add_option_function<std::string>(
          "--schedule",
          [&o](const std::string& name) {

@@ -77,8 +77,8 @@ void add_plan_options(CLI::App& cmd, parking::plan_options& o, parking::map_opti
   cmd.add_flag("--bidirectional", o.bidirectional,
                "forward, backward, then a Reeds-Shepp join (Algorithm 1)");
   cmd.add_flag("--anytime", o.anytime,
-               "anytime SMHA*: improve the solution until the time limit (one-way plans); the JSON "
-               "lists every solution with its cost and proven bound");
+               "anytime SMHA* or IMHA*: improve the solution until the time limit (one-way plans); "
+               "the JSON lists every solution with its cost and proven bound");
   cmd.add_flag(
       "--no-shortcut", [&o](std::int64_t) { o.shortcut = false; },
       "keep the search's path as found (no Reeds-Shepp shortcuts afterwards)");

@@ -72,7 +72,6 @@ int solve_all(const puzzle_args& a, const std::vector<puzzle::puzzle_instance>& 
 }
 
 int run_puzzle(const puzzle_args& a) {
-  if (const auto why = invalid_choice(a.planner); !why.empty()) throw input_error(std::string(why));
   const auto instances = puzzle::load_instances(a.path);
   const std::set<int> ids = a.ids.empty() ? std::set<int>{} : parse_ids(a.ids);
   return solve_all(a, instances, ids);

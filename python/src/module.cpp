@@ -54,7 +54,6 @@ void set_anytime(mhs::planner_options& o, bool anytime, const std::string& sched
     throw input_error("schedule: '" + schedule + "' is not round-robin or dts");
   o.anytime = anytime;
   o.schedule = schedule == "dts" ? queue_schedule::dts : queue_schedule::round_robin;
-  if (const auto why = invalid_choice(o); !why.empty()) throw input_error(std::string(why));
 }
 
 py::list solutions_list(const std::vector<solution_record>& solutions) {

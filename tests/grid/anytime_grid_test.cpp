@@ -1,6 +1,6 @@
 // The anytime engines and the DTS schedule against MovingAI's published optima: every solution
-// ARA* and anytime SMHA* report lies within [opt, bound * opt] for the bound it carries, costs and
-// bounds never rise, and run to convergence both return the optimum with bound 1. SMHA* and IMHA*
+// ARA*, anytime SMHA* and anytime IMHA* report lies within [opt, bound * opt] for the bound it
+// carries, costs and bounds never rise, and run to convergence all return the optimum with bound 1. SMHA* and IMHA*
 // with Dynamic Thompson Sampling stay within w1 * w2. A limit that strikes after a solution
 // leaves the search solved, with its reason. Four small maps by default, four more under "slow".
 #include <gtest/gtest.h>
@@ -73,24 +73,27 @@ TEST_P(AnytimeGrid, ArastarSolutionsKeepTheirBoundsAndConvergeToTheOptimum) {
   }
 }
 
-TEST_P(AnytimeGrid, AnytimeSmhaSolutionsKeepTheirBoundsAndConvergeToTheOptimum) {
+TEST_P(AnytimeGrid, AnytimeSmhaAndImhaSolutionsKeepTheirBoundsAndConvergeToTheOptimum) {
   const grid_problem<connectivity::eight> p(map);
   const differential_tables pivots(map, 4);
   for (std::size_t i = 0; i < scen.size(); i += stride()) {
     const auto& s = scen[i];
     const auto goal = p.cell(s.goal_x, s.goal_y);
+    const auto is_goal = [goal](std::uint32_t c) { return c == goal; };
+    const auto anchor = octile_distance{{p.layout(), s.goal_x, s.goal_y}};
+    const auto inad = std::tuple{pivots.to(p.layout(), s.goal_x, s.goal_y),
+                                 manhattan_distance{{p.layout(), s.goal_x, s.goal_y}}};
+    const auto start = p.cell(s.start_x, s.start_y);
     for (const auto schedule : {mhs::queue_schedule::round_robin, mhs::queue_schedule::dts}) {
-      const auto r = mhs::smha_star(
-          p, p.cell(s.start_x, s.start_y), [goal](std::uint32_t c) { return c == goal; },
-          octile_distance{{p.layout(), s.goal_x, s.goal_y}},
-          std::tuple{pivots.to(p.layout(), s.goal_x, s.goal_y),
-                     manhattan_distance{{p.layout(), s.goal_x, s.goal_y}}},
-          {.w1 = 2.0, .w2 = 2.0, .anytime = true, .schedule = schedule});
+      const mhs::mha_options o{.w1 = 2.0, .w2 = 2.0, .anytime = true, .schedule = schedule};
       const std::string where = GetParam() + " line " + std::to_string(s.line) + " " +
                                 std::string(mhs::to_string(schedule));
-      expect_solutions_within(r, s.optimal, where);
-      EXPECT_NEAR(r.cost, s.optimal, tolerance(s.optimal)) << where;
-      EXPECT_DOUBLE_EQ(r.solutions.back().bound, 1.0) << where;
+      for (const auto& [engine, r] : {std::pair{"smha", mhs::smha_star(p, start, is_goal, anchor, inad, o)},
+                                      std::pair{"imha", mhs::imha_star(p, start, is_goal, anchor, inad, o)}}) {
+        expect_solutions_within(r, s.optimal, where + " " + engine);
+        EXPECT_NEAR(r.cost, s.optimal, tolerance(s.optimal)) << where << " " << engine;
+        EXPECT_DOUBLE_EQ(r.solutions.back().bound, 1.0) << where << " " << engine;
+      }
     }
   }
 }
@@ -165,9 +168,11 @@ TEST_P(AnytimeGrid, WhereverALimitStrikesEverySolutionKeepsItsBound) {
                                 std::to_string(stop.max_expansions);
       const auto a = mhs::arastar(p, start, is_goal, h, {.initial_weight = 5, .stop = stop});
       if (a.solved()) expect_solutions_within(a, s.optimal, "arastar " + where);
-      const auto m = mhs::smha_star(p, start, is_goal, h, inad,
-                                    {.w1 = 3, .w2 = 2, .stop = stop, .anytime = true});
+      const mhs::mha_options o{.w1 = 3, .w2 = 2, .stop = stop, .anytime = true};
+      const auto m = mhs::smha_star(p, start, is_goal, h, inad, o);
       if (m.solved()) expect_solutions_within(m, s.optimal, "smha " + where);
+      const auto n = mhs::imha_star(p, start, is_goal, h, inad, o);
+      if (n.solved()) expect_solutions_within(n, s.optimal, "imha " + where);
     }
   }
 }

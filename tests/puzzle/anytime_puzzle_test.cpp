@@ -1,5 +1,5 @@
 // Anytime engines and the DTS schedule on Korf's 100 against the published optima: every
-// solution that ARA* and anytime SMHA* report within their budget satisfies
+// solution that ARA*, anytime SMHA* and anytime IMHA* report within their budget satisfies
 // opt <= cost <= bound * opt, with costs and bounds never rising; DTS keeps SMHA* within w1 * w2.
 // The first 12 instances run by default, all 100 under the "slow" label.
 #include <gtest/gtest.h>
@@ -48,11 +48,10 @@ void check_anytime(std::size_t count) {
     expect_solutions_within(
         mhs::arastar(p, start, is_goal, manhattan{}, {.initial_weight = 3, .stop = stop}),
         k.optimal, k.id);
-    expect_solutions_within(
-        mhs::smha_star(p, start, is_goal, manhattan{},
-                       std::tuple{linear_conflict{}, manhattan_plus_misplaced{}},
-                       {.w1 = 3, .w2 = 2, .stop = stop, .anytime = true}),
-        k.optimal, k.id);
+    const auto inad = std::tuple{linear_conflict{}, manhattan_plus_misplaced{}};
+    const mhs::mha_options o{.w1 = 3, .w2 = 2, .stop = stop, .anytime = true};
+    expect_solutions_within(mhs::smha_star(p, start, is_goal, manhattan{}, inad, o), k.optimal, k.id);
+    expect_solutions_within(mhs::imha_star(p, start, is_goal, manhattan{}, inad, o), k.optimal, k.id);
     const auto dts = mhs::smha_star(p, start, is_goal, manhattan{},
                                     std::tuple{linear_conflict{}, manhattan_plus_misplaced{}},
                                     {.w1 = 2, .w2 = 2, .schedule = mhs::queue_schedule::dts});

@@ -126,7 +126,7 @@ def test_anytime_lattice_and_arm_plans_converge_to_the_optimum(data, tmp_path):
     runs = [(lambda **kw: mhs.lattice.plan(env, prims, w1=2, w2=2, **kw), 8348),  # SBPL's optimum
             (lambda **kw: mhs.arm.plan(arm, w1=3, w2=2, **kw), optimal_arm)]
     for plan, optimal in runs:
-        for planner, anytime in (("smha", True), ("arastar", False), ("wastar", True)):
+        for planner, anytime in (("smha", True), ("imha", True), ("arastar", False), ("wastar", True)):
             p = plan(planner=planner, anytime=anytime, time_limit=5)
             costs = [s["cost"] for s in p.solutions]
             assert p.status == "solved" and len(costs) >= 1, planner
@@ -134,8 +134,6 @@ def test_anytime_lattice_and_arm_plans_converge_to_the_optimum(data, tmp_path):
             for s in p.solutions:
                 assert optimal - 1e-9 <= s["cost"] <= s["bound"] * optimal + 1e-9
             assert p.cost == costs[-1] == pytest.approx(optimal) and p.bound == 1.0
-    with pytest.raises(mhs.InputError, match="IMHA"):
-        mhs.arm.plan(arm, planner="imha", anytime=True)
     with pytest.raises(mhs.InputError, match="schedule"):
         mhs.lattice.plan(env, prims, schedule="fastest")
 

@@ -134,7 +134,7 @@ plan_result plan(const arm_environment& env, const plan_request& req) {
     const mha_options o{.w1 = req.w1,
                         .w2 = req.w2,
                         .stop = stop,
-                        .anytime = req.anytime && req.planner == planner_kind::smha,
+                        .anytime = req.anytime,
                         .schedule = req.schedule};
     const auto queues = std::tuple{sbpl_2d, king};
     if (req.planner == planner_kind::smha) take(smha_star(d, start, is_goal, anchor, queues, o), d, out);

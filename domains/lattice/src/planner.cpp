@@ -99,7 +99,7 @@ void multi_heuristic(const query& q, const Problem& problem, lattice_domain::sta
   const mha_options o{.w1 = q.req.w1,
                       .w2 = q.req.w2,
                       .stop = q.req.stop,
-                      .anytime = q.req.anytime && q.req.planner == planner_kind::smha,
+                      .anytime = q.req.anytime,
                       .schedule = q.req.schedule};
   const auto queues = std::tuple{std::cref(turning), heading_aware};
   if (q.req.planner == planner_kind::smha) take(smha_star(problem, from, is_goal, table, queues, o, q.rec), out);

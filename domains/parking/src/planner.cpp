@@ -646,8 +646,8 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
 } // namespace
 
 void check_plan_options(const plan_options& o) {
-  if (o.anytime && (o.bidirectional || o.planner != planner_kind::smha))
-    throw input_error("anytime: anytime plans are one-way SMHA* (not bidirectional, imha or "
+  if (o.anytime && (o.bidirectional || o.planner == planner_kind::hybrid_astar))
+    throw input_error("anytime: anytime plans are one-way SMHA* or IMHA* (not bidirectional or "
                       "hybrid-astar)");
   if (o.extra_heuristics.empty()) return;
   if (o.planner == planner_kind::hybrid_astar)

@@ -30,8 +30,7 @@ struct mha_options {
   double w1 = 1.0; ///< inflation of every heuristic in its queue's key
   double w2 = 1.0; ///< an inadmissible queue runs while its min key <= w2 * anchor min key
   stop_condition stop{};
-  /// Anytime: after each solution lower w1 and w2 toward 1 and go on (SMHA* only; IMHA* runs
-  /// one round).
+  /// Anytime: after each solution lower w1 and w2 toward 1 and go on from the search as it stands.
   bool anytime = false;
   anytime_schedule schedule_weights{};
   queue_schedule schedule = queue_schedule::round_robin; ///< which inadmissible queue is next
@@ -253,113 +252,227 @@ smha_star(const P& problem, const typename P::state_type& start, const Goal& is_
   return search.run(start);
 }
 
+namespace detail {
+
+/// IMHA* in named stages: one search per queue, each with its own table, OPEN and best goal.
+/// Without Anytime one round runs, the paper's algorithm, on tables that never reopen a state
+/// (direct storage where the problem allows). With it each search is ARA*-like: a state reached
+/// more cheaply after its search expanded it in this round waits in that search's INCONS; a
+/// solution ends the round, w1 and w2 fall toward 1, and every search goes on from where it
+/// stands. A round's solution is the cheapest goal of any search, so it is within the round's
+/// w1 * w2 as the terminating search's is; the anchor's own search, with a consistent h, gives
+/// the lower bound (anytime.hpp).
+template <class P, class Goal, class EvalH, std::size_t NQueues, class Visitor, bool Anytime>
+class imha_search {
+public:
+  using state = typename P::state_type;
+  using cost = typename P::cost_type;
+  using table_type = node_table<P, NQueues, /*Reopens=*/Anytime>;
+
+  imha_search(const P& problem, const Goal& is_goal, const EvalH& eval_h, const mha_options& o,
+              Visitor& visitor)
+      : problem_(problem), is_goal_(is_goal), eval_h_(eval_h), options_(o), visitor_(visitor),
+        tables_(make_tables(problem, std::make_index_sequence<NQueues>{})), watch_(o.stop),
+        chooser_(o.schedule, NQueues - 1, o.seed, o.dts_memory), w1_(o.w1), w2_(o.w2) {
+    result_.stats.expansions_per_queue.assign(NQueues, 0);
+    best_goal_.fill(no_node);
+  }
+
+  search_result<state, cost> run(const state& start) {
+    for (std::size_t q = 0; q < NQueues; ++q)
+      offer(q, start, cost{}, no_node);
+    chooser_.start_at(static_cast<double>(tables_[0][tables_[0].find(problem_.key(start))].h[0]));
+    round_end end = improve();
+    while (Anytime && end == round_end::solution) {
+      record(true);
+      if ((w1_ <= 1.0 && w2_ <= 1.0) || result_.solutions.back().bound <= 1.0) break;
+      w1_ = options_.schedule_weights.lower(w1_);
+      w2_ = options_.schedule_weights.lower(w2_);
+      next_round();
+      end = improve();
+    }
+    // One round returns the goal of the search that ended it, as the paper does; rounds, the
+    // cheapest goal of any search.
+    const std::size_t w = Anytime ? best_search() : winner_;
+    const bool solved = w < NQueues && (Anytime || end != round_end::stopped);
+    if (Anytime && solved) record(false); // a limit may have struck mid-round
+    result_.status = solved                      ? status::solved
+                     : end == round_end::stopped ? status::stopped
+                                                 : status::no_solution;
+    finish(result_, tables_[solved ? w : 0], solved ? best_goal_[w] : no_node, total_nodes(),
+           watch_);
+    return std::move(result_);
+  }
+
+private:
+  enum class round_end { solution, exhausted, stopped };
+
+  template <std::size_t... Q>
+  static std::array<table_type, NQueues> make_tables(const P& problem, std::index_sequence<Q...>) {
+    return {((void)Q, table_type(problem))...};
+  }
+  double key(const typename table_type::node& n, std::size_t q) const {
+    return static_cast<double>(n.g) + w1_ * static_cast<double>(n.h[q]);
+  }
+  double goal_g(std::size_t q) const {
+    return best_goal_[q] == no_node ? std::numeric_limits<double>::infinity()
+                                    : static_cast<double>(tables_[q][best_goal_[q]].g);
+  }
+  /// The search holding the cheapest goal, or NQueues when none holds one.
+  std::size_t best_search() const {
+    std::size_t w = NQueues;
+    for (std::size_t q = 0; q < NQueues; ++q)
+      if (best_goal_[q] != no_node && (w == NQueues || goal_g(q) < goal_g(w))) w = q;
+    return w;
+  }
+  std::size_t total_nodes() const {
+    std::size_t n = 0;
+    for (const auto& t : tables_)
+      n += t.size();
+    return n;
+  }
+
+  /// Offers s at cost g to search q; returns the node when its g improved, no_node otherwise.
+  node_index offer(std::size_t q, const state& s, cost g, node_index parent) {
+    auto& t = tables_[q];
+    const auto r = relax<Anytime>(t, problem_.key(s), s, g, parent, eval_h_);
+    if (!r.improved) return no_node;
+    auto& n = t[r.node];
+    if ((best_goal_[q] == no_node || n.g < t[best_goal_[q]].g) && is_goal_(n.state)) {
+      best_goal_[q] = r.node;
+      notify_goal(visitor_, n.state, n.g);
+    }
+    if (!Anytime || !(n.flags & flag_closed_now)) {
+      open_[q].push_or_update(r.node, key(n, q), static_cast<double>(n.g));
+    } else if (!(n.flags & flag_in_incons)) {
+      n.flags |= flag_in_incons;
+      incons_[q].push_back(r.node);
+    }
+    return r.node;
+  }
+
+  /// The searches, chosen by the schedule and the anchor's rule, until the search about to be
+  /// expanded holds a goal no costlier than its least key; the anchor running dry ends the round
+  /// with the best goal any search holds.
+  round_end improve() {
+    for (;;) {
+      if (open_[0].empty()) {
+        winner_ = best_search();
+        return winner_ < NQueues ? round_end::solution : round_end::exhausted;
+      }
+      const std::size_t nodes = total_nodes();
+      if (should_stop(watch_, result_.stats, nodes, nodes * table_type::bytes_per_node))
+        return round_end::stopped;
+      const std::size_t q = chooser_.next();
+      const std::size_t use = open_[q].min_key() <= w2_ * open_[0].min_key() ? q : 0;
+      if (goal_g(use) <= open_[use].min_key()) {
+        winner_ = use;
+        return round_end::solution;
+      }
+      ++result_.stats.iterations;
+      const double least_h = expand(use);
+      if (adaptive_) use == q ? chooser_.expanded(q, least_h) : chooser_.refused(q);
+    }
+  }
+
+  /// Expands the best node of search q; returns the least anchor h among improved successors
+  /// (DTS's reward; infinity under round robin, which does not look at it).
+  double expand(std::size_t q) {
+    auto& t = tables_[q];
+    const node_index cur = open_[q].pop();
+    if constexpr (Anytime) {
+      t[cur].flags |= flag_closed_now;
+      closed_[q].push_back(cur);
+    }
+    // Plain variables, not a structured binding: the successor lambda captures them.
+    const auto expanded = begin_expansion(t, cur, result_.stats, q, visitor_);
+    const auto& s = expanded.first;
+    const auto g = expanded.second;
+    double least_h = std::numeric_limits<double>::infinity();
+    problem_.successors(s, [&](const state& next, cost c) {
+      ++result_.stats.generated;
+      const cost g2 = static_cast<cost>(g + c);
+      notify_generate(visitor_, next, g2);
+      const node_index n = offer(q, next, g2, cur);
+      if (n != no_node && adaptive_) least_h = std::min(least_h, static_cast<double>(t[n].h[0]));
+    });
+    return least_h;
+  }
+
+  /// Records the cheapest goal; `round_done` when a round has just ended, so that its weights'
+  /// bound is proven (mid-round, only the lower bound and earlier solutions' bounds are).
+  void record(bool round_done) {
+    const std::size_t w = best_search();
+    if (w == NQueues) return;
+    record_solution(result_.solutions, watch_.elapsed_ms(), goal_g(w),
+                    open_lower_bound(tables_[0], open_[0], incons_[0]),
+                    round_done ? w1_ * w2_ : std::numeric_limits<double>::infinity(),
+                    result_.stats.expansions);
+  }
+
+  /// In every search CLOSED empties, INCONS joins OPEN, and OPEN is re-keyed by the new w1.
+  void next_round() {
+    constexpr auto closed = flag_closed_now | flag_in_incons;
+    for (std::size_t q = 0; q < NQueues; ++q) {
+      auto& t = tables_[q];
+      for (const node_index i : closed_[q])
+        t[i].flags &= static_cast<std::uint8_t>(~closed);
+      closed_[q].clear();
+      std::vector<node_index> nodes;
+      for (const auto& e : open_[q].entries())
+        nodes.push_back(e.node);
+      for (const node_index i : incons_[q]) {
+        t[i].flags &= static_cast<std::uint8_t>(~closed);
+        nodes.push_back(i);
+      }
+      incons_[q].clear();
+      open_[q].clear();
+      for (const node_index i : nodes)
+        open_[q].push_or_update(i, key(t[i], q), static_cast<double>(t[i].g));
+    }
+  }
+
+  const P& problem_;
+  const Goal& is_goal_;
+  const EvalH& eval_h_;
+  const mha_options& options_;
+  Visitor& visitor_;
+  std::array<table_type, NQueues> tables_;
+  std::array<open_list<>, NQueues> open_;
+  std::array<std::vector<node_index>, NQueues> incons_, closed_; ///< anytime only
+  std::array<node_index, NQueues> best_goal_;
+  std::size_t winner_ = NQueues; ///< the search whose goal ended the round
+  stop_watch watch_;
+  queue_chooser chooser_;
+  bool adaptive_ = chooser_.adaptive(); ///< DTS: the successors' least anchor h is its reward
+  search_result<state, cost> result_;
+  double w1_, w2_;
+};
+
+} // namespace detail
+
 /// Independent Multi-Heuristic A*: n + 1 searches with their own g, parents and CLOSED lists,
-/// scheduled round robin with the same w2 test against the anchor.
+/// scheduled with the same w2 test against the anchor (anytime with options.anytime; see
+/// detail::imha_search).
 template <class P, class Goal, class Anchor, class... Inadmissible, class Visitor = null_visitor>
 search_result<typename P::state_type, typename P::cost_type>
 imha_star(const P& problem, const typename P::state_type& start, const Goal& is_goal,
           const Anchor& anchor, const std::tuple<Inadmissible...>& inadmissible,
           const mha_options& options = {}, Visitor&& visitor = {}) {
   detail::check_mha_arguments<P, Goal, Anchor, Inadmissible...>();
-  using state = typename P::state_type;
   using cost = typename P::cost_type;
   constexpr std::size_t n_inad = sizeof...(Inadmissible);
-  constexpr std::size_t n_queues = n_inad + 1;
-
-  search_result<state, cost> result;
-  result.stats.expansions_per_queue.assign(n_queues, 0);
-  stop_watch watch(options.stop);
-  // Every search keeps all n + 1 heuristic values (h[q] is the one it orders by), so one
-  // evaluation routine serves them all.
-  std::array<node_table<P, n_queues>, n_queues> tables = [&]<std::size_t... Q>(
-      std::index_sequence<Q...>) {
-    return std::array<node_table<P, n_queues>, n_queues>{
-        ((void)Q, node_table<P, n_queues>(problem))...};
-  }
-  (std::make_index_sequence<n_queues>{});
-  std::array<open_list<>, n_queues> open;
-  std::array<node_index, n_queues> best_goal;
-  best_goal.fill(no_node);
-  const double w1 = options.w1, w2 = options.w2;
   const auto eval_h =
       detail::make_eval<cost>(anchor, inadmissible, std::make_index_sequence<n_inad>{});
-  const auto key = [&](const auto& n, std::size_t q) {
-    return static_cast<double>(n.g) + w1 * static_cast<double>(n.h[q]);
-  };
-  const auto goal_g = [&](std::size_t q) {
-    return best_goal[q] == no_node ? std::numeric_limits<double>::infinity()
-                                   : static_cast<double>(tables[q][best_goal[q]].g);
-  };
-  // Offers s to search q; returns the node when its g improved, no_node otherwise.
-  const auto offer = [&](std::size_t q, const state& s, cost g, node_index parent) {
-    auto& t = tables[q];
-    const auto r = detail::relax<false>(t, problem.key(s), s, g, parent, eval_h);
-    if (!r.improved) return no_node;
-    const auto& n = t[r.node];
-    open[q].push_or_update(r.node, key(n, q), static_cast<double>(n.g));
-    if ((best_goal[q] == no_node || n.g < t[best_goal[q]].g) && is_goal(n.state)) {
-      best_goal[q] = r.node;
-      detail::notify_goal(visitor, n.state, n.g);
-    }
-    return r.node;
-  };
-
-  for (std::size_t q = 0; q < n_queues; ++q)
-    offer(q, start, cost{}, no_node);
-
-  const auto total_nodes = [&] {
-    std::size_t n = 0;
-    for (const auto& t : tables)
-      n += t.size();
-    return n;
-  };
-
-  detail::queue_chooser chooser(options.schedule, n_inad, options.seed, options.dts_memory);
-  const bool adaptive = chooser.adaptive();
-  chooser.start_at(static_cast<double>(tables[0][tables[0].find(problem.key(start))].h[0]));
-  std::size_t winner = n_queues;
-  bool stopped = false;
-  while (winner == n_queues && !open[0].empty()) {
-    const std::size_t nodes = total_nodes();
-    if (should_stop(watch, result.stats, nodes, nodes * node_table<P, n_queues>::bytes_per_node)) {
-      stopped = true;
-      break;
-    }
-    const std::size_t q = chooser.next();
-    const std::size_t use = open[q].min_key() <= w2 * open[0].min_key() ? q : 0;
-    if (goal_g(use) <= open[use].min_key()) {
-      winner = use;
-      break;
-    }
-    ++result.stats.iterations;
-    auto& t = tables[use];
-    const node_index cur = open[use].pop();
-    // Plain variables, not a structured binding: the successor lambda captures them.
-    const auto expanded = detail::begin_expansion(t, cur, result.stats, use, visitor);
-    const auto& s = expanded.first;
-    const auto g = expanded.second;
-    double least_h = std::numeric_limits<double>::infinity(); // DTS's reward only
-    problem.successors(s, [&](const state& next, cost c) {
-      ++result.stats.generated;
-      const cost g2 = static_cast<cost>(g + c);
-      detail::notify_generate(visitor, next, g2);
-      const node_index n = offer(use, next, g2, cur);
-      if (n != no_node && adaptive) least_h = std::min(least_h, static_cast<double>(t[n].h[0]));
-    });
-    if (adaptive) use == q ? chooser.expanded(q, least_h) : chooser.refused(q);
+  using visitor_type = std::remove_reference_t<Visitor>;
+  if (options.anytime) {
+    detail::imha_search<P, Goal, decltype(eval_h), n_inad + 1, visitor_type, true> search(
+        problem, is_goal, eval_h, options, visitor);
+    return search.run(start);
   }
-  if (winner == n_queues && !stopped) {
-    // The anchor ran dry: return the best goal any search holds, if any.
-    for (std::size_t q = 0; q < n_queues; ++q)
-      if (best_goal[q] != no_node && (winner == n_queues || goal_g(q) < goal_g(winner))) winner = q;
-  }
-
-  result.status = winner < n_queues ? status::solved
-                  : stopped         ? status::stopped
-                                    : status::no_solution;
-  const std::size_t w = winner < n_queues ? winner : 0;
-  detail::finish(result, tables[w], best_goal[w], total_nodes(), watch);
-  return result;
+  detail::imha_search<P, Goal, decltype(eval_h), n_inad + 1, visitor_type, false> search(
+      problem, is_goal, eval_h, options, visitor);
+  return search.run(start);
 }
 
 } // namespace mhs

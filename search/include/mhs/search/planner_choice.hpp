@@ -53,7 +53,8 @@ struct planner_options {
   std::uint64_t max_expansions = std::numeric_limits<std::uint64_t>::max();
   double max_memory_gib = 4.0;               ///< search nodes are counted against this
   const std::atomic<bool>* cancel = nullptr; ///< set from another thread to stop the search
-  /// Anytime: wastar becomes ARA* from w1 * w2, smha anytime SMHA*; each solution is recorded.
+  /// Anytime: wastar becomes ARA* from w1 * w2, smha and imha anytime SMHA* and IMHA*; each
+  /// solution is recorded.
   bool anytime = false;
   queue_schedule schedule = queue_schedule::round_robin; ///< SMHA*/IMHA*'s choice of queue
 };
@@ -68,18 +69,11 @@ inline stop_condition stop_for(const planner_options& o) {
   return stop;
 }
 
-/// What is wrong with a planner choice, or empty: anytime search is ARA* or anytime SMHA*, and
-/// IMHA* has no anytime form here.
-inline std::string_view invalid_choice(const planner_options& o) {
-  if (o.anytime && o.which == planner::imha)
-    return "anytime: IMHA* runs one round here; use smha (anytime SMHA*) or wastar (ARA*)";
-  return {};
-}
-
-/// Whether a planner choice runs an anytime engine (ARA* or anytime SMHA*).
+/// Whether a planner choice runs an anytime engine (ARA*, anytime SMHA* or anytime IMHA*).
 inline bool runs_anytime(const planner_options& o) {
   return o.which == planner::arastar ||
-         (o.anytime && (o.which == planner::wastar || o.which == planner::smha));
+         (o.anytime && (o.which == planner::wastar || o.which == planner::smha ||
+                        o.which == planner::imha));
 }
 
 /// Runs A*, WA* (weight w1*w2), ARA* (from w1*w2), SMHA* or IMHA* on one problem (bidirectional
@@ -92,7 +86,7 @@ auto run_planner(const planner_options& o, const P& problem, const typename P::s
     const mha_options mo{.w1 = o.w1,
                          .w2 = o.w2,
                          .stop = stop_for(o),
-                         .anytime = o.anytime && o.which == planner::smha,
+                         .anytime = runs_anytime(o),
                          .schedule = o.schedule};
     if (o.which == planner::smha) return smha_star(problem, start, goal, anchor, inadmissible, mo);
     if (o.which == planner::imha) return imha_star(problem, start, goal, anchor, inadmissible, mo);

@@ -32,8 +32,8 @@ struct plan_request {
   stop_condition stop{};
   bool record_expanded = false;       ///< keep the expanded cells, for pictures
   bool backward = false;              ///< search from the goal over predecessors (one-way planners)
-  /// Improve the solution until a limit: wastar runs as ARA* from w1 * w2, smha as anytime SMHA*
-  /// (the others ignore it; planner_choice.hpp's invalid_choice refuses imha).
+  /// Improve the solution until a limit: wastar runs as ARA* from w1 * w2, smha and imha as
+  /// anytime SMHA* and IMHA* (astar and bidirectional ignore it).
   bool anytime = false;
   queue_schedule schedule = queue_schedule::round_robin; ///< SMHA*'s and IMHA*'s
 };

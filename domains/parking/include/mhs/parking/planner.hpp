@@ -122,7 +122,7 @@ struct plan_result {
 };
 
 /// Throws mhs::input_error when o cannot be planned with: more extra heuristics than
-/// max_extra_heuristics, or any with Hybrid A*; anytime other than one-way SMHA*.
+/// max_extra_heuristics, or any with Hybrid A*; anytime other than one-way SMHA* or IMHA*.
 void check_plan_options(const plan_options& o);
 
 /// Plans case s from scratch: builds its environment (collision map, checker, 2D raster), then
