@@ -17,6 +17,7 @@ namespace {
 struct arm_args {
   std::string env_path, json_path, svg_path;
   planner_options planner{.which = planner::smha, .w1 = 2.0, .w2 = 2.0};
+  bool telemetry = false;
 };
 
 int run_arm(const arm_args& a) {
@@ -25,7 +26,9 @@ int run_arm(const arm_args& a) {
       throw make_input_error(p, 0, "cannot open output file for writing");
   const arm::arm_environment env = arm::load_robarm(a.env_path);
   const std::string name(planner_name(a.planner.which));
-  const arm::plan_result r = arm::plan(env, arm::request_for(a.planner));
+  arm::plan_request req = arm::request_for(a.planner);
+  req.record_telemetry = a.telemetry;
+  const arm::plan_result r = arm::plan(env, req);
   if (!a.json_path.empty()) write_file(a.json_path, arm::plan_json(r, env, name));
   if (r.status == "invalid_input") {
     std::cerr << "mhs: " << r.error << "\n";
@@ -50,6 +53,7 @@ command add_arm_command(CLI::App& app) {
   add_planner_options(*cmd, a->planner, false, true);
   cmd->add_option("--json", a->json_path, "write the plan as JSON");
   cmd->add_option("--svg", a->svg_path, "write a picture of the plan");
+  add_telemetry_flag(*cmd, a->telemetry);
   cmd->footer("Defaults: --planner smha --w1 2 --w2 2.");
   return [a] { return run_arm(*a); };
 }

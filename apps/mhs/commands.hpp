@@ -39,6 +39,9 @@ using mhs::planner_options;
 void add_planner_options(CLI::App& cmd, planner_options& o, bool with_bidirectional,
                          bool with_anytime = false);
 
+/// --telemetry: what each queue did, into the plan's JSON (search/telemetry.hpp).
+void add_telemetry_flag(CLI::App& cmd, bool& telemetry);
+
 /// Writes a whole output file; throws mhs::input_error ("PATH: cannot write output file").
 void write_file(const std::string& path, const std::string& text);
 

@@ -20,7 +20,7 @@ namespace {
 struct lattice_args {
   std::string env_path, primitives_path, json_path, svg_path, start, goal, footprint, cost;
   double radius = 0;
-  bool allow_reverse = false, show_expanded = false, backward = false;
+  bool allow_reverse = false, show_expanded = false, backward = false, telemetry = false;
   lattice::cost_options costs;
   planner_options planner;
 };
@@ -81,6 +81,7 @@ int run_lattice(lattice_args& a) {
   else
     throw input_error(a.env_path + ": this map has no goal: give --goal X,Y,THETA");
   req.record_expanded = a.show_expanded;
+  req.record_telemetry = a.telemetry;
   req.backward = a.backward;
   const lattice::plan_result r = lattice::plan(env, prims, req);
   const lattice::report_context ctx{
@@ -130,6 +131,7 @@ command add_lattice_command(CLI::App& app) {
   cmd->add_option("--json", a->json_path, "write the plan as JSON");
   cmd->add_option("--svg", a->svg_path, "write a picture of the plan");
   cmd->add_flag("--show-expanded", a->show_expanded, "draw the expanded cells in the SVG");
+  add_telemetry_flag(*cmd, a->telemetry);
   return [a] { return run_lattice(*a); };
 }
 

@@ -10,6 +10,12 @@
 
 namespace mhs::app {
 
+void add_telemetry_flag(CLI::App& cmd, bool& telemetry) {
+  cmd.add_flag("--telemetry", telemetry,
+               "write what each queue did into the JSON: expansions per queue over time, with "
+               "heuristic values, and the queue that expanded each state of the path");
+}
+
 void add_planner_options(CLI::App& cmd, planner_options& o, bool with_bidirectional,
                          bool with_anytime) {
   std::vector<std::string> allowed{"astar", "wastar", "smha", "imha"};

@@ -111,9 +111,7 @@ command add_plan_command(CLI::App& app) {
   cmd->add_option("--svg", a->svg_path, "write an SVG picture here");
   cmd->add_flag("--show-expanded", a->show_expanded,
                 "draw expanded states in the SVG, coloured by the queue that expanded them");
-  cmd->add_flag("--telemetry", a->telemetry,
-                "write what each queue did into the JSON: expansions per queue over time, with "
-                "heuristic values, and the queue that expanded each state of the path");
+  add_telemetry_flag(*cmd, a->telemetry);
   return [a] { return run_plan(*a); };
 }
 

@@ -11,6 +11,7 @@ class Plan:
     cost: float
     bound: float
     solutions: list[dict[str, Any]]
+    telemetry: dict[str, Any] | None
     path: npt.NDArray[np.float64]
     links: list[float]
     expanded_states: int
@@ -30,4 +31,5 @@ def plan(
     max_memory: float = 4.0,
     anytime: bool = False,
     schedule: str = "round-robin",
+    telemetry: bool = False,
 ) -> Plan: ...

@@ -10,6 +10,7 @@ class Plan:
     cost: float
     bound: float
     solutions: list[dict[str, Any]]
+    telemetry: dict[str, Any] | None
     path_length_m: float
     path: npt.NDArray[np.float64]
     resampled: bool
@@ -39,4 +40,5 @@ def plan(
     record_expanded: bool = False,
     anytime: bool = False,
     schedule: str = "round-robin",
+    telemetry: bool = False,
 ) -> Plan: ...

@@ -22,7 +22,7 @@ struct arm_plan {
 
 arm_plan plan_arm(const std::string& env_path, const std::string& planner, double w1, double w2,
                   const py::object& time_limit, const py::object& max_expansions,
-                  double max_memory, bool anytime, const std::string& schedule) {
+                  double max_memory, bool anytime, const std::string& schedule, bool telemetry) {
   planner_options o = make_planner_options(planner, w1, w2, time_limit, max_expansions, max_memory,
                                            {.anytime = true});
   set_anytime(o, anytime, schedule);
@@ -31,7 +31,9 @@ arm_plan plan_arm(const std::string& env_path, const std::string& planner, doubl
   out.planner = std::string(planner_name(o.which));
   out.result = run_without_gil([&](run_control& control) {
     o.cancel = &control.cancel();
-    return arm::plan(*out.env, request_for(o));
+    plan_request req = request_for(o);
+    req.record_telemetry = telemetry;
+    return arm::plan(*out.env, req);
   });
   return out;
 }
@@ -50,6 +52,9 @@ void add_arm(py::module_& m) {
       .def_property_readonly(
           "solutions", [](const arm_plan& p) { return solutions_list(p.result.solutions); },
           "anytime plans: each solution's time_ms, cost, bound and expanded_states")
+      .def_property_readonly(
+          "telemetry", [](const arm_plan& p) { return telemetry_dict(p.result.telemetry); },
+          "with telemetry=True, the JSON's telemetry; None otherwise")
       .def_property_readonly(
           "path",
           [](const arm_plan& p) {
@@ -80,8 +85,9 @@ void add_arm(py::module_& m) {
         py::arg("w1") = 2.0, py::arg("w2") = 2.0, py::arg("time_limit") = 10.0,
         py::arg("max_expansions") = py::none(), py::arg("max_memory") = 4.0,
         py::arg("anytime") = false, py::arg("schedule") = "round-robin",
+        py::arg("telemetry") = false,
         "Plans an arm to its end-effector goal cell, as `mhs arm` does (SBPL robarm .cfg). "
-        "planner: astar | wastar | smha | imha | arastar. anytime and schedule as in "
+        "planner: astar | wastar | smha | imha | arastar. anytime, schedule and telemetry as in "
         "mhs.lattice.plan.");
 }
 

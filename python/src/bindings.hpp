@@ -16,6 +16,7 @@
 #include "mhs/common/input_error.hpp"
 #include "mhs/robot/plan_outcome.hpp"
 #include "mhs/search/planner_choice.hpp"
+#include "mhs/search/telemetry.hpp"
 
 namespace mhs::python {
 
@@ -113,6 +114,9 @@ void set_anytime(mhs::planner_options& o, bool anytime, const std::string& sched
 /// The proven bounds of an anytime search's solutions, as dicts (time_ms, cost, bound,
 /// expanded_states).
 py::list solutions_list(const std::vector<solution_record>& solutions);
+
+/// A plan's telemetry as the dict of its JSON's "telemetry", or None when it was not recorded.
+py::object telemetry_dict(const search_telemetry& t);
 
 // Each part of the module registers its names.
 void add_search(py::module_& m);

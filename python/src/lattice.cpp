@@ -55,7 +55,7 @@ lattice_plan plan_lattice(const std::string& env_path, const std::string& primit
                           const std::string& planner, double w1, double w2,
                           const py::object& time_limit, const py::object& max_expansions,
                           double max_memory, bool backward, bool record_expanded, bool anytime,
-                          const std::string& schedule) {
+                          const std::string& schedule, bool telemetry) {
   lattice_plan out;
   planner_options o =
       make_planner_options(planner, w1, w2, time_limit, max_expansions, max_memory, {true, true});
@@ -89,6 +89,7 @@ lattice_plan plan_lattice(const std::string& env_path, const std::string& primit
   else
     throw input_error(env_path + ": this map has no goal: give goal=(x, y, theta)");
   req.record_expanded = record_expanded;
+  req.record_telemetry = telemetry;
   req.backward = backward;
   out.planner = std::string(planner_name(o.which));
   out.primitives_file = primitives;
@@ -117,6 +118,10 @@ void add_lattice(py::module_& m) {
       .def_property_readonly(
           "solutions", [](const lattice_plan& p) { return solutions_list(p.result.solutions); },
           "anytime plans: each solution's time_ms, cost, bound and expanded_states")
+      .def_property_readonly(
+          "telemetry", [](const lattice_plan& p) { return telemetry_dict(p.result.telemetry); },
+          "with telemetry=True, the JSON's telemetry (queues, sample_every, expansions_over_time, "
+          "path_queues); None otherwise")
       .def_property_readonly("path_length_m",
                              [](const lattice_plan& p) { return p.result.path_length_m; })
       .def_property_readonly(
@@ -160,7 +165,7 @@ void add_lattice(py::module_& m) {
         py::arg("w2") = 1.0, py::arg("time_limit") = 10.0, py::arg("max_expansions") = py::none(),
         py::arg("max_memory") = 4.0, py::arg("backward") = false,
         py::arg("record_expanded") = false, py::arg("anytime") = false,
-        py::arg("schedule") = "round-robin",
+        py::arg("schedule") = "round-robin", py::arg("telemetry") = false,
         R"(Plans a lattice query, as `mhs lattice` does.
 
 env: an SBPL .cfg, a ROS map_server .yaml or a MovingAI .map. primitives: an SBPL .mprim or a Nav2
@@ -169,7 +174,8 @@ The robot: a point (default), radius=R, or footprint=[(x, y), ...] (metres, x fo
 cost: "sbpl" (SBPL's action cost; the default for .cfg) or "length" (metres, with reverse_penalty
 and rotation_penalty). planner: astar | wastar | smha | imha | bidirectional | arastar.
 anytime: wastar runs as ARA*, smha as anytime SMHA*, improving until the time limit (Plan.solutions
-lists each solution). schedule: "round-robin" | "dts", SMHA*/IMHA*'s choice of queue.)");
+lists each solution). schedule: "round-robin" | "dts", SMHA*/IMHA*'s choice of queue.
+telemetry: record what each queue did (Plan.telemetry), as `mhs lattice --telemetry`.)");
 }
 
 } // namespace mhs::python

@@ -1,4 +1,6 @@
 // The extension module mhs._mhs: InputError, the generic search, and one submodule per domain.
+#include <pybind11/stl.h>
+
 #include <cmath>
 #include <sstream>
 
@@ -67,6 +69,24 @@ py::list solutions_list(const std::vector<solution_record>& solutions) {
     out.append(d);
   }
   return out;
+}
+
+py::object telemetry_dict(const search_telemetry& t) {
+  if (t.queues.empty()) return py::none();
+  py::list samples;
+  for (const auto& s : t.expansions_over_time) {
+    py::dict d;
+    d["time_ms"] = s.time_ms;
+    d["expansions"] = s.expansions;
+    d["h"] = s.h;
+    samples.append(d);
+  }
+  py::dict d;
+  d["queues"] = t.queues;
+  d["sample_every"] = search_telemetry::sample_every;
+  d["expansions_over_time"] = samples;
+  d["path_queues"] = t.path_queues;
+  return d;
 }
 
 } // namespace mhs::python

@@ -50,25 +50,6 @@ py::array_t<double> path_array(const plan_result& r) {
   return a;
 }
 
-/// The JSON's telemetry as a dict, or None when the plan did not record it.
-py::object telemetry_dict(const plan_telemetry& t) {
-  if (t.queues.empty()) return py::none();
-  py::list samples;
-  for (const auto& s : t.expansions_over_time) {
-    py::dict d;
-    d["time_ms"] = s.time_ms;
-    d["expansions"] = s.expansions;
-    d["h"] = s.h;
-    samples.append(d);
-  }
-  py::dict d;
-  d["queues"] = t.queues;
-  d["sample_every"] = plan_telemetry::sample_every;
-  d["expansions_over_time"] = samples;
-  d["path_queues"] = t.path_queues;
-  return d;
-}
-
 py::dict kpis_dict(const plan_kpis& k) {
   py::dict d;
   d["expanded_states"] = k.expanded_states;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "../expect_input_error.hpp"
+#include "../telemetry_check.hpp"
 #include "arm_verifier.hpp"
 #include "mhs/arm/arm_domain.hpp"
 #include "mhs/arm/arm_planner.hpp"
@@ -128,3 +129,20 @@ TEST(ArmInput, BadFiles) {
 }
 
 } // namespace
+
+// Telemetry, as the car's and the lattice's: consistent, one path, and no change to the plan.
+TEST(ArmTelemetry, SamplesAddUpAndEveryPathStateHasItsQueue) {
+  const auto env = load_robarm(data + "env1_6d.cfg");
+  for (const auto p : {planner_kind::smha, planner_kind::imha, planner_kind::wastar}) {
+    plan_request r{.planner = p, .w1 = 2, .w2 = 2};
+    const auto plain = plan(env, r);
+    r.record_telemetry = true;
+    const auto out = plan(env, r);
+    const std::string what = std::to_string(static_cast<int>(p));
+    ASSERT_EQ(out.status, "solved") << what;
+    EXPECT_EQ(out.path, plain.path) << what;
+    expect_consistent_telemetry(out.telemetry, out.expansions_per_queue, what);
+    ASSERT_EQ(out.telemetry.path_queues.size(), 1u) << what;
+    EXPECT_EQ(out.telemetry.path_queues[0].size(), out.path.size()) << what;
+  }
+}

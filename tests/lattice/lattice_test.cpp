@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "../expect_input_error.hpp"
+#include "../telemetry_check.hpp"
 #include "lattice_verifier.hpp"
 #include "mhs/common/input_error.hpp"
 #include "mhs/lattice/environment.hpp"
@@ -373,3 +374,31 @@ TEST(SlowLatticeSbpl, AStarReturnsSbplOptimumOnWillow) {
 }
 
 } // namespace
+
+// Telemetry, as the car's: the samples add up to the expansions per queue, every state on the
+// path but the last was expanded by a queue in range, and recording changes nothing of the plan.
+TEST(LatticeTelemetry, SamplesAddUpAndEveryPathStateHasItsQueue) {
+  const auto q = load("sbpl/nav3d/env1.cfg", "sbpl/mprim/pr2.mprim");
+  for (const auto p : {planner_kind::astar, planner_kind::smha, planner_kind::imha,
+                       planner_kind::bidirectional})
+    for (const bool backward : {false, true}) {
+      plan_request r;
+      r.start = *q.env.start;
+      r.goal = *q.env.goal;
+      r.planner = p;
+      r.w1 = r.w2 = 2;
+      r.backward = backward;
+      const auto plain = plan(q.env, q.prims, r);
+      r.record_telemetry = true;
+      const auto out = plan(q.env, q.prims, r);
+      const std::string what = std::to_string(static_cast<int>(p)) + (backward ? " backward" : "");
+      ASSERT_EQ(out.status, "solved") << what;
+      EXPECT_EQ(out.cost, plain.cost) << what;
+      EXPECT_EQ(out.expanded_states, plain.expanded_states) << what;
+      expect_consistent_telemetry(out.telemetry, out.expansions_per_queue, what,
+                                  p == planner_kind::bidirectional);
+      ASSERT_EQ(out.telemetry.path_queues.size(), 1u) << what;
+      EXPECT_EQ(out.telemetry.path_queues[0].size(), out.states.size()) << what;
+      EXPECT_TRUE(plain.telemetry.queues.empty()) << what;
+    }
+}

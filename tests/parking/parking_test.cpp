@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "../expect_input_error.hpp"
+#include "../telemetry_check.hpp"
 #include "mhs/common/input_error.hpp"
 #include "mhs/parking/collision.hpp"
 #include "mhs/parking/hybrid_domain.hpp"
@@ -391,27 +392,7 @@ TEST(Telemetry, SamplesAddUpAndEveryPathStateHasItsQueue) {
         ASSERT_EQ(r.status, "solved") << what;
         EXPECT_EQ(r.kpis.expanded_states, plain.kpis.expanded_states) << what;
         EXPECT_EQ(r.kpis.path_length_m, plain.kpis.path_length_m) << what;
-        const auto& t = r.telemetry;
-        ASSERT_EQ(t.queues.size(), r.kpis.expansions_per_queue.size()) << what;
-        ASSERT_FALSE(t.expansions_over_time.empty()) << what;
-        for (std::size_t k = 1; k < t.expansions_over_time.size(); ++k) {
-          const auto &a = t.expansions_over_time[k - 1], &b = t.expansions_over_time[k];
-          EXPECT_LE(a.time_ms, b.time_ms) << what;
-          for (std::size_t q = 0; q < a.expansions.size(); ++q)
-            EXPECT_LE(a.expansions[q], b.expansions[q]) << what;
-          EXPECT_EQ(b.h.size(), t.queues.size()) << what;
-        }
-        auto last = t.expansions_over_time.back().expansions;
-        last.resize(t.queues.size(), 0);
-        EXPECT_EQ(last, r.kpis.expansions_per_queue) << what;
-        ASSERT_FALSE(t.path_queues.empty()) << what;
-        for (const auto& leg : t.path_queues) {
-          ASSERT_FALSE(leg.empty()) << what;
-          for (std::size_t k = 0; k + 1 < leg.size(); ++k) {
-            EXPECT_GE(leg[k], 0) << what;
-            EXPECT_LT(leg[k], static_cast<int>(t.queues.size())) << what;
-          }
-        }
+        expect_consistent_telemetry(r.telemetry, r.kpis.expansions_per_queue, what);
         EXPECT_TRUE(plain.telemetry.queues.empty() && plain.telemetry.path_queues.empty());
       }
   }

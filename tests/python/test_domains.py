@@ -138,6 +138,24 @@ def test_anytime_lattice_and_arm_plans_converge_to_the_optimum(data, tmp_path):
         mhs.lattice.plan(env, prims, schedule="fastest")
 
 
+def test_lattice_and_arm_telemetry_match_their_json(data, cli, tmp_path):
+    env, prims = str(data / "sbpl/nav3d/env1.cfg"), str(data / "sbpl/mprim/pr2.mprim")
+    arm = str(data / "sbpl/robarm/env1_6d.cfg")
+    for plan in (lambda **kw: mhs.lattice.plan(env, prims, planner="smha", w1=2, w2=2, **kw),
+                 lambda **kw: mhs.arm.plan(arm, **kw)):
+        assert plan().telemetry is None
+        p = plan(telemetry=True)
+        t = p.telemetry
+        assert p.status == "solved" and len(t["queues"]) == len(p.kpis["expansions_per_queue"]) == 3
+        assert t["expansions_over_time"][-1]["expansions"] == p.kpis["expansions_per_queue"]
+        assert len(t["path_queues"]) == 1 and all(0 <= q < 3 for q in t["path_queues"][0][:-1])
+        assert json.loads(p.to_json())["telemetry"]["path_queues"] == t["path_queues"]
+    out = tmp_path / "lattice.json"
+    subprocess.run([cli, "lattice", env, "--primitives", prims, "--planner", "smha", "--w1", "2",
+                    "--w2", "2", "--telemetry", "--json", str(out)], check=True, capture_output=True)
+    assert json.loads(out.read_text())["telemetry"]["queues"][0] == "relaxed 2D (anchor)"
+
+
 def test_a_small_memory_budget_stops_every_robot_and_the_peak_is_reported(data):
     budget = int(0.0001 * 2**30)
     case = str(data / "tpcap/Case7.csv")

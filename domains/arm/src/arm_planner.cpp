@@ -4,12 +4,15 @@
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <optional>
+#include <string>
 #include <tuple>
 
 #include "mhs/heuristics/grid_dijkstra.hpp"
 #include "mhs/search/arastar.hpp"
 #include "mhs/search/astar.hpp"
 #include "mhs/search/mha_star.hpp"
+#include "mhs/search/telemetry.hpp"
 
 namespace mhs::arm {
 
@@ -59,8 +62,20 @@ struct heuristics {
   }
 };
 
-template <class Result> void take(const Result& r, const arm_domain& d, plan_result& out) {
+using recorder = telemetry_recorder<arm_state, arm_state_hash>;
+
+/// Each queue's heuristic, by name, as the planner orders them.
+std::vector<std::string> queue_names(planner_kind p) {
+  if (p == planner_kind::smha || p == planner_kind::imha)
+    return {"max(king, to goal square) (anchor)", "SBPL's 2D", "king moves"};
+  return {"max(king, to goal square)"};
+}
+
+/// The search's outcome into the plan, and its path into the telemetry when recorded.
+template <class Result>
+void take(const Result& r, const arm_domain& d, recorder* telemetry, plan_result& out) {
   out.take_search(r);
+  if (telemetry) telemetry->finish(r.path);
   for (const arm_state& s : r.path)
     out.path.push_back(d.angles(s));
 }
@@ -119,14 +134,21 @@ plan_result plan(const arm_environment& env, const plan_request& req) {
   };
   const auto king = [&h](const arm_state& s) { return h.king_at(s); };
   const auto is_goal = [&d](const arm_state& s) { return d.at_goal(s); };
+  std::optional<recorder> telemetry;
+  if (req.record_telemetry) {
+    out.telemetry.queues = queue_names(req.planner);
+    telemetry.emplace(out.telemetry, t0);
+  }
+  const telemetry_visitor<recorder> rec{telemetry ? &*telemetry : nullptr};
+  const auto into_plan = [&](const auto& r) { take(r, d, rec.recorder, out); };
   switch (req.planner) {
   case planner_kind::astar:
   case planner_kind::wastar: {
     const double w = req.planner == planner_kind::astar ? 1.0 : req.w1 * req.w2;
     if (req.anytime && req.planner == planner_kind::wastar)
-      take(arastar(d, start, is_goal, anchor, {.initial_weight = w, .stop = stop}), d, out);
+      into_plan(arastar(d, start, is_goal, anchor, {.initial_weight = w, .stop = stop}, rec));
     else
-      take(astar(d, start, is_goal, anchor, {.weight = w, .stop = stop}), d, out);
+      into_plan(astar(d, start, is_goal, anchor, {.weight = w, .stop = stop}, rec));
     break;
   }
   case planner_kind::smha:
@@ -137,8 +159,10 @@ plan_result plan(const arm_environment& env, const plan_request& req) {
                         .anytime = req.anytime,
                         .schedule = req.schedule};
     const auto queues = std::tuple{sbpl_2d, king};
-    if (req.planner == planner_kind::smha) take(smha_star(d, start, is_goal, anchor, queues, o), d, out);
-    else take(imha_star(d, start, is_goal, anchor, queues, o), d, out);
+    if (req.planner == planner_kind::smha)
+      into_plan(smha_star(d, start, is_goal, anchor, queues, o, rec));
+    else
+      into_plan(imha_star(d, start, is_goal, anchor, queues, o, rec));
     break;
   }
   }

@@ -20,6 +20,7 @@ std::string plan_json(const plan_result& r, const arm_environment& env,
   j["path"] = r.path;
   r.write_kpis(j["kpis"]);
   write_solutions(j, r.solutions);
+  write_telemetry(j, r.telemetry);
   return j.dump(1) + "\n";
 }
 

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <span>
 #include <sstream>
 #include <tuple>
 
@@ -12,6 +14,7 @@
 #include "mhs/search/astar.hpp"
 #include "mhs/search/bidirectional.hpp"
 #include "mhs/search/mha_star.hpp"
+#include "mhs/search/telemetry.hpp"
 
 namespace mhs::lattice {
 
@@ -28,14 +31,29 @@ struct reversed_lattice {
   template <class Sink> void successors(state_type s, Sink&& sink) const { d->predecessors(s, sink); }
 };
 
-/// Records the expanded cells for the picture.
+using recorder = telemetry_recorder<lattice_domain::key_type>;
+
+/// Records the expanded cells for the picture, and the telemetry.
 struct expansion_recorder {
   const lattice_domain* d;
   std::vector<std::pair<int, int>>* out;
-  void on_expand(lattice_domain::state_type s, double, std::size_t) const {
+  recorder* telemetry;
+  void on_expand(lattice_domain::state_type s, double, std::size_t queue,
+                 std::span<const double> h) const {
     if (out) out->push_back({d->x_of(s), d->y_of(s)});
+    if (telemetry) telemetry->expanded(s, queue, h);
   }
 };
+
+/// Each queue's heuristic, by name, as the planner orders them.
+std::vector<std::string> queue_names(planner_kind p) {
+  switch (p) {
+  case planner_kind::smha:
+  case planner_kind::imha: return {"relaxed 2D (anchor)", "turn-aware 2D", "max(2D, free-space)"};
+  case planner_kind::bidirectional: return {"relaxed 2D, forward", "relaxed 2D, backward"};
+  default: return {"relaxed 2D"};
+  }
+}
 
 std::string where(const char* what, const pose2& p) {
   std::ostringstream s;
@@ -188,16 +206,22 @@ plan_result plan(const environment& env, const primitive_set& prims, const plan_
   // The limit covers the whole plan: the search gets what the set-up left.
   plan_request rest = req;
   rest.stop = remaining(req.stop, std::chrono::steady_clock::now() - t0);
-  const query q{d, rest, d.state(sx, sy, sh), d.state(gx, gy, gh), sx, sy, sh, gx, gy, gh,
-                {&d, req.record_expanded ? &out.expanded : nullptr}};
-  if (req.planner == planner_kind::bidirectional) {
-    bidirectional(q, out);
-  } else if (req.backward) {
-    one_way(q, reversed_lattice{&d}, q.goal, q.start, sx, sy, sh, true, out);
-    std::reverse(out.states.begin(), out.states.end());
-  } else {
-    one_way(q, d, q.start, q.goal, gx, gy, gh, false, out);
+  std::optional<recorder> telemetry;
+  if (req.record_telemetry) {
+    out.telemetry.queues = queue_names(req.planner);
+    telemetry.emplace(out.telemetry, t0);
   }
+  const query q{d, rest, d.state(sx, sy, sh), d.state(gx, gy, gh), sx, sy, sh, gx, gy, gh,
+                {&d, req.record_expanded ? &out.expanded : nullptr, telemetry ? &*telemetry : nullptr}};
+  const bool backward = req.backward && req.planner != planner_kind::bidirectional;
+  if (req.planner == planner_kind::bidirectional)
+    bidirectional(q, out);
+  else if (backward)
+    one_way(q, reversed_lattice{&d}, q.goal, q.start, sx, sy, sh, true, out);
+  else
+    one_way(q, d, q.start, q.goal, gx, gy, gh, false, out);
+  if (telemetry) telemetry->finish(out.states); // in the search's order
+  if (backward) std::reverse(out.states.begin(), out.states.end());
   fill_path(d, out);
   out.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;

@@ -54,6 +54,7 @@ std::string plan_json(const plan_result& r, const report_context& c) {
   r.write_kpis(j["kpis"]);
   j["kpis"]["path_length_m"] = r.path_length_m;
   write_solutions(j, r.solutions);
+  write_telemetry(j, r.telemetry);
   return j.dump(1) + "\n";
 }
 

@@ -20,6 +20,7 @@
 #include "mhs/heuristics/grid_dijkstra.hpp"
 #include "mhs/parking/footprint_reachability.hpp"
 #include "mhs/parking/shortcut.hpp"
+#include "mhs/search/telemetry.hpp"
 #include "mhs/search/astar.hpp"
 #include "mhs/search/mha_star.hpp"
 #include "mhs/search/node_table.hpp"
@@ -146,8 +147,7 @@ struct leg_hooks {
   const std::atomic<bool>* cancel = nullptr;
   point origin{}; ///< the lot's local frame in the file's coordinates
   std::vector<std::uint8_t>* expanded_queues = nullptr; ///< with `expanded`
-  plan_telemetry* telemetry = nullptr;
-  clock_type::time_point t0{}; ///< when the plan began (telemetry's clock)
+  telemetry_recorder<hybrid_domain::key_type>* telemetry = nullptr;
 };
 
 /// What a leg's searches tell the plan: expanded poses and queues, the telemetry's samples and
@@ -157,46 +157,25 @@ struct leg_visitor {
   std::atomic<bool>* cancel;
   const hybrid_domain* domain;
   std::uint64_t count = 0;
-  std::vector<std::uint64_t> per_queue{};                          ///< telemetry: plan so far
-  std::unordered_map<hybrid_domain::key_type, int> expanded_by{}; ///< telemetry: last queue
-  std::vector<double> last_h{}; ///< telemetry: the heuristic values of the last state expanded
 
   void on_expand(const car_state& s, double, std::size_t queue, std::span<const double> h) {
     if (hooks->expanded) {
       hooks->expanded->push_back(s.pose());
       hooks->expanded_queues->push_back(static_cast<std::uint8_t>(queue));
     }
-    if (hooks->telemetry) record(s, queue, h);
+    if (hooks->telemetry) hooks->telemetry->expanded(domain->key(s), queue, h);
     if (hooks->cancel && hooks->cancel->load(std::memory_order_relaxed))
       cancel->store(true, std::memory_order_relaxed);
     if (++count == hooks->ask_after && hooks->ask && hooks->ask())
       cancel->store(true, std::memory_order_relaxed);
   }
-  void record(const car_state& s, std::size_t queue, std::span<const double> h) {
-    auto& t = *hooks->telemetry;
-    if (per_queue.empty() && !t.expansions_over_time.empty())
-      per_queue = t.expansions_over_time.back().expansions; // the legs before this one
-    if (per_queue.size() <= queue) per_queue.resize(queue + 1, 0);
-    ++per_queue[queue];
-    expanded_by[domain->key(s)] = static_cast<int>(queue);
-    last_h.assign(h.begin(), h.end());
-    if ((count + 1) % plan_telemetry::sample_every == 0) sample();
-  }
-  void sample() {
-    hooks->telemetry->expansions_over_time.push_back(
-        {std::chrono::duration<double, std::milli>(clock_type::now() - hooks->t0).count(),
-         per_queue, last_h});
-  }
   /// At the leg's end: its last sample, and the queues along its path.
   void finish(const std::vector<car_state>& path) {
-    if (!hooks->telemetry || count == 0) return;
-    sample();
-    if (path.empty()) return;
-    auto& queues = hooks->telemetry->path_queues.emplace_back();
-    for (const car_state& s : path) {
-      const auto it = expanded_by.find(domain->key(s));
-      queues.push_back(it == expanded_by.end() ? -1 : it->second);
-    }
+    if (!hooks->telemetry) return;
+    std::vector<hybrid_domain::key_type> keys;
+    for (const car_state& s : path)
+      keys.push_back(domain->key(s));
+    hooks->telemetry->finish(keys);
   }
 };
 
@@ -444,16 +423,19 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
   };
   // A search that runs long asks too: a goal the car cannot get to at all may lie beyond a lot
   // that the coarse lattice takes far longer than the time limit to exhaust.
-  plan_telemetry* telemetry = o.record_telemetry ? &result.telemetry : nullptr;
-  if (telemetry) telemetry->queues = queue_names(o);
+  std::optional<telemetry_recorder<hybrid_domain::key_type>> recorder;
+  if (o.record_telemetry) {
+    result.telemetry.queues = queue_names(o);
+    recorder.emplace(result.telemetry, t0);
+  }
+  auto* const telemetry = recorder ? &*recorder : nullptr;
   const leg_hooks hooks{.expanded = rec,
                         .ask_after = o.reachability_after_expansions,
                         .ask = ask_reachability,
                         .cancel = o.cancel,
                         .origin = lot.origin,
                         .expanded_queues = rec ? &result.expanded_queues : nullptr,
-                        .telemetry = telemetry,
-                        .t0 = t0};
+                        .telemetry = telemetry};
   // A search that ran dry when some attempt had run out of its share proves nothing: it stopped
   // (unless the footprint cannot get there at all).
   const auto unproven = [&](search_result<car_state, double>& r) {
@@ -520,8 +502,7 @@ plan_result plan_in(const environment& env, const pose2d& start_pose, const pose
                          std::min(expansions_left(), o.pocket_probe_expansions),
                          leg_hooks{.cancel = o.cancel,
                                    .origin = lot.origin,
-                                   .telemetry = telemetry,
-                                   .t0 = t0});
+                                   .telemetry = telemetry});
     add_stats(result.kpis, out.result.stats);
     return out;
   };

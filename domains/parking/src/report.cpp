@@ -33,16 +33,7 @@ std::string plan_json(const plan_result& r, const std::string& planner,
                {"expansions_per_queue", r.kpis.expansions_per_queue},
                {"peak_memory_bytes", r.kpis.peak_memory_bytes}};
   write_solutions(j, r.solutions);
-  if (!r.telemetry.queues.empty()) {
-    const plan_telemetry& t = r.telemetry;
-    auto samples = nlohmann::json::array();
-    for (const auto& s : t.expansions_over_time)
-      samples.push_back({{"time_ms", s.time_ms}, {"expansions", s.expansions}, {"h", s.h}});
-    j["telemetry"] = {{"queues", t.queues},
-                      {"sample_every", plan_telemetry::sample_every},
-                      {"expansions_over_time", std::move(samples)},
-                      {"path_queues", t.path_queues}};
-  }
+  write_telemetry(j, r.telemetry);
   return j.dump(1) + "\n";
 }
 

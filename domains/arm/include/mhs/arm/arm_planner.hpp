@@ -30,6 +30,7 @@ struct plan_request {
   /// As lattice::plan_request's: ARA* for wastar, anytime SMHA* for smha.
   bool anytime = false;
   queue_schedule schedule = queue_schedule::round_robin;
+  bool record_telemetry = false; ///< record what each queue did (plan_outcome::telemetry)
 };
 
 /// cost counts joint steps.

@@ -31,6 +31,7 @@ struct plan_request {
   double w1 = 1.0, w2 = 1.0;
   stop_condition stop{};
   bool record_expanded = false;       ///< keep the expanded cells, for pictures
+  bool record_telemetry = false;      ///< record what each queue did (plan_outcome::telemetry)
   bool backward = false;              ///< search from the goal over predecessors (one-way planners)
   /// Improve the solution until a limit: wastar runs as ARA* from w1 * w2, smha and imha as
   /// anytime SMHA* and IMHA* (astar and bidirectional ignore it).

@@ -16,6 +16,7 @@
 #include "mhs/parking/scenario.hpp"
 #include "mhs/parking/vehicle.hpp"
 #include "mhs/search/result.hpp"
+#include "mhs/search/telemetry.hpp"
 
 namespace mhs::parking {
 
@@ -84,25 +85,6 @@ struct plan_kpis {
   std::size_t peak_memory_bytes = 0;
 };
 
-/// Which heuristic did the work (plan_options::record_telemetry). Queues are numbered as in
-/// kpis.expansions_per_queue: the anchor first.
-struct plan_telemetry {
-  std::vector<std::string> queues; ///< each queue's heuristic, by name
-  /// Every `sample_every` expansions, and where each leg ends: the time since the plan began,
-  /// the expansions per queue so far over all legs, and the heuristic values (one per queue) of
-  /// the state expanded last.
-  struct sample {
-    double time_ms = 0;
-    std::vector<std::uint64_t> expansions;
-    std::vector<double> h;
-  };
-  static constexpr std::uint64_t sample_every = 64;
-  std::vector<sample> expansions_over_time;
-  /// For each leg that found a path, in the order the legs ran: the queue that expanded each
-  /// state on it, start first; -1 for a state reached but not expanded (a leg's last state).
-  std::vector<std::vector<int>> path_queues;
-};
-
 struct plan_result {
   std::string status;     ///< solved | no_solution | stopped | invalid_input
   std::string error;      ///< for invalid_input
@@ -115,7 +97,7 @@ struct plan_result {
   plan_kpis kpis;
   std::vector<pose2d> expanded; ///< file coordinates, when record_expansions
   std::vector<std::uint8_t> expanded_queues; ///< the queue that expanded each of `expanded`
-  plan_telemetry telemetry;                  ///< when record_telemetry
+  search_telemetry telemetry;                ///< when record_telemetry (search/telemetry.hpp)
   /// Anytime plans: each solution the search found (time from the plan's start, its search cost,
   /// proven bound and expansions), costs non-increasing; the path is the last one's.
   std::vector<solution_record> solutions;

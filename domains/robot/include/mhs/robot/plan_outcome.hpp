@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mhs/search/result.hpp"
+#include "mhs/search/telemetry.hpp"
 
 namespace mhs::robot {
 
@@ -25,6 +26,7 @@ struct plan_outcome {
   double time_ms = 0.0;              ///< all work after the files are read
   /// Anytime searches: every solution, costs non-increasing; `bound` is then the last one's.
   std::vector<solution_record> solutions;
+  search_telemetry telemetry; ///< when the request asked for it
 
   /// Copies a finished search's status, reason and counters (and its cost, when solved).
   template <class State, class Cost> void take_search(const search_result<State, Cost>& r) {
