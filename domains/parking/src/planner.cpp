@@ -296,333 +296,394 @@ sample_states(const hybrid_domain& d, const std::vector<car_state>& states, doub
   return out;
 }
 
-/// A range of a leg's attempts (solve_leg): 0 and 1 on the coarse lattice (plain, and shifted by
-/// half a cell), 2 on a medium one (half the cell, twice the headings), 3 and 4 with the fine
-/// lattice in tight spots (plain, shifted). The three levels are coarse, medium and fine.
+/// One rung of a leg's ladder of lattices, in the order solve_leg climbs it. A lattice that runs
+/// dry proves nothing (one state per cell can lose the way), so a leg retries: on the coarse
+/// lattice shifted by half a cell, then on a medium lattice (half the cell, twice the headings: a
+/// lane too narrow for the coarse one's turns), then with the fine lattice in tight spots (a
+/// pocket with centimetres to spare), plain and shifted. The medium and fine rungs get a bounded
+/// share of the expansions, so that what follows keeps its chance.
+struct rung {
+  enum class lattice { coarse, medium, fine } level;
+  bool shifted; ///< by half a cell
+  bool finer() const { return level != lattice::coarse; }
+};
+constexpr rung ladder[] = {{rung::lattice::coarse, false},
+                           {rung::lattice::coarse, true},
+                           {rung::lattice::medium, false},
+                           {rung::lattice::fine, false},
+                           {rung::lattice::fine, true}};
+
+/// A range of the ladder's rungs, and the three levels as ranges.
 struct attempts {
   int first, end;
 };
 constexpr attempts every{0, 5}, coarse{0, 2}, medium{2, 3}, fine{3, 5};
 constexpr attempts levels[] = {coarse, medium, fine};
 
+/// The lattice options of one rung, from a leg's own.
+domain_options options_for(const rung& r, domain_options opts, const plan_options& o) {
+  if (r.shifted) opts.lattice_shift = 0.5;
+  if (r.level == rung::lattice::medium) {
+    opts.xy_resolution /= 2;
+    opts.heading_bins *= 2;
+  } else if (r.level == rung::lattice::fine) {
+    opts.tight_room = o.tight_room;
+    opts.analytic_radius = std::numeric_limits<double>::infinity();
+  }
+  return opts;
+}
+
 std::string status_name(status s) {
   return std::string(mhs::to_string(s));
 }
 
-/// Plans from start to goal (the lot's local frame) in env; time_ms counts from t0.
-plan_result plan_in(const environment& env, const pose2d& start_pose, const pose2d& goal_pose,
-                    const plan_options& o, clock_type::time_point t0) {
-  const auto deadline = t0 + std::chrono::duration_cast<clock_type::duration>(
-                                 std::chrono::duration<double>(o.time_limit_s));
-  const vehicle& v = env.car();
-  const collision_checker& checker = env.checker();
-  const scenario& lot = env.lot();
-  plan_result result;
-  const auto invalid = [&](std::string error) {
-    result.status = "invalid_input";
-    result.error = std::move(error);
-    result.kpis.time_ms = std::chrono::duration<double, std::milli>(clock_type::now() - t0).count();
-    return result;
-  };
-  for (const auto& [what, pose] : {std::pair{"start", start_pose}, std::pair{"goal", goal_pose}}) {
-    if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta))
-      return invalid(std::string(what) + " pose is not finite");
-    if (!env.covers(pose))
-      return invalid(std::string(what) + " pose lies outside the planning region");
-    if (const int hit = checker.first_hit(pose); hit >= 0)
-      return invalid(std::string(what) + " pose collides with obstacle " + std::to_string(hit + 1));
+/// One leg's outcome: its domain (for sampling its path) and its search.
+struct leg {
+  std::optional<hybrid_domain> domain;
+  search_result<car_state, double> result;
+  bool cut = false;      ///< a finer attempt ran out of its share (then no_solution proves nothing)
+  double started_ms = 0; ///< when its last attempt began, from the plan's start
+};
+
+/// A leg that found nothing on its lattices, whether they ran dry or a finer one's share ran out.
+bool ran_dry(const leg& l) {
+  return l.result.status == status::no_solution || (l.cut && l.result.status == status::stopped);
+}
+
+/// The planner's strategy for one plan, in named stages that share the plan's state: check the
+/// inputs, then plan one way (a pocket probe picks the direction) or by Algorithm 1 (forward,
+/// backward, joined), each leg on the ladder of lattices, and finish with the samples, the
+/// shortcut and the KPIs. Poses are in the lot's local frame; time_ms counts from t0.
+class plan_strategy {
+public:
+  plan_strategy(const environment& env, const pose2d& start, const pose2d& goal,
+                const plan_options& o, clock_type::time_point t0)
+      : env_(env), v_(env.car()), checker_(env.checker()), lot_(env.lot()), o_(o),
+        start_pose_(start), goal_pose_(goal), t0_(t0),
+        deadline_(t0 + std::chrono::duration_cast<clock_type::duration>(
+                           std::chrono::duration<double>(o.time_limit_s))),
+        start_{start.x, start.y, start.theta, 0, 0, false, 0},
+        goal_state_{goal.x, goal.y, goal.theta, 0, 0, false, 0} {
+    // A backward leg searches time-reversed from its root toward its target; a join within d_fw2
+    // of the target (an analytic shot, aimed at it) ends it.
+    back_opts_ = o.domain;
+    back_opts_.time_reversed = true;
+    back_opts_.analytic_radius = o.d_fw2;
   }
 
-  const holonomic_heuristic h_goal(env.axle_cells(), goal_pose);
-  std::vector<pose2d>* rec = o.record_expansions ? &result.expanded : nullptr;
-  const car_state start{start_pose.x, start_pose.y, start_pose.theta, 0, 0, false, 0};
-
-  // Whether the footprint can get from the start to the goal at all (asked below, once).
-  std::optional<reachability> reach;
-  const auto proven_apart = [&] { return reach == reachability::separated; };
-  const auto finish = [&](std::string st) {
-    result.status = std::move(st);
-    if (result.status == "no_solution" && proven_apart()) result.proof = "footprint";
-    if (o.shortcut && result.status == "solved") {
-      // Shortcuts are priced in forward time, by the forward domain's rule.
-      const hybrid_domain forward(v, checker, start_pose, goal_pose, o.sample_step, o.domain);
-      shortcut(forward, result.path, o.sample_step);
+  plan_result run() {
+    if (const auto why = invalid_input(); !why.empty()) {
+      result_.status = "invalid_input";
+      result_.error = why;
+      result_.kpis.time_ms = elapsed_ms();
+      return std::move(result_);
     }
-    // KPIs from the samples themselves, as a checker would measure them.
-    int last = 0;
-    for (std::size_t i = 1; i < result.path.size(); ++i) {
-      const auto& [p, dir] = result.path[i];
-      const auto& q = result.path[i - 1].first;
-      const double ds = std::hypot(p.x - q.x, p.y - q.y);
-      result.kpis.path_length_m += ds;
-      if (dir < 0) result.kpis.reverse_length_m += ds;
-      if (ds > 1e-9) {
-        if (last != 0 && dir != last) ++result.kpis.direction_changes;
-        last = dir;
-      }
+    h_goal_.emplace(env_.axle_cells(), goal_pose_);
+    // The 2D table tells at once when the goal is cut off from the start.
+    if (!h_goal_->reachable(start_pose_)) {
+      result_.proof = "2d_table";
+      return finish("no_solution");
     }
-    if (!result.path.empty()) {
-      result.path.front().second = result.path.size() > 1 ? result.path[1].second : 1;
-      for (auto& [p, dir] : result.path)
-        p = lot.to_file(p);
-    }
-    for (auto& p : result.expanded)
-      p = lot.to_file(p);
-    result.kpis.time_ms = std::chrono::duration<double, std::milli>(clock_type::now() - t0).count();
-    return result;
-  };
-
-  // A search that did not solve ends the plan with its status and the reason it stopped.
-  const auto fail = [&](const search_result<car_state, double>& r) {
-    result.stopped_by = std::string(mhs::to_string(r.stats.stopped_by));
-    return finish(status_name(r.status));
-  };
-
-  // The 2D table tells at once when the goal is cut off from the start.
-  if (!h_goal.reachable(start_pose)) {
-    result.proof = "2d_table";
-    return finish("no_solution");
+    set_up_hooks();
+    return o_.bidirectional ? plan_both_ways() : plan_one_way();
   }
 
-  const auto is_goal = [](const car_state& c) { return c.analytic; };
-  // The expansion limit covers all legs and retries of one plan together.
-  const auto expansions_left = [&]() -> std::uint64_t {
-    return o.max_expansions > result.kpis.expanded_states
-               ? o.max_expansions - result.kpis.expanded_states
-               : 0;
-  };
+private:
+  double elapsed_ms() const {
+    return std::chrono::duration<double, std::milli>(clock_type::now() - t0_).count();
+  }
 
-  // One leg from `from` on a lattice rooted at `root`, aimed at `target`. A lattice that runs dry
-  // proves nothing (one state per cell can lose the way), so no_solution is retried: on a lattice
-  // shifted by half a cell, then on a medium lattice (a lane too narrow for the coarse one's
-  // turns), then with the fine lattice in tight spots (a pocket with centimetres to spare), plain
-  // and shifted. A medium or fine attempt gets a bounded share of the expansions, so what follows
-  // keeps its chance. `tries` is the range of attempts made (all, or one level's).
-  struct leg {
-    std::optional<hybrid_domain> domain;
-    search_result<car_state, double> result;
-    bool cut = false; ///< a finer attempt ran out of its share (then no_solution proves nothing)
-    double started_ms = 0; ///< when its last attempt began, from the plan's start
-  };
-  // An anytime plan (one leg, from the start or from the goal) lists the solving leg's solutions,
-  // timed from the plan's start, and says what ended their improvement.
-  const auto take_solutions = [&](const leg& l) {
-    for (auto s : l.result.solutions) {
-      s.time_ms += l.started_ms;
-      result.solutions.push_back(s);
+  /// What is wrong with the start or goal pose, or empty.
+  std::string invalid_input() const {
+    for (const auto& [what, pose] : {std::pair{"start", start_pose_}, std::pair{"goal", goal_pose_}}) {
+      if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta))
+        return std::string(what) + " pose is not finite";
+      if (!env_.covers(pose)) return std::string(what) + " pose lies outside the planning region";
+      if (const int hit = checker_.first_hit(pose); hit >= 0)
+        return std::string(what) + " pose collides with obstacle " + std::to_string(hit + 1);
     }
-    if (o.anytime) result.stopped_by = std::string(mhs::to_string(l.result.stats.stopped_by));
-  };
-  // Whether the footprint can get from the start to the goal at all, however it steers
-  // (footprint_reachability.hpp): asked once per plan, when a leg's coarse lattice has run dry
-  // (before the finer lattices' long searches) or a search has run long. A no is a proof, and
-  // ends every leg at once.
-  const auto ask_reachability = [&] {
-    if (!reach) reach = footprint_reachability(env, start_pose, goal_pose, {.deadline = deadline});
+    return {};
+  }
+
+  /// What every search of the plan reports to: the pictures' expansions, the telemetry, the
+  /// caller's cancel, and the reachability question, asked after reachability_after_expansions
+  /// (a goal the car cannot get to at all may lie beyond a lot that the coarse lattice takes far
+  /// longer than the time limit to exhaust).
+  void set_up_hooks() {
+    if (o_.record_telemetry) {
+      result_.telemetry.queues = queue_names(o_);
+      recorder_.emplace(result_.telemetry, t0_);
+    }
+    const bool pictures = o_.record_expansions;
+    hooks_ = {.expanded = pictures ? &result_.expanded : nullptr,
+              .ask_after = o_.reachability_after_expansions,
+              .ask = [this] { return ask_reachability(); },
+              .cancel = o_.cancel,
+              .origin = lot_.origin,
+              .expanded_queues = pictures ? &result_.expanded_queues : nullptr,
+              .telemetry = telemetry()};
+  }
+  telemetry_recorder<hybrid_domain::key_type>* telemetry() {
+    return recorder_ ? &*recorder_ : nullptr;
+  }
+
+  /// Whether the footprint can get from the start to the goal at all, however it steers
+  /// (footprint_reachability.hpp): asked once per plan, when a leg's coarse lattice has run dry
+  /// (before the finer lattices' long searches) or a search has run long. A no is a proof, and
+  /// ends every leg at once.
+  bool ask_reachability() {
+    if (!reach_) reach_ = footprint_reachability(env_, start_pose_, goal_pose_, {.deadline = deadline_});
     return proven_apart();
-  };
-  // A search that runs long asks too: a goal the car cannot get to at all may lie beyond a lot
-  // that the coarse lattice takes far longer than the time limit to exhaust.
-  std::optional<telemetry_recorder<hybrid_domain::key_type>> recorder;
-  if (o.record_telemetry) {
-    result.telemetry.queues = queue_names(o);
-    recorder.emplace(result.telemetry, t0);
   }
-  auto* const telemetry = recorder ? &*recorder : nullptr;
-  const leg_hooks hooks{.expanded = rec,
-                        .ask_after = o.reachability_after_expansions,
-                        .ask = ask_reachability,
-                        .cancel = o.cancel,
-                        .origin = lot.origin,
-                        .expanded_queues = rec ? &result.expanded_queues : nullptr,
-                        .telemetry = telemetry};
-  // A search that ran dry when some attempt had run out of its share proves nothing: it stopped
-  // (unless the footprint cannot get there at all).
-  const auto unproven = [&](search_result<car_state, double>& r) {
+  bool proven_apart() const { return reach_ == reachability::separated; }
+
+  /// The expansion limit covers all legs and retries of one plan together.
+  std::uint64_t expansions_left() const {
+    return o_.max_expansions > result_.kpis.expanded_states
+               ? o_.max_expansions - result_.kpis.expanded_states
+               : 0;
+  }
+
+  /// A search that ran dry when some attempt had run out of its share proves nothing: it stopped
+  /// (unless the footprint cannot get there at all).
+  void unproven(search_result<car_state, double>& r) const {
     if (r.status != status::no_solution || proven_apart()) return;
     r.status = status::stopped;
     r.stats.stopped_by = stop_reason::expansion_limit;
-  };
-  const auto solve_leg = [&](const domain_options& base, const pose2d& root, const pose2d& target,
-                             const car_state& from, const auto& goal_test,
-                             const holonomic_heuristic& h, attempts tries = every) {
+  }
+
+  /// One leg from `from` on lattices rooted at `root`, aimed at `target`, climbing the ladder's
+  /// rungs in `tries` until one does not run dry.
+  template <class Goal>
+  leg solve_leg(const domain_options& base, const pose2d& root, const pose2d& target,
+                const car_state& from, const Goal& goal_test, const holonomic_heuristic& h,
+                attempts tries = every) {
     leg out;
     for (int attempt = tries.first; attempt < tries.end; ++attempt) {
-      if (proven_apart() || (attempt >= medium.first && ask_reachability())) {
+      const rung& r = ladder[attempt];
+      if (proven_apart() || (r.finer() && ask_reachability())) {
         out.result.status = status::no_solution;
         break;
       }
-      domain_options opts = base;
-      if (attempt == coarse.first + 1 || attempt == fine.first + 1) opts.lattice_shift = 0.5;
-      const bool finer = attempt >= medium.first;
-      if (attempt == medium.first) {
-        opts.xy_resolution /= 2;
-        opts.heading_bins *= 2;
-      } else if (finer) {
-        opts.tight_room = o.tight_room;
-        opts.analytic_radius = std::numeric_limits<double>::infinity();
-      }
-      out.domain.emplace(v, checker, root, target, o.sample_step, opts);
+      out.domain.emplace(v_, checker_, root, target, o_.sample_step, options_for(r, base, o_));
       const std::uint64_t left = expansions_left();
-      const std::uint64_t budget = finer ? std::min(left, o.tight_expansions) : left;
-      out.started_ms = std::chrono::duration<double, std::milli>(clock_type::now() - t0).count();
-      out.result = run_leg(*out.domain, from, goal_test, h, o, deadline, budget, hooks);
-      add_stats(result.kpis, out.result.stats);
-      auto& r = out.result;
+      const std::uint64_t budget = r.finer() ? std::min(left, o_.tight_expansions) : left;
+      out.started_ms = elapsed_ms();
+      out.result = run_leg(*out.domain, from, goal_test, h, o_, deadline_, budget, hooks_);
+      add_stats(result_.kpis, out.result.stats);
+      auto& s = out.result;
       if (proven_apart()) { // asked during the search, which it then cancelled
-        r.status = status::no_solution;
-        r.stats.stopped_by = stop_reason::none;
+        s.status = status::no_solution;
+        s.stats.stopped_by = stop_reason::none;
         break;
       }
-      if (finer && r.status == status::stopped &&
-          r.stats.stopped_by == stop_reason::expansion_limit && budget < left) {
-        r.status = status::no_solution;
+      if (r.finer() && s.status == status::stopped &&
+          s.stats.stopped_by == stop_reason::expansion_limit && budget < left) {
+        s.status = status::no_solution;
         out.cut = true;
       }
-      if (r.status != status::no_solution) break;
+      if (s.status != status::no_solution) break;
     }
     // Every attempt failed, but one only for want of expansions: the plan stopped, unproven.
     if (out.cut) unproven(out.result);
     return out;
-  };
-  // A leg that found nothing on its lattices, whether they ran dry or a finer one's share ran out.
-  const auto ran_dry = [](const leg& l) {
-    return l.result.status == status::no_solution || (l.cut && l.result.status == status::stopped);
-  };
+  }
 
-  // A short search on the coarse lattice, pocket_probe_expansions at most: from a pose in a
-  // pocket that lattice cannot leave, it runs dry within a few expansions. A probe borrows the
-  // goal's 2D table (a table of its own would cost a Dijkstra on every plan): it only orders a
-  // search whose question is whether it runs dry.
-  const auto probe = [&](const domain_options& opts, const pose2d& root, const pose2d& target,
-                         const car_state& from) {
+  /// A short search on the coarse lattice, pocket_probe_expansions at most: from a pose in a
+  /// pocket that lattice cannot leave, it runs dry within a few expansions. A probe borrows the
+  /// goal's 2D table (a table of its own would cost a Dijkstra on every plan): it only orders a
+  /// search whose question is whether it runs dry.
+  leg probe(const domain_options& opts, const pose2d& root, const pose2d& target,
+            const car_state& from) {
     leg out;
-    out.domain.emplace(v, checker, root, target, o.sample_step, opts);
-    out.result = run_leg(*out.domain, from, is_goal, h_goal, o, deadline,
-                         std::min(expansions_left(), o.pocket_probe_expansions),
-                         leg_hooks{.cancel = o.cancel,
-                                   .origin = lot.origin,
-                                   .telemetry = telemetry});
-    add_stats(result.kpis, out.result.stats);
+    out.domain.emplace(v_, checker_, root, target, o_.sample_step, opts);
+    out.result = run_leg(*out.domain, from, is_goal, *h_goal_, o_, deadline_,
+                         std::min(expansions_left(), o_.pocket_probe_expansions),
+                         leg_hooks{.cancel = o_.cancel, .origin = lot_.origin, .telemetry = telemetry()});
+    add_stats(result_.kpis, out.result.stats);
     return out;
-  };
-  // The one search, forward from the start with every retry, ends the plan.
-  const auto plan_forward = [&] {
-    const leg only = solve_leg(o.domain, start_pose, goal_pose, start, is_goal, h_goal);
+  }
+
+  static bool is_goal(const car_state& c) { return c.analytic; }
+
+  /// One way. A goal in a pocket that the coarse lattice cannot leave (a slot with centimetres to
+  /// spare) is reached only by a long wiggle, which a forward search finds only by exhausting the
+  /// open lot first. A short backward probe on the coarse lattice tells: in such a pocket it runs
+  /// dry within a few expansions. The one search then runs from the goal to the start,
+  /// time-reversed, the way a car leaves such a slot, and its path is driven back.
+  plan_result plan_one_way() {
+    if (probe(back_opts_, goal_pose_, start_pose_, goal_state_).result.status != status::no_solution)
+      return plan_forward();
+    const holonomic_heuristic h_start(env_.axle_cells(), start_pose_);
+    const leg back = solve_leg(back_opts_, goal_pose_, start_pose_, goal_state_, is_goal, h_start);
+    if (!back.result.solved()) return fail(back.result);
+    take_solutions(back);
+    result_.path.emplace_back(start_pose_, 0);
+    append_reversed(back);
+    return finish("solved");
+  }
+
+  /// The one search, forward from the start with every retry, ends the plan.
+  plan_result plan_forward() {
+    const leg only = solve_leg(o_.domain, start_pose_, goal_pose_, start_, is_goal, *h_goal_);
     if (!only.result.solved()) return fail(only.result);
     take_solutions(only);
-    result.path = sample_states(*only.domain, only.result.path, o.sample_step);
+    result_.path = sample_states(*only.domain, only.result.path, o_.sample_step);
     return finish("solved");
-  };
+  }
 
-  // A backward leg searches time-reversed from `root` toward `target`; a join within d_fw2 of
-  // the target (an analytic shot, aimed at it) ends it.
-  domain_options back_opts = o.domain;
-  back_opts.time_reversed = true;
-  back_opts.analytic_radius = o.d_fw2;
-  const car_state goal_state{goal_pose.x, goal_pose.y, goal_pose.theta, 0, 0, false, 0};
-  // Appends the samples of a backward leg, driven in forward time: reversed, directions flipped.
-  const auto append_reversed = [&](const leg& back) {
-    const auto b = sample_states(*back.domain, back.result.path, o.sample_step);
+  /// Algorithm 1: forward to within d_fw1 of the goal, and within d_fw1_route of it along the 2D
+  /// route (or straight onto it), then backward from the goal to join the forward end.
+  plan_result plan_both_ways() {
+    const auto near_goal = [&](const car_state& c) {
+      return c.analytic || (std::hypot(c.x - goal_pose_.x, c.y - goal_pose_.y) <= o_.d_fw1 &&
+                            (*h_goal_)(c) <= o_.d_fw1_route);
+    };
+    const leg fwd = solve_leg(o_.domain, start_pose_, goal_pose_, start_, near_goal, *h_goal_);
+    if (!fwd.result.solved()) return fail(fwd.result);
+    auto fwd_samples = sample_states(*fwd.domain, fwd.result.path, o_.sample_step);
+    if (fwd.result.path.back().analytic) {
+      result_.path = std::move(fwd_samples);
+      return finish("solved");
+    }
+    if (fwd.result.path.size() == 1 && checker_.clearance(start_pose_) < checker_.disk_radius()) {
+      // The start is near the goal already, so the backward leg would have to reach the start
+      // itself; when the start is in a pocket that the coarse lattice cannot enter, that leg
+      // explores the whole lot first (the mirror of the one-way probe's case). So a start in a
+      // tight spot (the covering disks reach obstacles) gets a short forward probe on the coarse
+      // lattice: it runs dry in such a pocket, and then the one search runs forward from the
+      // start, with the fine retry that wiggles out. A probe that solves is the plan.
+      const leg tried = probe(o_.domain, start_pose_, goal_pose_, start_);
+      if (tried.result.solved()) {
+        result_.path = sample_states(*tried.domain, tried.result.path, o_.sample_step);
+        return finish("solved");
+      }
+      if (tried.result.status == status::no_solution) return plan_forward();
+    }
+    return join_backward(fwd.result.path.back(), std::move(fwd_samples));
+  }
+
+  /// Algorithm 1's backward leg, from the goal toward the forward end. Within d_fw2 of it, every
+  /// expansion tries to join the two with a collision-free Reeds-Shepp curve (the backward
+  /// domain's analytic shot, aimed at the forward end); a failed join is retried from the next
+  /// state expanded. Where it cannot join, the plan finishes forwards from the forward end
+  /// instead, where analytic shots into the goal may still succeed.
+  plan_result join_backward(const car_state& fwd_end, std::vector<std::pair<pose2d, int>> fwd_samples) {
+    const holonomic_heuristic h_fwd_end(env_.axle_cells(), fwd_end.pose());
+    const auto backward = [&](attempts tries) {
+      return solve_leg(back_opts_, goal_pose_, fwd_end.pose(), goal_state_, is_goal, h_fwd_end, tries);
+    };
+    const auto forward_rest = [&](attempts tries) {
+      return solve_leg(o_.domain, start_pose_, goal_pose_, fwd_end, is_goal, *h_goal_, tries);
+    };
+    const auto finish_forward = [&](leg rest, bool cut) {
+      if (cut) unproven(rest.result);
+      if (!rest.result.solved()) return fail(rest.result);
+      auto more = sample_states(*rest.domain, rest.result.path, o_.sample_step);
+      result_.path = std::move(fwd_samples);
+      result_.path.insert(result_.path.end(), more.begin() + 1, more.end());
+      return finish("solved");
+    };
+    leg back = backward(coarse);
+    // The coarse lattice cannot join. When it ran dry at once, the goal sits in a pocket that
+    // only a finer lattice leaves (a slot with centimetres to spare), so the backward leg goes on
+    // with the finer levels first. When it ran dry only after searching the neighbourhood (a lane
+    // too narrow for the coarse lattice's turns), each level is tried forwards from the forward
+    // end, with shots into the goal, before the backward leg takes the next finer one: a coarser
+    // level is far cheaper when it succeeds.
+    const bool pocket = back.result.stats.expansions <= o_.pocket_probe_expansions;
+    std::size_t forward_levels = 0; // levels already tried forwards
+    bool cut = back.cut;            // some attempt ran out of its share: running dry then proves nothing
+    for (std::size_t level = 1; level < std::size(levels) && ran_dry(back); ++level) {
+      if (!pocket) {
+        leg rest = forward_rest(levels[level - 1]);
+        forward_levels = level;
+        if (!ran_dry(rest)) return finish_forward(std::move(rest), false);
+        cut = cut || rest.cut;
+      }
+      back = backward(levels[level]);
+      cut = cut || back.cut;
+    }
+    // The goal's neighbourhood cannot be left backwards at all, or not within the finer shares.
+    if (ran_dry(back)) return finish_forward(forward_rest({levels[forward_levels].first, every.end}), cut);
+    if (!back.result.solved()) return fail(back.result);
+    result_.path = std::move(fwd_samples);
+    append_reversed(back);
+    return finish("solved");
+  }
+
+  /// An anytime plan (one leg, from the start or from the goal) lists the solving leg's
+  /// solutions, timed from the plan's start, and says what ended their improvement.
+  void take_solutions(const leg& l) {
+    for (auto s : l.result.solutions) {
+      s.time_ms += l.started_ms;
+      result_.solutions.push_back(s);
+    }
+    if (o_.anytime) result_.stopped_by = reason_name(l.result.stats.stopped_by);
+  }
+  static std::string reason_name(stop_reason r) { return std::string(mhs::to_string(r)); }
+
+  /// Appends the samples of a backward leg, driven in forward time: reversed, directions flipped.
+  void append_reversed(const leg& back) {
+    const auto b = sample_states(*back.domain, back.result.path, o_.sample_step);
     for (std::size_t i = b.size(); i-- > 1;)
-      result.path.emplace_back(b[i - 1].first, -b[i].second);
-  };
-
-  if (!o.bidirectional) {
-    // A goal in a pocket that the coarse lattice cannot leave (a slot with centimetres to
-    // spare) is reached only by a long wiggle, which a forward search finds only by exhausting
-    // the open lot first. A short backward probe on the coarse lattice tells: in such a pocket
-    // it runs dry within a few expansions. The one search then runs from the goal to the start,
-    // time-reversed, the way a car leaves such a slot, and its path is driven back.
-    if (probe(back_opts, goal_pose, start_pose, goal_state).result.status == status::no_solution) {
-      const holonomic_heuristic h_start(env.axle_cells(), start_pose);
-      const leg back = solve_leg(back_opts, goal_pose, start_pose, goal_state, is_goal, h_start);
-      if (!back.result.solved()) return fail(back.result);
-      take_solutions(back);
-      result.path.emplace_back(start_pose, 0);
-      append_reversed(back);
-      return finish("solved");
-    }
-    return plan_forward();
+      result_.path.emplace_back(b[i - 1].first, -b[i].second);
   }
 
-  // Algorithm 1: forward to within d_fw1 of the goal, and within d_fw1_route of it along the 2D
-  // route (or straight onto it) ...
-  const auto near_goal = [&](const car_state& c) {
-    return c.analytic || (std::hypot(c.x - goal_pose.x, c.y - goal_pose.y) <= o.d_fw1 &&
-                          h_goal(c) <= o.d_fw1_route);
-  };
-  const leg fwd = solve_leg(o.domain, start_pose, goal_pose, start, near_goal, h_goal);
-  if (!fwd.result.solved()) return fail(fwd.result);
-  auto fwd_samples = sample_states(*fwd.domain, fwd.result.path, o.sample_step);
-  const car_state fwd_end = fwd.result.path.back();
-  if (fwd_end.analytic) {
-    result.path = std::move(fwd_samples);
-    return finish("solved");
+  /// A search that did not solve ends the plan with its status and the reason it stopped.
+  plan_result fail(const search_result<car_state, double>& r) {
+    result_.stopped_by = reason_name(r.stats.stopped_by);
+    return finish(status_name(r.status));
   }
-  if (fwd.result.path.size() == 1 && checker.clearance(start_pose) < checker.disk_radius()) {
-    // The start is near the goal already, so the backward leg would have to reach the start
-    // itself; when the start is in a pocket that the coarse lattice cannot enter, that leg
-    // explores the whole lot first (the mirror of the unidirectional probe's case). So a start
-    // in a tight spot (the covering disks reach obstacles) gets a short forward probe on the
-    // coarse lattice: it runs dry in such a pocket, and then the one search runs forward from
-    // the start, with the fine retry that wiggles out. A probe that solves is the plan.
-    const leg tried = probe(o.domain, start_pose, goal_pose, start);
-    if (tried.result.solved()) {
-      result.path = sample_states(*tried.domain, tried.result.path, o.sample_step);
-      return finish("solved");
+
+  /// Ends the plan: the shortcut (priced in forward time, by the forward domain's rule), the KPIs
+  /// from the samples themselves, as a checker would measure them, and the file's coordinates.
+  plan_result finish(std::string st) {
+    result_.status = std::move(st);
+    if (result_.status == "no_solution" && proven_apart()) result_.proof = "footprint";
+    auto& path = result_.path;
+    if (o_.shortcut && result_.status == "solved") {
+      const hybrid_domain forward(v_, checker_, start_pose_, goal_pose_, o_.sample_step, o_.domain);
+      shortcut(forward, path, o_.sample_step);
     }
-    if (tried.result.status == status::no_solution) return plan_forward();
-  }
-  // ... then backward from the goal toward the forward end. Within d_fw2 of it, every expansion
-  // tries to join the two with a collision-free Reeds-Shepp curve (the backward domain's analytic
-  // shot, aimed at the forward end); a failed join is retried from the next state expanded.
-  const holonomic_heuristic h_fwd_end(env.axle_cells(), fwd_end.pose());
-  // Where the backward leg cannot join, the plan finishes forwards from the forward end
-  // instead, where analytic shots into the goal may still succeed.
-  const auto finish_forward = [&](const leg& rest) {
-    if (!rest.result.solved()) return fail(rest.result);
-    auto more = sample_states(*rest.domain, rest.result.path, o.sample_step);
-    result.path = std::move(fwd_samples);
-    result.path.insert(result.path.end(), more.begin() + 1, more.end());
-    return finish("solved");
-  };
-  const auto forward_rest = [&](attempts tries) {
-    return solve_leg(o.domain, start_pose, goal_pose, fwd_end, is_goal, h_goal, tries);
-  };
-  leg back =
-      solve_leg(back_opts, goal_pose, fwd_end.pose(), goal_state, is_goal, h_fwd_end, coarse);
-  // The coarse lattice cannot join. When it ran dry at once, the goal sits in a pocket that only
-  // a finer lattice leaves (a slot with centimetres to spare), so the backward leg goes on with
-  // the finer levels first. When it ran dry only after searching the neighbourhood (a lane too
-  // narrow for the coarse lattice's turns), each level is tried forwards from the forward end,
-  // with shots into the goal, before the backward leg takes the next finer one: a coarser level
-  // is far cheaper when it succeeds.
-  const bool pocket = back.result.stats.expansions <= o.pocket_probe_expansions;
-  std::size_t forward_levels = 0; // levels already tried forwards
-  bool cut = back.cut; // some attempt ran out of its share: running dry then proves nothing
-  for (std::size_t level = 1; level < std::size(levels) && ran_dry(back); ++level) {
-    if (!pocket) {
-      const leg rest = forward_rest(levels[level - 1]);
-      forward_levels = level;
-      if (!ran_dry(rest)) return finish_forward(rest);
-      cut = cut || rest.cut;
+    int last = 0;
+    for (std::size_t i = 1; i < path.size(); ++i) {
+      const auto& [p, dir] = path[i];
+      const auto& q = path[i - 1].first;
+      const double ds = std::hypot(p.x - q.x, p.y - q.y);
+      result_.kpis.path_length_m += ds;
+      if (dir < 0) result_.kpis.reverse_length_m += ds;
+      if (ds > 1e-9) {
+        if (last != 0 && dir != last) ++result_.kpis.direction_changes;
+        last = dir;
+      }
     }
-    back = solve_leg(back_opts, goal_pose, fwd_end.pose(), goal_state, is_goal, h_fwd_end,
-                     levels[level]);
-    cut = cut || back.cut;
+    if (!path.empty()) {
+      path.front().second = path.size() > 1 ? path[1].second : 1;
+      for (auto& [p, dir] : path)
+        p = lot_.to_file(p);
+    }
+    for (auto& p : result_.expanded)
+      p = lot_.to_file(p);
+    result_.kpis.time_ms = elapsed_ms();
+    return std::move(result_);
   }
-  // The goal's neighbourhood cannot be left backwards at all, or not within the finer shares.
-  if (ran_dry(back)) {
-    leg rest = forward_rest({levels[forward_levels].first, every.end});
-    if (cut) unproven(rest.result);
-    return finish_forward(rest);
-  }
-  if (!back.result.solved()) return fail(back.result);
-  result.path = std::move(fwd_samples);
-  append_reversed(back);
-  return finish("solved");
-}
+
+  const environment& env_;
+  const vehicle& v_;
+  const collision_checker& checker_;
+  const scenario& lot_;
+  const plan_options& o_;
+  const pose2d start_pose_, goal_pose_;
+  const clock_type::time_point t0_, deadline_;
+  const car_state start_, goal_state_;
+  domain_options back_opts_;
+  plan_result result_;
+  std::optional<holonomic_heuristic> h_goal_;
+  std::optional<reachability> reach_;
+  std::optional<telemetry_recorder<hybrid_domain::key_type>> recorder_;
+  leg_hooks hooks_;
+};
 
 } // namespace
 
@@ -648,14 +709,14 @@ plan_result plan(const environment& env, const pose2d& start, const pose2d& goal
   const auto local = [&](const pose2d& p) {
     return pose2d{p.x - origin.x, p.y - origin.y, p.theta};
   };
-  return plan_in(env, local(start), local(goal), o, t0);
+  return plan_strategy(env, local(start), local(goal), o, t0).run();
 }
 
 plan_result plan(const scenario& s, const vehicle& v, const plan_options& o, const map_options& m) {
   check_plan_options(o);
   const auto t0 = clock_type::now();
   const environment env(s, v, m);
-  return plan_in(env, s.start, s.goal, o, t0);
+  return plan_strategy(env, s.start, s.goal, o, t0).run();
 }
 
 } // namespace mhs::parking
