@@ -9,9 +9,11 @@
 // between the two ends.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <limits>
 #include <optional>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -58,6 +60,145 @@ struct bidirectional_options {
   stop_condition stop{};
 };
 
+namespace detail {
+
+/// Bidirectional search in named stages: seed both sides, expand the side with the smaller open
+/// list until mu <= the larger of the two least keys, then assemble the path through the best
+/// join.
+template <class P, class B, class HF, class HB, class Connector, class Visitor>
+class bidirectional_engine {
+public:
+  using state = typename P::state_type;
+  using cost = typename P::cost_type;
+
+  bidirectional_engine(const P& forward, const B& backward, const HF& h_forward,
+                       const HB& h_backward, const Connector& connector,
+                       const bidirectional_options& o, Visitor& visitor)
+      : fwd_{forward, h_forward, node_table<P, 1>(forward)},
+        bwd_{backward, h_backward, node_table<B, 1>(backward)}, connector_(connector),
+        visitor_(visitor), watch_(o.stop), w_(o.weight) {
+    result_.stats.expansions_per_queue.assign(2, 0);
+  }
+
+  search_result<state, cost> run(const state& start, const state& goal) {
+    seed(fwd_, start);
+    try_join(false, seed(bwd_, goal));
+    result_.status = search();
+    if (result_.status == status::solved) assemble_path();
+    const std::size_t nodes = fwd_.table.size() + bwd_.table.size();
+    result_.stats.nodes = nodes;
+    result_.stats.peak_memory_bytes = memory_bytes();
+    result_.stats.time_ms = watch_.elapsed_ms();
+    return std::move(result_);
+  }
+
+private:
+  /// One side: its problem, heuristic, nodes and open list.
+  template <class Problem, class H> struct side {
+    const Problem& problem;
+    const H& h;
+    node_table<Problem, 1> table;
+    open_list<> open{};
+  };
+
+  std::size_t memory_bytes() const {
+    return fwd_.table.size() * node_table<P, 1>::bytes_per_node +
+           bwd_.table.size() * node_table<B, 1>::bytes_per_node;
+  }
+
+  /// Expands the side with the smaller open list until the best join is proven.
+  status search() {
+    for (;;) {
+      if (mu_ <= std::max(fwd_.open.min_key(), bwd_.open.min_key())) return status::solved;
+      if (fwd_.open.empty() || bwd_.open.empty())
+        return mu_ < std::numeric_limits<double>::infinity() ? status::solved : status::no_solution;
+      if (should_stop(watch_, result_.stats, fwd_.table.size() + bwd_.table.size(), memory_bytes()))
+        return status::stopped;
+      if (fwd_.open.size() <= bwd_.open.size())
+        step(fwd_, true);
+      else
+        step(bwd_, false);
+    }
+  }
+
+  template <class Side> node_index seed(Side& side, const state& s) {
+    const auto eval_h = [&](const state& x, auto& hv) { hv[0] = static_cast<cost>(side.h(x)); };
+    const auto r = relax<false>(side.table, side.problem.key(s), s, cost{}, no_node, eval_h);
+    side.open.push_or_update(r.node, w_ * static_cast<double>(side.table[r.node].h[0]), 0.0);
+    return r.node;
+  }
+
+  /// One expansion on one side (its open list is not empty).
+  template <class Side> void step(Side& side, bool is_forward) {
+    const auto eval_h = [&](const state& s, auto& hv) { hv[0] = static_cast<cost>(side.h(s)); };
+    const node_index cur = side.open.pop();
+    ++result_.stats.iterations;
+    // Plain variables, not a structured binding: the successor lambda captures them.
+    const auto expanded = begin_expansion(side.table, cur, result_.stats, is_forward ? 0 : 1, visitor_);
+    const auto& s = expanded.first;
+    const auto g = expanded.second;
+    side.problem.successors(s, [&](const state& next, cost c) {
+      const auto r = offer_successor<false>(side.problem, side.table, cur, g, next, c,
+                                            result_.stats, visitor_, eval_h);
+      if (!r.improved) return;
+      const auto& n = side.table[r.node];
+      side.open.push_or_update(r.node, static_cast<double>(n.g) + w_ * static_cast<double>(n.h[0]),
+                               static_cast<double>(n.g));
+      try_join(is_forward, r.node);
+    });
+  }
+
+  /// Tries to join node i of one side with the other side's nodes that the connector proposes.
+  void try_join(bool from_forward, node_index i) {
+    const state& s = from_forward ? fwd_.table[i].state : bwd_.table[i].state;
+    const cost g = from_forward ? fwd_.table[i].g : bwd_.table[i].g;
+    connector_.for_each_near(s, [&](const typename P::key_type& k) {
+      const node_index j = from_forward ? bwd_.table.find(k) : fwd_.table.find(k);
+      if (j == no_node) return;
+      const state& t = from_forward ? bwd_.table[j].state : fwd_.table[j].state;
+      const cost gt = from_forward ? bwd_.table[j].g : fwd_.table[j].g;
+      if (static_cast<double>(g) + static_cast<double>(gt) >= mu_) return;
+      auto joined = from_forward ? connector_.join(s, t) : connector_.join(t, s);
+      if (!joined) return;
+      const double total = static_cast<double>(g + gt + joined->cost);
+      if (total >= mu_) return;
+      mu_ = total;
+      meet_fwd_ = from_forward ? i : j;
+      meet_bwd_ = from_forward ? j : i;
+      meet_join_ = std::move(*joined);
+      notify_goal(visitor_, from_forward ? s : t, static_cast<cost>(total));
+    });
+  }
+
+  /// The forward half to the meeting state, the connector's bridge, the backward half reversed.
+  void assemble_path() {
+    auto& path = result_.path;
+    path = path_to(fwd_.table, meet_fwd_);
+    path.insert(path.end(), meet_join_.bridge.begin(), meet_join_.bridge.end());
+    std::vector<state> back = path_to(bwd_.table, meet_bwd_);
+    // With an exact join the meeting state is on both halves: keep it once.
+    if (meet_join_.bridge.empty() && !back.empty() && !path.empty() &&
+        fwd_.problem.key(back.back()) == fwd_.problem.key(path.back()))
+      back.pop_back();
+    path.insert(path.end(), back.rbegin(), back.rend());
+    result_.cost =
+        static_cast<cost>(fwd_.table[meet_fwd_].g + bwd_.table[meet_bwd_].g + meet_join_.cost);
+  }
+
+  side<P, HF> fwd_;
+  side<B, HB> bwd_;
+  const Connector& connector_;
+  Visitor& visitor_;
+  stop_watch watch_;
+  double w_;
+  search_result<state, cost> result_;
+  double mu_ = std::numeric_limits<double>::infinity(); ///< the best joined cost
+  node_index meet_fwd_ = no_node, meet_bwd_ = no_node;
+  join_result<state, cost> meet_join_;
+};
+
+} // namespace detail
+
 /// Bidirectional search. `backward` must generate predecessors of the forward problem (for an
 /// undirected problem, pass the same object twice). stats.expansions_per_queue = {forward,
 /// backward}.
@@ -77,112 +218,9 @@ bidirectional_search(const P& forward, const B& backward, const typename P::stat
   static_assert(connector_for<Connector, P>,
                 "mhs: the connector needs for_each_near(state, f(key)) and "
                 "join(state, state) -> optional<join_result>");
-  using state = typename P::state_type;
-  using cost = typename P::cost_type;
-
-  search_result<state, cost> result;
-  result.stats.expansions_per_queue.assign(2, 0);
-  stop_watch watch(options.stop);
-  node_table<P, 1> fwd_table(forward);
-  node_table<B, 1> bwd_table(backward);
-  open_list<> fwd_open, bwd_open;
-  const double w = options.weight;
-
-  double mu = std::numeric_limits<double>::infinity();
-  node_index meet_fwd = no_node, meet_bwd = no_node;
-  join_result<state, cost> meet_join;
-
-  // Tries to join node i of one side with the other side's nodes that the connector proposes.
-  const auto try_join = [&](bool from_forward, node_index i) {
-    const state& s = from_forward ? fwd_table[i].state : bwd_table[i].state;
-    const cost g = from_forward ? fwd_table[i].g : bwd_table[i].g;
-    connector.for_each_near(s, [&](const typename P::key_type& k) {
-      const node_index j = from_forward ? bwd_table.find(k) : fwd_table.find(k);
-      if (j == no_node) return;
-      const state& t = from_forward ? bwd_table[j].state : fwd_table[j].state;
-      const cost gt = from_forward ? bwd_table[j].g : fwd_table[j].g;
-      if (static_cast<double>(g) + static_cast<double>(gt) >= mu) return;
-      auto joined = from_forward ? connector.join(s, t) : connector.join(t, s);
-      if (!joined) return;
-      const double total = static_cast<double>(g + gt + joined->cost);
-      if (total >= mu) return;
-      mu = total;
-      meet_fwd = from_forward ? i : j;
-      meet_bwd = from_forward ? j : i;
-      meet_join = std::move(*joined);
-      detail::notify_goal(visitor, from_forward ? s : t, static_cast<cost>(total));
-    });
-  };
-
-  // One expansion on one side (its open list is not empty).
-  const auto step = [&](auto& problem, auto& table, auto& open, const auto& h, bool is_forward) {
-    const auto eval_h = [&](const state& s, auto& hv) { hv[0] = static_cast<cost>(h(s)); };
-    const node_index cur = open.pop();
-    ++result.stats.iterations;
-    // Plain variables, not a structured binding: the successor lambda captures them.
-    const auto expanded =
-        detail::begin_expansion(table, cur, result.stats, is_forward ? 0 : 1, visitor);
-    const auto& s = expanded.first;
-    const auto g = expanded.second;
-    problem.successors(s, [&](const state& next, cost c) {
-      const auto r = detail::offer_successor<false>(problem, table, cur, g, next, c, result.stats,
-                                                    visitor, eval_h);
-      if (!r.improved) return;
-      const auto& n = table[r.node];
-      open.push_or_update(r.node, static_cast<double>(n.g) + w * static_cast<double>(n.h[0]),
-                          static_cast<double>(n.g));
-      try_join(is_forward, r.node);
-    });
-  };
-
-  const auto seed = [&](auto& problem, auto& table, auto& open, const auto& h, const state& s) {
-    const auto eval_h = [&](const state& x, auto& hv) { hv[0] = static_cast<cost>(h(x)); };
-    const auto r = detail::relax<false>(table, problem.key(s), s, cost{}, no_node, eval_h);
-    open.push_or_update(r.node, w * static_cast<double>(table[r.node].h[0]), 0.0);
-    return r.node;
-  };
-  seed(forward, fwd_table, fwd_open, h_forward, start);
-  const node_index b0 = seed(backward, bwd_table, bwd_open, h_backward, goal);
-  try_join(false, b0);
-
-  for (;;) {
-    if (mu <= std::max(fwd_open.min_key(), bwd_open.min_key())) {
-      result.status = status::solved;
-      break;
-    }
-    if (fwd_open.empty() || bwd_open.empty()) {
-      result.status =
-          mu < std::numeric_limits<double>::infinity() ? status::solved : status::no_solution;
-      break;
-    }
-    if (should_stop(watch, result.stats, fwd_table.size() + bwd_table.size(),
-                    fwd_table.size() * decltype(fwd_table)::bytes_per_node +
-                        bwd_table.size() * decltype(bwd_table)::bytes_per_node)) {
-      result.status = status::stopped;
-      break;
-    }
-    if (fwd_open.size() <= bwd_open.size())
-      step(forward, fwd_table, fwd_open, h_forward, true);
-    else
-      step(backward, bwd_table, bwd_open, h_backward, false);
-  }
-
-  if (result.status == status::solved) {
-    result.path = path_to(fwd_table, meet_fwd);
-    result.path.insert(result.path.end(), meet_join.bridge.begin(), meet_join.bridge.end());
-    std::vector<state> back = path_to(bwd_table, meet_bwd);
-    // With an exact join the meeting state is on both halves: keep it once.
-    if (meet_join.bridge.empty() && !back.empty() && !result.path.empty() &&
-        forward.key(back.back()) == forward.key(result.path.back()))
-      back.pop_back();
-    result.path.insert(result.path.end(), back.rbegin(), back.rend());
-    result.cost = static_cast<cost>(fwd_table[meet_fwd].g + bwd_table[meet_bwd].g + meet_join.cost);
-  }
-  result.stats.nodes = fwd_table.size() + bwd_table.size();
-  result.stats.peak_memory_bytes = fwd_table.size() * decltype(fwd_table)::bytes_per_node +
-                                   bwd_table.size() * decltype(bwd_table)::bytes_per_node;
-  result.stats.time_ms = watch.elapsed_ms();
-  return result;
+  detail::bidirectional_engine<P, B, HF, HB, Connector, std::remove_reference_t<Visitor>> engine(
+      forward, backward, h_forward, h_backward, connector, options, visitor);
+  return engine.run(start, goal);
 }
 
 } // namespace mhs
