@@ -16,6 +16,7 @@
 #include "mhs/parking/hybrid_domain.hpp"
 #include "mhs/parking/occupancy.hpp"
 #include "mhs/parking/planner.hpp"
+#include "mhs/parking/report.hpp"
 #include "mhs/parking/scenario.hpp"
 #include "mhs/parking/vehicle.hpp"
 #include "plan_verifier.hpp"
@@ -594,3 +595,31 @@ TEST(Determinism, SamePlanTwice) {
 }
 
 } // namespace
+
+// The picture reads at a glance: its title fits the picture and rounds to a tenth, and a legend
+// names the start, the goal, both directions of travel and each queue's expanded states.
+TEST(Picture, TitleFitsAndRoundsAndTheLegendNamesWhatIsDrawn) {
+  const vehicle v = tpcap_vehicle();
+  const auto s = load_tpcap(case_path(1));
+  plan_options o;
+  o.record_expansions = true;
+  const auto r = plan(s, v, o);
+  ASSERT_EQ(r.status, "solved");
+  const std::string svg = plan_svg(r, s, v, true);
+  const auto title_at = svg.find("<text");
+  const std::string title = svg.substr(svg.find('>', title_at) + 1,
+                                       svg.find("</text>", title_at) - svg.find('>', title_at) - 1);
+  EXPECT_NE(title.find("solved"), std::string::npos) << title;
+  // No number in it carries more than one decimal.
+  const auto digit = [&](std::size_t i) {
+    return i < title.size() && std::isdigit(static_cast<unsigned char>(title[i]));
+  };
+  for (std::size_t i = title.find('.'); i != std::string::npos; i = title.find('.', i + 1)) {
+    EXPECT_FALSE(digit(i + 1) && digit(i + 2)) << title;
+  }
+  const double width = std::stod(svg.substr(svg.find("width=\"") + 7));
+  EXPECT_LE(6.5 * static_cast<double>(title.size()), width) << title;
+  for (const char* label : {">start<", ">goal<", ">forward<", ">reverse<", ">obstacle<",
+                            ">expanded by the anchor<", ">expanded by queue 2<", " m</text>"})
+    EXPECT_NE(svg.find(label), std::string::npos) << label;
+}

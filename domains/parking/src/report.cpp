@@ -7,6 +7,7 @@
 
 #include "mhs/common/report_header.hpp"
 #include "mhs/parking/collision.hpp"
+#include "mhs/robot/svg_map.hpp"
 
 namespace mhs::parking {
 
@@ -49,29 +50,27 @@ const char* queue_colour(std::size_t q) {
 
 std::string plan_svg(const plan_result& r, const scenario& s, const vehicle& v,
                      bool show_expanded) {
-  // Everything is drawn in file coordinates, shifted by the case origin for a sane viewBox.
+  // Drawn in the lot's local frame (file coordinates less the case origin), 3 m round the lot.
   const auto local = [&](const pose2d& p) {
     return pose2d{p.x - s.origin.x, p.y - s.origin.y, p.theta};
   };
-  const bounding_box b = s.bounds();
-  const double x0 = b.x0 - 3, y0 = b.y0 - 3, x1 = b.x1 + 3, y1 = b.y1 + 3;
-  const double scale = 800.0 / std::max(x1 - x0, y1 - y0);
-  const auto X = [&](double x) { return (x - x0) * scale; };
-  const auto Y = [&](double y) { return (y1 - y) * scale; };
-  std::ostringstream o;
-  o.precision(5);
-  o << std::fixed;
-  o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << X(x1) << "' height='" << Y(y0)
-    << "' viewBox='0 0 " << X(x1) << ' ' << Y(y0)
-    << "'>\n<rect width='100%' height='100%' fill='white'/>\n";
-  const auto poly = [&](const auto& pts, const char* style) {
-    o << "<polygon points='";
-    for (const auto& q : pts)
-      o << X(q.x) << ',' << Y(q.y) << ' ';
-    o << "' style='" << style << "'/>\n";
+  const auto points = [](const auto& shape) {
+    std::vector<robot::point2> out;
+    for (const auto& q : shape)
+      out.push_back({q.x, q.y});
+    return out;
   };
+  const auto closed = [&](const auto& shape) {
+    auto out = points(shape);
+    out.push_back(out.front());
+    return out;
+  };
+  const bounding_box b = s.bounds();
+  robot::svg_canvas svg(b.x0 - 3, b.y0 - 3, b.x1 + 3, b.y1 + 3);
   for (const auto& p : s.obstacles)
-    poly(p, "fill:#888;stroke:#333;stroke-width:1");
+    svg.polygon(points(p), "#333", "#888");
+  std::vector<std::pair<std::string, std::string>> legend{
+      {"#2a7", "start"}, {"#a2c", "goal"}, {"#27c", "forward"}, {"#d33", "reverse"}, {"#888", "obstacle"}};
   if (show_expanded) {
     // Coloured by the queue that expanded each state, so the picture shows which heuristic
     // did the work where.
@@ -80,35 +79,39 @@ std::string plan_svg(const plan_result& r, const scenario& s, const vehicle& v,
       const auto p = local(r.expanded[i]);
       const std::size_t q = i < r.expanded_queues.size() ? r.expanded_queues[i] : 0;
       queues = std::max(queues, q + 1);
-      o << "<circle cx='" << X(p.x) << "' cy='" << Y(p.y) << "' r='1.5' fill='" << queue_colour(q)
-        << "' opacity='0.5'/>\n";
+      svg.body() << "<circle cx=\"" << svg.px(p.x) << "\" cy=\"" << svg.py(p.y)
+                 << "\" r=\"1.5\" fill=\"" << queue_colour(q) << "\" opacity=\"0.5\"/>\n";
     }
-    if (queues > 1)
-      for (std::size_t q = 0; q < queues; ++q)
-        o << "<text x='10' y='" << 40 + 14 * q << "' font-family='sans-serif' font-size='12' fill='"
-          << queue_colour(q) << "'>" << (q == 0 ? "expanded by the anchor" : "expanded by queue ")
-          << (q == 0 ? "" : std::to_string(q)) << "</text>\n";
+    for (std::size_t q = 0; q < queues; ++q)
+      legend.emplace_back(queue_colour(q), q == 0 ? std::string("expanded by the anchor")
+                                                  : "expanded by queue " + std::to_string(q));
   }
-  poly(footprint(v, s.start), "fill:none;stroke:#2a7;stroke-width:2");
-  poly(footprint(v, s.goal), "fill:none;stroke:#c22;stroke-width:2");
+  svg.polyline(closed(footprint(v, s.start)), "#2a7", 2);
+  svg.polyline(closed(footprint(v, s.goal)), "#a2c", 2);
+  // The path as one line per run of one direction, with the footprint every metre.
   double since = 1e9;
+  std::vector<robot::point2> run;
   for (std::size_t i = 1; i < r.path.size(); ++i) {
-    const auto a = local(r.path[i - 1].first), b = local(r.path[i].first);
-    o << "<line x1='" << X(a.x) << "' y1='" << Y(a.y) << "' x2='" << X(b.x) << "' y2='" << Y(b.y)
-      << "' stroke='" << (r.path[i].second < 0 ? "#d33" : "#27c") << "' stroke-width='2'/>\n";
-    since += std::hypot(b.x - a.x, b.y - a.y);
+    const auto a = local(r.path[i - 1].first), p = local(r.path[i].first);
+    const char* colour = r.path[i].second < 0 ? "#d33" : "#27c";
+    if (run.empty()) run.push_back({a.x, a.y});
+    run.push_back({p.x, p.y});
+    if (i + 1 == r.path.size() || r.path[i + 1].second != r.path[i].second) {
+      svg.polyline(run, colour, 2);
+      run.clear();
+    }
+    since += std::hypot(p.x - a.x, p.y - a.y);
     if (since >= 1.0) {
-      poly(footprint(v, b), r.path[i].second < 0
-                                ? "fill:none;stroke:#d33;stroke-width:0.5;opacity:0.6"
-                                : "fill:none;stroke:#27c;stroke-width:0.5;opacity:0.6");
+      svg.polyline(closed(footprint(v, p)), colour, 0.5);
       since = 0;
     }
   }
-  o << "<text x='10' y='20' font-family='sans-serif' font-size='14'>" << s.name << ": " << r.status
-    << ", " << r.kpis.path_length_m << " m, " << r.kpis.reverse_length_m << " m reverse, "
-    << r.kpis.direction_changes << " direction changes, " << r.kpis.expanded_states
-    << " expansions, " << r.kpis.time_ms << " ms</text>\n</svg>\n";
-  return o.str();
+  const std::string title = s.name + ": " + r.status + ", " + robot::rounded(r.kpis.path_length_m, 1) +
+                            " m (" + robot::rounded(r.kpis.reverse_length_m, 1) + " m reverse), " +
+                            std::to_string(r.kpis.direction_changes) + " direction changes, " +
+                            std::to_string(r.kpis.expanded_states) + " expansions, " +
+                            robot::rounded(r.kpis.time_ms, 1) + " ms";
+  return svg.finish(title, legend);
 }
 
 } // namespace mhs::parking

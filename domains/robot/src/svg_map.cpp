@@ -12,16 +12,27 @@ std::string rounded(double v, int decimals) {
   return s.str();
 }
 
+void svg_canvas::frame(double width_m, double height_m, double scale) {
+  width_m_ = width_m;
+  scale_ = scale;
+  w_ = width_m * scale_;
+  h_ = height_m * scale_;
+  body_ << std::fixed << std::setprecision(1);
+  body_ << "<rect x=\"0\" y=\"0\" width=\"" << w_ << "\" height=\"" << h_ << "\" fill=\"#ffffff\"/>\n";
+}
+
+svg_canvas::svg_canvas(double x0, double y0, double x1, double y1, double max_pixels)
+    : origin_x_(x0), origin_y_(y0) {
+  frame(x1 - x0, y1 - y0, max_pixels / std::max(x1 - x0, y1 - y0));
+}
+
 svg_canvas::svg_canvas(const costmap& m, std::uint8_t blocked_from, bool y_down, double max_pixels)
-    : map_(&m), y_down_(y_down) {
+    : origin_x_(m.origin_x), origin_y_(m.origin_y), y_down_(y_down) {
   const int longer = std::max(m.width, m.height);
   const int block = std::max(1, static_cast<int>(std::ceil(longer / max_pixels)));
   // Pixels per metre: the map at most max_pixels wide, a cell at most 12 pixels.
-  scale_ = std::min(max_pixels / (longer * m.cell_size), 12.0 / m.cell_size);
-  w_ = m.width * m.cell_size * scale_;
-  h_ = m.height * m.cell_size * scale_;
-  body_ << std::fixed << std::setprecision(1);
-  body_ << "<rect x=\"0\" y=\"0\" width=\"" << w_ << "\" height=\"" << h_ << "\" fill=\"#ffffff\"/>\n";
+  frame(m.width * m.cell_size, m.height * m.cell_size,
+        std::min(max_pixels / (longer * m.cell_size), 12.0 / m.cell_size));
   // Blocks of block x block cells; runs along each row become one subpath of their shade's
   // path (a few bytes a run, so a large map stays a small file).
   std::ostringstream shade_paths[2];
@@ -59,9 +70,9 @@ svg_canvas::svg_canvas(const costmap& m, std::uint8_t blocked_from, bool y_down,
       body_ << "<path fill=\"" << fills[k] << "\" d=\"" << shade_paths[k].str() << "\"/>\n";
 }
 
-double svg_canvas::px(double wx) const { return (wx - map_->origin_x) * scale_; }
+double svg_canvas::px(double wx) const { return (wx - origin_x_) * scale_; }
 double svg_canvas::py(double wy) const {
-  const double d = (wy - map_->origin_y) * scale_;
+  const double d = (wy - origin_y_) * scale_;
   return y_down_ ? d : h_ - d;
 }
 
@@ -103,7 +114,7 @@ std::string svg_canvas::finish(const std::string& title,
   s << "<text x=\"" << pad << "\" y=\"16\">" << t << "</text>\n";
   s << "<g transform=\"translate(" << pad << ',' << head << ")\">\n" << body_.str() << "</g>\n";
   // Scale bar: a round length near a fifth of the map's width.
-  const double target = map_->width * map_->cell_size / 5;
+  const double target = width_m_ / 5;
   const double p10 = std::pow(10.0, std::floor(std::log10(std::max(target, 1e-9))));
   const double len = target >= 5 * p10 ? 5 * p10 : target >= 2 * p10 ? 2 * p10 : p10;
   const double y0 = head + h_ + 14;

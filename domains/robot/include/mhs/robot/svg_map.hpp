@@ -1,7 +1,7 @@
-// Drawing a costmap and robot shapes into an SVG picture, shared by the robot domains: the map
-// scaled to at most `max_pixels` on its longer side (each drawn block is as dark as its worst
-// cell), world-to-picture coordinates, a title line, a legend and a scale bar. Numbers print
-// rounded to what a reader needs.
+// Drawing a costmap or a world box, and robot shapes, into an SVG picture, shared by every domain
+// that draws a plan (the car's too): the map scaled to at most `max_pixels` on its longer side
+// (each drawn block is as dark as its worst cell), world-to-picture coordinates, a title line, a
+// legend and a scale bar. Numbers print rounded to what a reader needs.
 #pragma once
 
 #include <sstream>
@@ -18,6 +18,8 @@ class svg_canvas {
 public:
   /// y_down: draw the map's row 0 at the top (files that list rows top down).
   svg_canvas(const costmap& m, std::uint8_t blocked_from, bool y_down, double max_pixels = 800);
+  /// An empty white world box [x0, x1] x [y0, y1] (metres, y up).
+  svg_canvas(double x0, double y0, double x1, double y1, double max_pixels = 800);
 
   double px(double wx) const;
   double py(double wy) const;
@@ -32,8 +34,11 @@ public:
   std::string finish(const std::string& title, const std::vector<std::pair<std::string, std::string>>& legend);
 
 private:
-  const costmap* map_;
-  bool y_down_;
+  /// The picture's size and scale for a world box of that size, and its white background.
+  void frame(double width_m, double height_m, double scale);
+
+  double origin_x_ = 0, origin_y_ = 0, width_m_ = 0;
+  bool y_down_ = false;
   double scale_ = 1, w_ = 0, h_ = 0;
   std::ostringstream body_;
 };
