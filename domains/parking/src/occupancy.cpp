@@ -9,7 +9,6 @@
 
 #include "mhs/common/input_error.hpp"
 #include "mhs/robot/distance_transform.hpp"
-#include "mhs/robot/swept_cells.hpp"
 
 namespace mhs::parking {
 
@@ -43,15 +42,40 @@ std::vector<std::uint8_t> occupancy_grid::passable() const {
 }
 
 void occupancy_grid::rasterise(const polygon& p) {
-  // Every cell whose closed square meets the polygon's closed region, by the robots' exact test.
-  std::vector<robot::point2> in_cells;
-  in_cells.reserve(p.size());
-  for (const point& q : p)
-    in_cells.push_back({(q.x - origin_.x) / res_, (q.y - origin_.y) / res_});
-  std::vector<robot::cell2> cells;
-  robot::polygon_cells_within(in_cells, 0.0, cells);
-  for (const robot::cell2 c : cells)
-    if (in_bounds(c.x, c.y)) occ_[static_cast<std::size_t>(c.y) * width_ + c.x] = 1;
+  const auto mark = [&](double x, double y) {
+    const int cx = cell_x(x), cy = cell_y(y);
+    if (in_bounds(cx, cy)) occ_[static_cast<std::size_t>(cy) * width_ + cx] = 1;
+  };
+  // Boundary: samples every quarter cell along each edge.
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const point a = p[i], b = p[(i + 1) % p.size()];
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    const int n = std::max(1, static_cast<int>(std::ceil(len / (0.25 * res_))));
+    for (int k = 0; k <= n; ++k)
+      mark(a.x + (b.x - a.x) * k / n, a.y + (b.y - a.y) * k / n);
+  }
+  // Interior: cell centres inside the polygon (even-odd scanline; works for any simple polygon).
+  double ymin = p[0].y, ymax = p[0].y;
+  for (const auto& q : p)
+    ymin = std::min(ymin, q.y), ymax = std::max(ymax, q.y);
+  const int cy0 = std::max(0, cell_y(ymin)), cy1 = std::min(height_ - 1, cell_y(ymax));
+  std::vector<double> xs;
+  for (int cy = cy0; cy <= cy1; ++cy) {
+    const double y = origin_.y + (cy + 0.5) * res_;
+    xs.clear();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const point a = p[i], b = p[(i + 1) % p.size()];
+      if ((a.y > y) != (b.y > y)) xs.push_back(a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y));
+    }
+    std::sort(xs.begin(), xs.end());
+    for (std::size_t i = 0; i + 1 < xs.size(); i += 2) {
+      const int c0 = std::max(0, static_cast<int>(std::ceil((xs[i] - origin_.x) / res_ - 0.5)));
+      const int c1 =
+          std::min(width_ - 1, static_cast<int>(std::floor((xs[i + 1] - origin_.x) / res_ - 0.5)));
+      for (int cx = c0; cx <= c1; ++cx)
+        occ_[static_cast<std::size_t>(cy) * width_ + cx] = 1;
+    }
+  }
 }
 
 void occupancy_grid::distance_transform() {

@@ -1,7 +1,7 @@
 // The planning region rasterised: an occupancy grid over the bounding box of the start, goal and
 // obstacles plus a margin, and its Euclidean distance transform (Felzenszwalb & Huttenlocher,
-// exact, O(cells)). A cell is occupied exactly when an obstacle polygon meets its closed square
-// (robot::polygon_cells_within, the robots' test), so distances are conservative within `slack()`.
+// exact, O(cells)). A cell is occupied when an obstacle polygon may touch it (its centre is inside,
+// or an edge sample falls in it), so distances are conservative within `slack()`.
 #pragma once
 
 #include <cstdint>
@@ -57,10 +57,8 @@ public:
   }
   double clearance_lower(point p) const { return clearance(p).lower; }
   /// The error of the raster for a lower bound: the point is up to half a cell diagonal from its
-  /// cell's centre, and the nearest obstacle point lies in an occupied cell (every cell that the
-  /// polygon meets is one), so within half a diagonal of that cell's centre. The eighth of a cell
-  /// on top is margin: without it the heuristic's raster (environment.cpp) keeps fewer cells
-  /// beside walls, and a narrow-lane lot expands 12% more states.
+  /// cell's centre, the nearest obstacle point up to half a diagonal plus half the edge-sampling
+  /// step from the centre of an occupied cell.
   double slack() const { return res_ * (2 * 0.7072 + 0.125); }
 
 private:
