@@ -326,7 +326,7 @@ public:
   }
 
   /// Makes the node for key k, which must not exist yet.
-  node_index add(const key_type& k, node n) {
+  [[gnu::always_inline]] node_index add(const key_type& k, node n) {
     std::construct_at(nodes_ + k, std::move(n));
     stamps_.get()[k] = stamp_;
     ++size_;

@@ -120,7 +120,7 @@ private:
   }
 
   /// Places e at slot i or above it.
-  void sift_up(std::size_t i, const entry& e) {
+  [[gnu::always_inline]] void sift_up(std::size_t i, const entry& e) {
     while (i > 0) {
       const std::size_t parent = (i - 1) / Arity;
       if (!before(e, heap_[parent])) break;

@@ -88,12 +88,20 @@ public:
   }
 
   /// Returns the reason to stop now, or stop_reason::none, for a search that holds `nodes`
-  /// nodes taking `memory_bytes` in all.
-  stop_reason check(std::uint64_t expansions, std::size_t nodes, std::size_t memory_bytes) {
+  /// nodes taking `memory_bytes` in all. It runs once per expansion, so its counting part is
+  /// forced inline (link-time optimisation otherwise decides differently from build to build)
+  /// and the clock, read every check_every calls, is not.
+  [[gnu::always_inline]] stop_reason check(std::uint64_t expansions, std::size_t nodes,
+                                           std::size_t memory_bytes) {
     if (expansions >= cond_->max_expansions) return stop_reason::expansion_limit;
     if (nodes >= cond_->max_nodes || memory_bytes >= cond_->max_memory_bytes)
       return stop_reason::node_limit;
     if (++tick_ < cond_->check_every) return stop_reason::none;
+    return check_clock();
+  }
+
+private:
+  [[gnu::noinline]] stop_reason check_clock() {
     tick_ = 0;
     if (cond_->cancel && cond_->cancel->load(std::memory_order_relaxed))
       return stop_reason::cancelled;
@@ -102,15 +110,14 @@ public:
     return stop_reason::none;
   }
 
-private:
   const stop_condition* cond_;
   clock::time_point begin_;
   std::uint32_t tick_ = 0;
 };
 
 /// Checks the stop condition; on a stop, records the reason in `stats` and returns true.
-inline bool should_stop(stop_watch& watch, search_stats& stats, std::size_t nodes,
-                        std::size_t memory_bytes) {
+[[gnu::always_inline]] inline bool should_stop(stop_watch& watch, search_stats& stats,
+                                               std::size_t nodes, std::size_t memory_bytes) {
   const stop_reason why = watch.check(stats.expansions, nodes, memory_bytes);
   if (why == stop_reason::none) return false;
   stats.stopped_by = why;
