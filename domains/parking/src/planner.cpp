@@ -333,8 +333,9 @@ domain_options options_for(const rung& r, domain_options opts, const plan_option
   return opts;
 }
 
-std::string status_name(status s) {
-  return std::string(mhs::to_string(s));
+/// A status or a stop reason by its JSON name.
+template <class E> std::string name_of(E e) {
+  return std::string(mhs::to_string(e));
 }
 
 /// One leg's outcome: its domain (for sampling its path) and its search.
@@ -619,9 +620,8 @@ private:
       s.time_ms += l.started_ms;
       result_.solutions.push_back(s);
     }
-    if (o_.anytime) result_.stopped_by = reason_name(l.result.stats.stopped_by);
+    if (o_.anytime) result_.stopped_by = name_of(l.result.stats.stopped_by);
   }
-  static std::string reason_name(stop_reason r) { return std::string(mhs::to_string(r)); }
 
   /// Appends the samples of a backward leg, driven in forward time: reversed, directions flipped.
   void append_reversed(const leg& back) {
@@ -632,8 +632,8 @@ private:
 
   /// A search that did not solve ends the plan with its status and the reason it stopped.
   plan_result fail(const search_result<car_state, double>& r) {
-    result_.stopped_by = reason_name(r.stats.stopped_by);
-    return finish(status_name(r.status));
+    result_.stopped_by = name_of(r.stats.stopped_by);
+    return finish(name_of(r.status));
   }
 
   /// Ends the plan: the shortcut (priced in forward time, by the forward domain's rule), the KPIs

@@ -55,6 +55,28 @@ double open_lower_bound(const Table& table, const Open& open, const std::vector<
   return lb;
 }
 
+/// Begins the next round of one ARA*-style search (ARA*'s, and each of anytime IMHA*'s): CLOSED
+/// empties, INCONS joins OPEN, and OPEN is re-keyed by `key(node)`, the new weight's key.
+template <class Table, class Open, class Key>
+void next_round_of(Table& table, Open& open, std::vector<node_index>& incons,
+                   std::vector<node_index>& closed, const Key& key) {
+  constexpr auto clear = static_cast<std::uint8_t>(~(flag_closed_now | flag_in_incons));
+  for (const node_index i : closed)
+    table[i].flags &= clear;
+  closed.clear();
+  std::vector<node_index> nodes;
+  for (const auto& e : open.entries())
+    nodes.push_back(e.node);
+  for (const node_index i : incons) {
+    table[i].flags &= clear;
+    nodes.push_back(i);
+  }
+  incons.clear();
+  open.clear();
+  for (const node_index i : nodes)
+    open.push_or_update(i, key(table[i]), static_cast<double>(table[i].g));
+}
+
 /// Records a goal at cost g, proven within min(weights, g / lb) and any earlier bound (a cheaper
 /// path is within it too), unless it improves neither the cost nor the bound of the last one.
 /// `weights` is infinite mid-round, where the round's weights are not proven yet.

@@ -127,20 +127,7 @@ private:
 
   /// CLOSED empties, INCONS joins OPEN, and OPEN is re-keyed with the new weight.
   void next_round() {
-    for (const node_index i : closed_)
-      table_[i].flags &= static_cast<std::uint8_t>(~flag_closed_now);
-    closed_.clear();
-    std::vector<node_index> nodes;
-    for (const auto& e : open_.entries())
-      nodes.push_back(e.node);
-    for (const node_index i : incons_) {
-      table_[i].flags &= static_cast<std::uint8_t>(~(flag_closed_now | flag_in_incons));
-      nodes.push_back(i);
-    }
-    incons_.clear();
-    open_.clear();
-    for (const node_index i : nodes)
-      open_.push_or_update(i, key(table_[i]), static_cast<double>(table_[i].g));
+    next_round_of(table_, open_, incons_, closed_, [this](const auto& n) { return key(n); });
   }
 
   const P& problem_;

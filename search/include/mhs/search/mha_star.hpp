@@ -280,7 +280,7 @@ public:
 
   search_result<state, cost> run(const state& start) {
     for (std::size_t q = 0; q < NQueues; ++q)
-      offer(q, start, cost{}, no_node);
+      reached(q, relax<Anytime>(tables_[q], problem_.key(start), start, cost{}, no_node, eval_h_));
     chooser_.start_at(static_cast<double>(tables_[0][tables_[0].find(problem_.key(start))].h[0]));
     round_end end = improve();
     while (Anytime && end == round_end::solution) {
@@ -332,11 +332,11 @@ private:
     return n;
   }
 
-  /// Offers s at cost g to search q; returns the node when its g improved, no_node otherwise.
-  node_index offer(std::size_t q, const state& s, cost g, node_index parent) {
-    auto& t = tables_[q];
-    const auto r = relax<Anytime>(t, problem_.key(s), s, g, parent, eval_h_);
+  /// A relaxation in search q: when it improved a node, that node is a goal candidate and goes
+  /// into OPEN, or into INCONS when this round expanded it. Returns the node, or no_node.
+  node_index reached(std::size_t q, const relax_outcome& r) {
     if (!r.improved) return no_node;
+    auto& t = tables_[q];
     auto& n = t[r.node];
     if ((best_goal_[q] == no_node || n.g < t[best_goal_[q]].g) && is_goal_(n.state)) {
       best_goal_[q] = r.node;
@@ -390,10 +390,8 @@ private:
     const auto g = expanded.second;
     double least_h = std::numeric_limits<double>::infinity();
     problem_.successors(s, [&](const state& next, cost c) {
-      ++result_.stats.generated;
-      const cost g2 = static_cast<cost>(g + c);
-      notify_generate(visitor_, next, g2);
-      const node_index n = offer(q, next, g2, cur);
+      const node_index n = reached(q, offer_successor<Anytime>(problem_, t, cur, g, next, c,
+                                                               result_.stats, visitor_, eval_h_));
       if (n != no_node && adaptive_) least_h = std::min(least_h, static_cast<double>(t[n].h[0]));
     });
     return least_h;
@@ -412,24 +410,9 @@ private:
 
   /// In every search CLOSED empties, INCONS joins OPEN, and OPEN is re-keyed by the new w1.
   void next_round() {
-    constexpr auto closed = flag_closed_now | flag_in_incons;
-    for (std::size_t q = 0; q < NQueues; ++q) {
-      auto& t = tables_[q];
-      for (const node_index i : closed_[q])
-        t[i].flags &= static_cast<std::uint8_t>(~closed);
-      closed_[q].clear();
-      std::vector<node_index> nodes;
-      for (const auto& e : open_[q].entries())
-        nodes.push_back(e.node);
-      for (const node_index i : incons_[q]) {
-        t[i].flags &= static_cast<std::uint8_t>(~closed);
-        nodes.push_back(i);
-      }
-      incons_[q].clear();
-      open_[q].clear();
-      for (const node_index i : nodes)
-        open_[q].push_or_update(i, key(t[i], q), static_cast<double>(t[i].g));
-    }
+    for (std::size_t q = 0; q < NQueues; ++q)
+      next_round_of(tables_[q], open_[q], incons_[q], closed_[q],
+                    [this, q](const auto& n) { return key(n, q); });
   }
 
   const P& problem_;
