@@ -8,6 +8,7 @@
 #include "mhs/search/monotone_open_list.hpp"
 #include "mhs/search/open_list.hpp"
 #include "mhs/search/radix_heap.hpp"
+#include "mhs/search/zeroed_array.hpp"
 
 namespace {
 
@@ -107,6 +108,65 @@ TEST(MonotoneOpenList, MatchesReferenceWithDecreasingKeysAndErases) {
     ASSERT_EQ(open.empty(), ref.empty());
     ASSERT_EQ(open.contains(n), ref.count(n) == 1);
   }
+}
+
+TEST(MonotoneOpenList, ClearedListTakesLowKeysAgainAndForgetsItsNodes) {
+  mhs::monotone_open_list open;
+  for (mhs::node_index n = 0; n < 100; ++n)
+    open.push_or_update(n, 1000.0 + n, 0.0);
+  for (int i = 0; i < 40; ++i)
+    EXPECT_EQ(open.pop(), static_cast<mhs::node_index>(i)); // the last key popped is now 1039
+  open.clear();
+  EXPECT_TRUE(open.empty());
+  for (mhs::node_index n = 0; n < 100; ++n)
+    EXPECT_FALSE(open.contains(n));
+  // A reused engine's next query starts from keys below the last one popped before.
+  open.push_or_update(7, 3.0, 0.0);
+  open.push_or_update(5, 1.0, 0.0);
+  open.push_or_update(9, 2.0, 0.0);
+  EXPECT_EQ(open.pop(), 5u);
+  EXPECT_EQ(open.pop(), 9u);
+  EXPECT_EQ(open.pop(), 7u);
+  EXPECT_TRUE(open.empty());
+}
+
+TEST(OpenList, SparseNodeIndicesAcrossAReservedRange) {
+  mhs::open_list<> heap;
+  heap.reserve_index(std::size_t{1} << 26); // a direct table's key bound: pages stay unmapped
+  const mhs::node_index far[] = {(1u << 26) - 1, 3u, 1u << 20, 12345678u};
+  double key = 4;
+  for (const auto n : far)
+    heap.push_or_update(n, key--, 0.0);
+  for (const auto n : far)
+    EXPECT_TRUE(heap.contains(n));
+  EXPECT_FALSE(heap.contains(4u));
+  EXPECT_EQ(heap.pop(), 12345678u);
+  EXPECT_EQ(heap.pop(), 1u << 20);
+  EXPECT_FALSE(heap.contains(1u << 20));
+  heap.push_or_update(far[0], 0.5, 0.0); // a key change
+  EXPECT_EQ(heap.pop(), far[0]);
+  EXPECT_EQ(heap.pop(), 3u);
+  EXPECT_TRUE(heap.empty());
+}
+
+TEST(ZeroedArray, ReadsZeroUntilWrittenAndKeepsValuesAsItGrows) {
+  mhs::zeroed_array<std::uint32_t> a;
+  EXPECT_EQ(a.size(), 0u);
+  a.ensure(10);
+  ASSERT_GE(a.size(), 11u);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    EXPECT_EQ(a[i], 0u);
+  a[3] = 7;
+  a[10] = 9;
+  a.ensure(100000); // grows past doubling to the index asked for
+  ASSERT_GE(a.size(), 100001u);
+  EXPECT_EQ(a[3], 7u);
+  EXPECT_EQ(a[10], 9u);
+  EXPECT_EQ(a[99999], 0u);
+  const mhs::zeroed_array<std::uint32_t> copy = a; // deep
+  a[3] = 1;
+  EXPECT_EQ(copy[3], 7u);
+  EXPECT_EQ(copy.size(), a.size());
 }
 
 } // namespace

@@ -39,6 +39,7 @@ public:
                  Visitor& visitor)
       : problem_(problem), is_goal_(is_goal), h_(h), options_(o), visitor_(visitor),
         table_(problem), watch_(o.stop), weight_(o.initial_weight) {
+    open_.reserve_index(table_.index_bound());
     result_.stats.expansions_per_queue.assign(1, 0);
   }
 

@@ -32,7 +32,9 @@ public:
   using state = typename P::state_type;
   using cost = typename P::cost_type;
 
-  explicit astar_engine(const P& problem) : problem_(&problem), table_(problem) {}
+  explicit astar_engine(const P& problem) : problem_(&problem), table_(problem) {
+    open_.reserve_index(table_.index_bound());
+  }
 
   template <class Goal, class H, class Visitor = null_visitor>
   search_result<state, cost> solve(const state& start, const Goal& is_goal, const H& h,

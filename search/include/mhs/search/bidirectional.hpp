@@ -77,6 +77,8 @@ public:
       : fwd_{forward, h_forward, node_table<P, 1>(forward)},
         bwd_{backward, h_backward, node_table<B, 1>(backward)}, connector_(connector),
         visitor_(visitor), watch_(o.stop), w_(o.weight) {
+    fwd_.open.reserve_index(fwd_.table.index_bound());
+    bwd_.open.reserve_index(bwd_.table.index_bound());
     result_.stats.expansions_per_queue.assign(2, 0);
   }
 

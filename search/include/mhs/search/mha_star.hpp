@@ -84,6 +84,8 @@ public:
       : problem_(problem), is_goal_(is_goal), eval_h_(eval_h), options_(o), visitor_(visitor),
         table_(problem), watch_(o.stop), chooser_(o.schedule, NQueues - 1, o.seed, o.dts_memory),
         w1_(o.w1), w2_(o.w2) {
+    for (auto& open : open_)
+      open.reserve_index(table_.index_bound());
     result_.stats.expansions_per_queue.assign(NQueues, 0);
   }
 
@@ -274,6 +276,8 @@ public:
       : problem_(problem), is_goal_(is_goal), eval_h_(eval_h), options_(o), visitor_(visitor),
         tables_(make_tables(problem, std::make_index_sequence<NQueues>{})), watch_(o.stop),
         chooser_(o.schedule, NQueues - 1, o.seed, o.dts_memory), w1_(o.w1), w2_(o.w2) {
+    for (std::size_t q = 0; q < NQueues; ++q)
+      open_[q].reserve_index(tables_[q].index_bound());
     result_.stats.expansions_per_queue.assign(NQueues, 0);
     best_goal_.fill(no_node);
   }

@@ -8,13 +8,14 @@
 // tie-break on g usually picks).
 #pragma once
 
-#include <algorithm>
+#include <bit>
 #include <cstdint>
 #include <limits>
 #include <vector>
 
 #include "mhs/search/node_table.hpp"
 #include "mhs/search/radix_heap.hpp"
+#include "mhs/search/zeroed_array.hpp"
 
 namespace mhs {
 
@@ -24,10 +25,13 @@ public:
   std::size_t size() const { return live_; }
   bool contains(node_index n) const { return n < key_.size() && key_[n] != absent; }
 
+  /// Sizes the key index for node indices below `bound` at once (see open_list::reserve_index).
+  void reserve_index(std::size_t bound) { key_.reserve(bound); }
+
   void push_or_update(node_index n, double key, double /*g*/) {
-    if (n >= key_.size()) key_.resize(std::max<std::size_t>(n + 1, key_.size() * 2), absent);
+    key_.ensure(n);
     if (key_[n] == absent) ++live_;
-    key_[n] = key;
+    key_[n] = code_of(key);
     heap_.push(key, n);
   }
 
@@ -51,23 +55,27 @@ public:
     --live_;
   }
 
+  /// Empties the list, touching only the entries it holds.
   void clear() {
-    heap_.clear();
-    std::fill(key_.begin(), key_.end(), absent);
+    while (!heap_.empty())
+      key_[heap_.pop().second] = absent;
+    heap_.clear(); // and forget the last key popped: the next query's keys start low again
     live_ = 0;
   }
 
 private:
-  static constexpr double absent = -1.0;
+  static constexpr std::uint64_t absent = 0;
+  /// A key's bits plus one: keys are never negative, so no key codes as `absent`.
+  static std::uint64_t code_of(double key) { return std::bit_cast<std::uint64_t>(key + 0.0) + 1; }
 
   /// Pops entries whose node has left the list or has since been given another key.
   void drop_stale() {
-    for (auto e = heap_.top(); key_[e.second] != e.first; e = heap_.top())
+    for (auto e = heap_.top(); key_[e.second] != code_of(e.first); e = heap_.top())
       heap_.pop();
   }
 
   radix_heap<node_index> heap_;
-  std::vector<double> key_; ///< the node's current key, or absent
+  zeroed_array<std::uint64_t> key_; ///< the node's current key's code, or absent
   std::size_t live_ = 0;
 };
 

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "mhs/search/concepts.hpp"
+#include "mhs/search/zeroed_array.hpp"
 
 namespace mhs {
 
@@ -217,15 +218,18 @@ public:
                                                 NumHeuristics * (24 + sizeof(std::uint32_t));
 
   explicit keyed_node_table(const P& problem) {
-    if constexpr (dense_key_problem<P>) dense_.assign(problem.key_bound(), no_node);
+    if constexpr (dense_key_problem<P>) dense_.reserve(problem.key_bound());
   }
+
+  /// Node indices run from 0 up to size(): open lists grow their index with them.
+  static constexpr std::size_t index_bound() { return 0; }
 
   /// Forgets every node but keeps the memory, so a table reused across queries allocates
   /// (and faults in pages) only once. O(nodes) for dense keys.
   void clear() {
     if constexpr (dense_key_problem<P>) {
       for (std::size_t i = 0; i < keys_.size(); ++i)
-        dense_[static_cast<std::size_t>(keys_[i])] = no_node;
+        dense_[static_cast<std::size_t>(keys_[i])] = 0;
     } else {
       hashed_ = {};
     }
@@ -236,8 +240,10 @@ public:
   /// The node that currently owns key k, or no_node.
   node_index find(const key_type& k) const {
     if constexpr (dense_key_problem<P>) {
-      return static_cast<std::size_t>(k) < dense_.size() ? dense_[static_cast<std::size_t>(k)]
-                                                         : no_node;
+      // Stored as index + 1, so 0 (never written) wraps to no_node.
+      return static_cast<std::size_t>(k) < dense_.size()
+                 ? static_cast<node_index>(dense_[static_cast<std::size_t>(k)] - 1)
+                 : no_node;
     } else {
       return hashed_.find(k, keys_);
     }
@@ -258,7 +264,7 @@ private:
     nodes_.push_back(std::move(n));
     keys_.push_back(k);
     if constexpr (dense_key_problem<P>) {
-      dense_[static_cast<std::size_t>(k)] = i;
+      dense_[static_cast<std::size_t>(k)] = i + 1;
     } else if (fresh) {
       hashed_.insert_absent(k, i);
     } else {
@@ -269,7 +275,7 @@ private:
 
   detail::block_vector<node> nodes_;
   detail::block_vector<key_type> keys_; // key of every node, for hashing and for clear()
-  std::vector<node_index> dense_;
+  zeroed_array<node_index> dense_; ///< by key: its node's index + 1, or 0
   detail::hashed_key_index<key_type, typename key_hash_of<P>::type> hashed_;
 };
 
@@ -320,6 +326,9 @@ public:
     std::fill(stamps_.get(), stamps_.get() + bound_, 0u); // once every 2^32 - 1 clears
     stamp_ = 1;
   }
+
+  /// Node indices are keys, below the problem's key bound.
+  std::size_t index_bound() const { return bound_; }
 
   node_index find(const key_type& k) const {
     return k < bound_ && stamps_.get()[k] == stamp_ ? static_cast<node_index>(k) : no_node;

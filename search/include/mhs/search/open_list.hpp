@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "mhs/search/node_table.hpp"
+#include "mhs/search/zeroed_array.hpp"
 
 namespace mhs {
 
@@ -41,7 +42,11 @@ public:
     return heap_.empty() ? std::numeric_limits<double>::infinity() : heap_.front().key();
   }
 
-  bool contains(node_index n) const { return n < pos_.size() && pos_[n] != absent; }
+  bool contains(node_index n) const { return n < pos_.size() && pos_[n] != 0; }
+
+  /// Sizes the position index for node indices below `bound` at once (a direct node table's
+  /// key bound), so that pages of it that no node uses are never mapped.
+  void reserve_index(std::size_t bound) { pos_.reserve(bound); }
 
   /// Every entry, in heap order (for a scan over what is open).
   const std::vector<entry>& entries() const { return heap_; }
@@ -49,13 +54,13 @@ public:
   /// Inserts n, or moves it to its new key if already present.
   void push_or_update(node_index n, double key, double g) {
     const entry e{to_rank(key), tie_of(static_cast<float>(g)), n};
-    if (n >= pos_.size()) pos_.resize(std::max<std::size_t>(n + 1, pos_.size() * 2), absent);
-    if (pos_[n] == absent) {
+    pos_.ensure(n);
+    if (pos_[n] == 0) {
       heap_.push_back(e);
       sift_up(heap_.size() - 1, e);
       return;
     }
-    const std::size_t i = pos_[n];
+    const std::size_t i = pos_[n] - 1;
     if (before(e, heap_[i]))
       sift_up(i, e);
     else
@@ -69,18 +74,16 @@ public:
   }
 
   void erase(node_index n) {
-    if (contains(n)) remove_at(pos_[n]);
+    if (contains(n)) remove_at(pos_[n] - 1);
   }
 
   void clear() {
     for (const entry& e : heap_)
-      pos_[e.node] = absent;
+      pos_[e.node] = 0;
     heap_.clear();
   }
 
 private:
-  static constexpr std::uint32_t absent = std::numeric_limits<std::uint32_t>::max();
-
   /// The order-preserving map from IEEE bits to an unsigned integer, and its inverse: negative
   /// values have every bit flipped, non-negative ones only the sign bit.
   template <class U> static U to_ordered(U bits) {
@@ -105,11 +108,11 @@ private:
 
   void place(std::size_t i, const entry& e) {
     heap_[i] = e;
-    pos_[e.node] = static_cast<std::uint32_t>(i);
+    pos_[e.node] = static_cast<std::uint32_t>(i + 1);
   }
 
   void remove_at(std::size_t i) {
-    pos_[heap_[i].node] = absent;
+    pos_[heap_[i].node] = 0;
     const entry last = heap_.back();
     heap_.pop_back();
     if (i == heap_.size()) return;
@@ -163,7 +166,7 @@ private:
   }
 
   std::vector<entry> heap_;
-  std::vector<std::uint32_t> pos_;
+  zeroed_array<std::uint32_t> pos_; ///< each node's heap slot + 1, or 0 when it is not open
 };
 
 } // namespace mhs
