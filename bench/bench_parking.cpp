@@ -95,11 +95,11 @@ void BM_Plan_ParallelLotSlot27(benchmark::State& state) {
   const scenario s = lot_case_with(28);
   plan_options o;
   o.planner = static_cast<planner_kind>(state.range(0));
-  o.bidirectional = state.range(1) != 0;
+  o.direction = state.range(1) != 0 ? search_direction::both_ways : search_direction::one_way;
   plan_result r;
   for (auto _ : state)
     r = plan(s, tpcap_vehicle(), o);
-  state.SetLabel(to_string(o.planner) + (o.bidirectional ? "-bidirectional" : "") + " " + r.status);
+  state.SetLabel(planner_name(o) + " " + r.status);
   state.counters["expansions"] = static_cast<double>(r.kpis.expanded_states);
   state.counters["path_m"] = r.kpis.path_length_m;
 }
@@ -116,11 +116,11 @@ void BM_Plan_ParallelLotSlot27Prepared(benchmark::State& state) {
   const environment env(s, tpcap_vehicle());
   plan_options o;
   o.planner = static_cast<planner_kind>(state.range(0));
-  o.bidirectional = state.range(1) != 0;
+  o.direction = state.range(1) != 0 ? search_direction::both_ways : search_direction::one_way;
   plan_result r;
   for (auto _ : state)
     r = plan(env, s.to_file(s.start), s.to_file(s.goal), o);
-  state.SetLabel(to_string(o.planner) + (o.bidirectional ? "-bidirectional" : "") + " " + r.status);
+  state.SetLabel(planner_name(o) + " " + r.status);
   state.counters["expansions"] = static_cast<double>(r.kpis.expanded_states);
   state.counters["path_m"] = r.kpis.path_length_m;
 }

@@ -40,7 +40,6 @@ int run_sweep_command(const sweep_args& a) {
     } catch (const std::invalid_argument& e) {
       throw input_error(std::string("--planners: ") + e.what());
     }
-    if (a.options.bidirectional) planners.back().name += "-bidirectional";
   }
   parking::sweep_table table;
   std::vector<parking::scenario> cases;

@@ -39,7 +39,7 @@ int run_plan(plan_args& a) {
     if (!p.empty() && !std::ofstream(p, std::ios::app))
       throw make_input_error(p, 0, "cannot open output file for writing");
   const parking::vehicle v = parking::load_vehicle(a.vehicle);
-  const std::string planner_name = a.planner + (a.options.bidirectional ? "-bidirectional" : "");
+  const std::string planner_name = parking::planner_name(a.options);
   parking::plan_result r;
   parking::scenario s;
   std::string error;
@@ -74,8 +74,14 @@ int run_plan(plan_args& a) {
 
 /// The options every parking plan is tuned by, shared by `mhs plan` and `mhs bench sweep`.
 void add_plan_options(CLI::App& cmd, parking::plan_options& o, parking::map_options& m) {
-  cmd.add_flag("--bidirectional", o.bidirectional,
-               "forward, backward, then a Reeds-Shepp join (Algorithm 1)");
+  auto* both = cmd.add_flag(
+      "--bidirectional", [&o](std::int64_t) { o.direction = parking::search_direction::both_ways; },
+      "forward, backward, then a Reeds-Shepp join (Algorithm 1); the default for a single plan");
+  cmd.add_flag(
+         "--one-way", [&o](std::int64_t) { o.direction = parking::search_direction::one_way; },
+         "one search, from the start (or from the goal, when the goal is in a pocket); the default "
+         "for --anytime")
+      ->excludes(both);
   cmd.add_flag("--anytime", o.anytime,
                "anytime SMHA* or IMHA*: improve the solution until the time limit (one-way plans); "
                "the JSON lists every solution with its cost and proven bound");

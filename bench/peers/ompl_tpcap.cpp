@@ -143,7 +143,7 @@ int main(int argc, char** argv) {
       const environment env(s, v);
       const mhs::pose2d start = s.to_file(s.start), goal = s.to_file(s.goal);
       plan_options o;
-      o.bidirectional = true;
+      o.direction = search_direction::both_ways;
       const plan_result r = smha([&] { return plan(s, v, o); });
       const plan_result rr = smha([&] { return plan(env, start, goal, o); });
       o.shortcut = false;

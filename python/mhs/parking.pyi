@@ -68,7 +68,7 @@ def plan(
     heuristics: Sequence[Callable[[float, float, float], float]] = ...,
     record_expansions: bool = False,
     telemetry: bool = False,
-    bidirectional: bool = ...,
+    bidirectional: bool | None = None,
     shortcut: bool = ...,
     anytime: bool = ...,
     w1: float = ...,

@@ -90,7 +90,9 @@ void apply_settings(plan_options& o, map_options& m, const py::kwargs& settings)
   for (const auto& [key, value] : settings) {
     const std::string name = py::str(key);
     if (name == "bidirectional")
-      o.bidirectional = value.cast<bool>();
+      o.direction = value.is_none()            ? search_direction::automatic
+                    : value.cast<bool>() ? search_direction::both_ways
+                                         : search_direction::one_way;
     else if (name == "shortcut")
       o.shortcut = value.cast<bool>();
     else if (name == "anytime")
@@ -136,7 +138,7 @@ python_plan plan_case(const py::object& c, const py::object& car, const std::str
   out.car = vehicle_of(car);
   out.lot = case_of(c);
   out.case_name = out.lot->name;
-  out.planner = planner + (o.bidirectional ? "-bidirectional" : "");
+  out.planner = planner_name(o);
   for (std::size_t i = 0; i < heuristics.size(); ++i)
     if (!PyCallable_Check(heuristics[i].ptr()))
       throw input_error("heuristics[" + std::to_string(i) + "]: not callable");
@@ -177,7 +179,6 @@ py::list sweep_cases(const py::object& cases, const std::vector<std::string>& pl
     } catch (const std::invalid_argument& e) {
       throw input_error(std::string("planners: ") + e.what());
     }
-    if (base.bidirectional) runs.back().name += "-bidirectional";
     table.planners.push_back(runs.back().name);
   }
   std::vector<scenario> loaded;
@@ -377,6 +378,8 @@ heuristics: up to 4 callables f(x, y, theta) -> float (file coordinates), each o
 record_expansions: keep the expanded poses (Plan.expanded; to_svg(show_expanded=True) colours
     them by queue). telemetry: record what each queue did (Plan.telemetry, and the JSON's
     "telemetry"), as `mhs plan --telemetry`.
+bidirectional: True plans both ways (Algorithm 1), False one way; None (the default) lets the
+    planner choose: both ways, or one way for an anytime plan.
 Settings (keywords, the CLI's flags): bidirectional, shortcut, anytime, w1, w2, hybrid_weight,
     time_limit, max_expansions, max_memory (GiB), margin, reverse_factor, switch_penalty,
     xy_resolution, heading_bins, steering_angles, min_step, max_step (mhs.parking.SETTINGS

@@ -44,13 +44,47 @@ TEST(AnytimePlan, OnlyOneWaySmhaAndImhaPlansAreAnytime) {
   const scenario s = tpcap_case(1);
   plan_options o;
   o.anytime = true;
-  o.bidirectional = true;
+  o.direction = search_direction::both_ways;
   EXPECT_THROW(plan(s, v, o), mhs::input_error);
-  o.bidirectional = false;
+  o.direction = search_direction::one_way;
   o.planner = planner_kind::hybrid_astar;
   EXPECT_THROW(plan(s, v, o), mhs::input_error);
   o.planner = planner_kind::imha;
   EXPECT_EQ(plan(s, v, o).status, "solved");
+}
+
+// The automatic direction is Algorithm 1 for a single plan and one way for an anytime plan. Case 9
+// tells them apart: one way, the search explores the lot (19 k expansions) for a 40 m path; both
+// ways, 1.8 k expansions and 29 m.
+TEST(PlanDirection, AutomaticIsBothWaysForOnePlanAndOneWayWhenAnytime) {
+  const vehicle v = tpcap_vehicle();
+  const scenario s = tpcap_case(9);
+  plan_options o; // automatic
+  const plan_result chosen = plan(s, v, o);
+  o.direction = search_direction::both_ways;
+  const plan_result both = plan(s, v, o);
+  o.direction = search_direction::one_way;
+  const plan_result one = plan(s, v, o);
+  ASSERT_EQ(chosen.status, "solved");
+  ASSERT_EQ(one.status, "solved");
+  EXPECT_EQ(chosen.kpis.expanded_states, both.kpis.expanded_states);
+  EXPECT_DOUBLE_EQ(chosen.kpis.path_length_m, both.kpis.path_length_m);
+  EXPECT_NE(chosen.kpis.expanded_states, one.kpis.expanded_states);
+  EXPECT_LT(chosen.kpis.path_length_m, one.kpis.path_length_m);
+  const auto errors = verify::check_plan(s, v, chosen);
+  EXPECT_TRUE(errors.empty()) << (errors.empty() ? "" : errors.front());
+
+  plan_options anytime;
+  anytime.anytime = true;
+  anytime.time_limit_s = 0.3;
+  EXPECT_FALSE(plans_both_ways(anytime));
+  EXPECT_EQ(planner_name(anytime), "smha");
+  EXPECT_EQ(plan(tpcap_case(1), v, anytime).status, "solved"); // automatic never refuses anytime
+  EXPECT_TRUE(plans_both_ways(plan_options{}));
+  EXPECT_EQ(planner_name(o), "smha");
+  o.planner = planner_kind::hybrid_astar;
+  o.direction = search_direction::automatic;
+  EXPECT_EQ(planner_name(o), "hybrid-astar-bidirectional");
 }
 
 } // namespace

@@ -23,7 +23,7 @@ using mhs::pose2d;
 TEST(Environment, PlansOnAPreparedLotAreThePlansFromScratchAndItServesOtherPoses) {
   const vehicle v = tpcap_vehicle();
   plan_options o;
-  o.bidirectional = true;
+  o.direction = search_direction::both_ways;
   for (int i = 1; i <= 20; ++i) {
     const scenario s = tpcap_case(i);
     const environment env(s, v);
@@ -45,7 +45,7 @@ TEST(Environment, ConcurrentPlansOnOneEnvironmentEqualSerialOnes) {
   const environment env(s, tpcap_vehicle());
   const pose2d start = s.to_file(s.start), goal = s.to_file(s.goal);
   std::vector<plan_options> options(4);
-  options[1].bidirectional = options[3].bidirectional = true;
+  options[1].direction = options[3].direction = search_direction::both_ways;
   options[2].planner = options[3].planner = planner_kind::hybrid_astar;
   std::vector<plan_result> serial, parallel(options.size());
   for (const auto& o : options)

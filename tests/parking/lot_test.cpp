@@ -34,7 +34,7 @@ plan_result plan_checked(const std::vector<lot_case>& cases, const std::string& 
   const vehicle v = tpcap_vehicle();
   plan_options o;
   o.planner = planner;
-  o.bidirectional = true;
+  o.direction = search_direction::both_ways;
   const scenario s = as_scenario(find_case(cases, name));
   auto r = plan(s, v, o);
   if (r.status == "solved") {
@@ -143,7 +143,7 @@ TEST(Lot, EveryCaseIsPlannedAndVerified) {
       for (const planner_kind kind : {planner_kind::hybrid_astar, planner_kind::smha}) {
         plan_options o;
         o.planner = kind;
-        o.bidirectional = true;
+        o.direction = search_direction::both_ways;
         const auto r = plan(s, v, o);
         ASSERT_EQ(r.status, "solved") << c.name << " " << to_string(kind);
         const auto errors = verify::check_plan(s, v, r);
@@ -178,7 +178,7 @@ TEST(Lot, FinerAttemptsOutOfTheirShareStopTheirPlan) {
   const vehicle v = tpcap_vehicle();
   const auto cases = generate_lot({.layout = lot_layout::perpendicular, .aisle = 3.0}, v);
   plan_options o;
-  o.bidirectional = true;
+  o.direction = search_direction::both_ways;
   o.tight_expansions = 50;
   const auto r = plan(as_scenario(find_case(cases, "perpendicular_enter_2")), v, o);
   EXPECT_EQ(r.status, "stopped");
@@ -199,7 +199,7 @@ TEST(Sweep, ThreadCountDoesNotChangeAnyResult) {
   for (const auto& c : lot)
     cases.push_back(as_scenario(c));
   plan_options base;
-  base.bidirectional = true;
+  base.direction = search_direction::both_ways;
   const std::vector<sweep_planner> planners{make_sweep_planner("hybrid-astar", base),
                                             make_sweep_planner("smha", base)};
   std::size_t calls = 0;

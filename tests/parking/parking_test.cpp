@@ -384,7 +384,7 @@ TEST(Telemetry, SamplesAddUpAndEveryPathStateHasItsQueue) {
       for (const bool both_ways : {false, true}) {
         plan_options o;
         o.planner = kind;
-        o.bidirectional = both_ways;
+        o.direction = both_ways ? search_direction::both_ways : search_direction::one_way;
         const auto plain = plan(s, v, o);
         o.record_telemetry = true;
         const auto r = plan(s, v, o);
@@ -413,7 +413,7 @@ TEST_P(TpcapPlanning, EveryPathPassesTheExactVerifier) {
     const auto s = load_tpcap(case_path(i));
     plan_options o;
     o.planner = GetParam().kind;
-    o.bidirectional = GetParam().bidirectional;
+    o.direction = GetParam().bidirectional ? search_direction::both_ways : search_direction::one_way;
     const auto r = plan(s, v, o);
     ASSERT_EQ(r.status, "solved") << "case " << i;
     const auto errors = verify::check_plan(s, v, r);
@@ -473,7 +473,7 @@ TEST(Planning, TurningRoundInABoxNarrowerThanTheCarIsNoSolution) {
       tight::boxed_car(0.18, {v.length() - 2 * v.rear_overhang - 0.02, 0, std::numbers::pi});
   for (const bool bidirectional : {false, true}) {
     plan_options o;
-    o.bidirectional = bidirectional;
+    o.direction = bidirectional ? search_direction::both_ways : search_direction::one_way;
     const auto r = plan(s, v, o);
     EXPECT_EQ(r.status, "no_solution") << r.error;
     EXPECT_EQ(r.proof, "footprint");
@@ -488,7 +488,7 @@ void expect_no_solution_within(const scenario& s, std::uint64_t max_expansions) 
     for (const bool bidirectional : {false, true}) {
       plan_options o;
       o.planner = planner;
-      o.bidirectional = bidirectional;
+      o.direction = bidirectional ? search_direction::both_ways : search_direction::one_way;
       const auto r = plan(s, tpcap_vehicle(), o);
       EXPECT_EQ(r.status, "no_solution") << r.error;
       EXPECT_EQ(r.proof, "footprint");
@@ -532,7 +532,7 @@ TEST(Planning, SidewaysShiftInATightBoxIsSolvedAndVerified) {
   const scenario s = tight::boxed_car(0.18, {0, 0.05, 0});
   for (const bool bidirectional : {false, true}) {
     plan_options o;
-    o.bidirectional = bidirectional;
+    o.direction = bidirectional ? search_direction::both_ways : search_direction::one_way;
     const auto r = plan(s, v, o);
     ASSERT_EQ(r.status, "solved");
     EXPECT_GE(r.kpis.direction_changes, 2);
@@ -588,7 +588,7 @@ TEST(Determinism, SamePlanTwice) {
   const auto s = load_tpcap(case_path(3));
   for (const bool bidirectional : {false, true}) {
     plan_options o;
-    o.bidirectional = bidirectional;
+    o.direction = bidirectional ? search_direction::both_ways : search_direction::one_way;
     expect_same_plan(plan(s, tpcap_vehicle(), o), plan(s, tpcap_vehicle(), o),
                      bidirectional ? "bidirectional" : "unidirectional");
   }

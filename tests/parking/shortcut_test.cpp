@@ -65,7 +65,7 @@ TEST(Shortcut, NeverRaisesTheCostAndKeepsEveryPlanVerified) {
   for (int i = 1; i <= 20; ++i) {
     const auto s = tpcap_case(i);
     plan_options o;
-    o.bidirectional = true;
+    o.direction = search_direction::both_ways;
     o.shortcut = false;
     const plan_result raw = plan(s, v, o);
     o.shortcut = true;

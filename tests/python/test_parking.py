@@ -48,6 +48,20 @@ def test_same_plan_as_the_cli(data, cli, tmp_path, case, args):
     assert from_python == from_cli
 
 
+def test_the_planner_chooses_the_direction_unless_told(data):
+    case = str(data / "tpcap/Case9.csv")
+    chosen = mhs.parking.plan(case)
+    assert json.loads(chosen.to_json())["planner"] == "smha-bidirectional"
+    both = mhs.parking.plan(case, bidirectional=True)
+    one = mhs.parking.plan(case, bidirectional=False)
+    assert json.loads(one.to_json())["planner"] == "smha"
+    np.testing.assert_array_equal(chosen.path, both.path)
+    assert mhs.parking.plan(case, bidirectional=None).kpis["expanded_states"] == \
+        both.kpis["expanded_states"] != one.kpis["expanded_states"]
+    anytime = mhs.parking.plan(str(data / "tpcap/Case1.csv"), anytime=True, time_limit=0.3)
+    assert anytime.status == "solved" and json.loads(anytime.to_json())["planner"] == "smha"
+
+
 def test_a_scenario_object_plans_as_its_file(data):
     s = mhs.parking.load(data / "tpcap/Case1.csv")
     assert s.start[0] == pytest.approx(float((data / "tpcap/Case1.csv").read_text().split(",")[0]))
@@ -94,8 +108,8 @@ def test_lot_and_sweep(tmp_path):
     rows = mhs.parking.sweep([c.scenario for c in cases[:2]], planners=["hybrid-astar", "smha"],
                              jobs=2, time_limit=5.0)
     assert [(r["case"], r["planner"]) for r in rows] == [
-        ("parallel_enter_1", "hybrid-astar"), ("parallel_enter_1", "smha"),
-        ("parallel_exit_1", "hybrid-astar"), ("parallel_exit_1", "smha")]
+        ("parallel_enter_1", "hybrid-astar-bidirectional"), ("parallel_enter_1", "smha-bidirectional"),
+        ("parallel_exit_1", "hybrid-astar-bidirectional"), ("parallel_exit_1", "smha-bidirectional")]
     assert all(r["status"] == "solved" for r in rows)
     from_dir = mhs.parking.sweep(tmp_path, planners=["smha"], time_limit=5.0)
     assert [r["case"] for r in from_dir][:3] == ["parallel_enter_1", "parallel_enter_2",

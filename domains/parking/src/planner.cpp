@@ -386,7 +386,7 @@ public:
       return finish("no_solution");
     }
     set_up_hooks();
-    return o_.bidirectional ? plan_both_ways() : plan_one_way();
+    return plans_both_ways(o_) ? plan_both_ways() : plan_one_way();
   }
 
 private:
@@ -687,8 +687,17 @@ private:
 
 } // namespace
 
+bool plans_both_ways(const plan_options& o) {
+  return o.direction == search_direction::both_ways ||
+         (o.direction == search_direction::automatic && !o.anytime);
+}
+
+std::string planner_name(const plan_options& o) {
+  return to_string(o.planner) + (plans_both_ways(o) ? "-bidirectional" : "");
+}
+
 void check_plan_options(const plan_options& o) {
-  if (o.anytime && (o.bidirectional || o.planner == planner_kind::hybrid_astar))
+  if (o.anytime && (o.direction == search_direction::both_ways || o.planner == planner_kind::hybrid_astar))
     throw input_error("anytime: anytime plans are one-way SMHA* or IMHA* (not bidirectional or "
                       "hybrid-astar)");
   if (o.extra_heuristics.empty()) return;

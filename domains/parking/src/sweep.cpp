@@ -30,6 +30,7 @@ sweep_planner make_sweep_planner(const std::string& name, const plan_options& ba
     throw std::invalid_argument("unknown planner '" + name +
                                 "' (hybrid-astar, weighted-hybrid-astar, smha, imha)");
   }
+  if (plans_both_ways(p.options)) p.name += "-bidirectional";
   return p;
 }
 

@@ -23,9 +23,14 @@ namespace mhs::parking {
 enum class planner_kind { hybrid_astar, smha, imha };
 std::string to_string(planner_kind k);
 
+/// One way, both ways (Algorithm 1: forward, backward, joined), or the planner's choice: both
+/// ways for a single plan, one way for an anytime plan, which only a one-way search improves
+/// (docs/parking.md, "The strategy").
+enum class search_direction { automatic, one_way, both_ways };
+
 struct plan_options {
   planner_kind planner = planner_kind::smha;
-  bool bidirectional = false;
+  search_direction direction = search_direction::automatic;
   double w1 = 2.0, w2 = 5.0;  ///< SMHA*/IMHA* weights (cost bound w1 * w2)
   double hybrid_weight = 1.0; ///< Hybrid A*'s weight (w1*w2 for the equal-bound comparison)
   double time_limit_s = 10.0;
@@ -106,6 +111,12 @@ struct plan_result {
 /// Throws mhs::input_error when o cannot be planned with: more extra heuristics than
 /// max_extra_heuristics, or any with Hybrid A*; anytime other than one-way SMHA* or IMHA*.
 void check_plan_options(const plan_options& o);
+
+/// Whether a plan with these options runs both ways: o.direction, or the automatic choice.
+bool plans_both_ways(const plan_options& o);
+/// The planner's name as the JSON, the tables and the pictures give it: "smha",
+/// "smha-bidirectional", "hybrid-astar", ...
+std::string planner_name(const plan_options& o);
 
 /// Plans case s from scratch: builds its environment (collision map, checker, 2D raster), then
 /// plans from s.start to s.goal; time_ms covers both. Throws mhs::input_error when the region is

@@ -20,8 +20,8 @@ struct sweep_planner {
 };
 
 /// The planner names a sweep accepts: hybrid-astar (at base.hybrid_weight), weighted-hybrid-astar
-/// (weight w1*w2, the equal-bound baseline), smha, imha. Throws std::invalid_argument for any other
-/// name.
+/// (weight w1*w2, the equal-bound baseline), smha, imha; named with "-bidirectional" when it plans
+/// both ways. Throws std::invalid_argument for any other name.
 sweep_planner make_sweep_planner(const std::string& name, const plan_options& base);
 
 /// The case files of a sweep's inputs: each file as given; for a directory, the files its
