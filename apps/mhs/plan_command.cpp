@@ -78,9 +78,9 @@ void add_plan_options(CLI::App& cmd, parking::plan_options& o, parking::map_opti
       "--bidirectional", [&o](std::int64_t) { o.direction = parking::search_direction::both_ways; },
       "forward, backward, then a Reeds-Shepp join (Algorithm 1); the default for a single plan");
   cmd.add_flag(
-         "--one-way", [&o](std::int64_t) { o.direction = parking::search_direction::one_way; },
-         "one search, from the start (or from the goal, when the goal is in a pocket); the default "
-         "for --anytime")
+      "--one-way", [&o](std::int64_t) { o.direction = parking::search_direction::one_way; },
+      "one search, from the start (or from the goal, when the goal is in a pocket); the default "
+      "for --anytime")
       ->excludes(both);
   cmd.add_flag("--anytime", o.anytime,
                "anytime SMHA* or IMHA*: improve the solution until the time limit (one-way plans); "

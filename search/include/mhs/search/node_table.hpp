@@ -14,7 +14,6 @@
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <new>
@@ -301,12 +300,12 @@ public:
       sizeof(node) + sizeof(std::uint32_t) + NumHeuristics * (24 + sizeof(std::uint32_t));
 
   explicit direct_node_table(const P& problem)
-      : bound_(problem.key_bound()), nodes_(std::allocator<node>{}.allocate(bound_)),
-        // calloc: a large zeroed block comes from fresh pages, faulted in only when used.
-        stamps_(static_cast<std::uint32_t*>(std::calloc(bound_, sizeof(std::uint32_t)))) {
-    if (!stamps_) {
+      : bound_(problem.key_bound()), nodes_(std::allocator<node>{}.allocate(bound_)) {
+    try {
+      stamps_.reserve(bound_); // zero pages, faulted in only where nodes are made
+    } catch (...) {
       std::allocator<node>{}.deallocate(nodes_, bound_);
-      throw std::bad_alloc();
+      throw;
     }
   }
   direct_node_table(const direct_node_table&) = delete;
@@ -323,7 +322,7 @@ public:
   void clear() {
     size_ = 0;
     if (++stamp_ != 0) return;
-    std::fill(stamps_.get(), stamps_.get() + bound_, 0u); // once every 2^32 - 1 clears
+    stamps_.zero(); // once every 2^32 - 1 clears
     stamp_ = 1;
   }
 
@@ -331,13 +330,13 @@ public:
   std::size_t index_bound() const { return bound_; }
 
   node_index find(const key_type& k) const {
-    return k < bound_ && stamps_.get()[k] == stamp_ ? static_cast<node_index>(k) : no_node;
+    return k < bound_ && stamps_[k] == stamp_ ? static_cast<node_index>(k) : no_node;
   }
 
   /// Makes the node for key k, which must not exist yet.
   [[gnu::always_inline]] node_index add(const key_type& k, node n) {
     std::construct_at(nodes_ + k, std::move(n));
-    stamps_.get()[k] = stamp_;
+    stamps_[k] = stamp_;
     ++size_;
     return static_cast<node_index>(k);
   }
@@ -347,12 +346,9 @@ public:
   std::size_t size() const { return size_; }
 
 private:
-  struct free_deleter {
-    void operator()(std::uint32_t* p) const { std::free(p); }
-  };
   std::size_t bound_;
   node* nodes_;
-  std::unique_ptr<std::uint32_t, free_deleter> stamps_;
+  zeroed_array<std::uint32_t> stamps_;
   std::uint32_t stamp_ = 1;
   std::size_t size_ = 0;
 };

@@ -1,5 +1,5 @@
-// An array indexed by key that reads as zero until written: the open lists' positions and the
-// keyed node table's index over a problem's dense key range.
+// An array indexed by key that reads as zero until written: the open lists' positions, the
+// keyed node table's index over a problem's dense key range and the direct table's stamps.
 // The block comes from calloc, whose large blocks are fresh pages that the kernel maps only when
 // they are first touched. A search that visits a corridor of a large map then pays for the
 // corridor, not for the map: a vector filled with a sentinel would write every page of the key
@@ -42,6 +42,11 @@ public:
   std::size_t size() const { return size_; }
   T operator[](std::size_t i) const { return data_.get()[i]; }
   T& operator[](std::size_t i) { return data_.get()[i]; }
+
+  /// Every index reads zero again (the size stays).
+  void zero() {
+    if (size_) std::memset(data_.get(), 0, size_ * sizeof(T));
+  }
 
   /// Makes index i valid, at least doubling the size when it grows (what it held is kept).
   void ensure(std::size_t i) {
