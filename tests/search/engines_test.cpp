@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <concepts>
 #include <functional>
 #include <limits>
@@ -218,6 +219,24 @@ TYPED_TEST(EngineInvariants, ExpansionLimitStops) {
   EXPECT_EQ(r.status, mhs::status::stopped);
   EXPECT_EQ(r.stats.stopped_by, mhs::stop_reason::expansion_limit);
   EXPECT_LE(r.stats.expansions, 5u);
+}
+
+// A time limit counted from a planner's start (stop_condition::since) covers the set-up before
+// the search: with the whole limit spent before the search begins, the search stops at its first
+// clock reading, and the same limit counted from the search's own start lets it finish.
+TYPED_TEST(EngineInvariants, TimeLimitCountsFromThePlannersStart) {
+  const auto g = make_graph<TypeParam>(2000, 3, 5);
+  const std::uint32_t far = farthest_from_0(g);
+  const auto long_ago = std::chrono::steady_clock::now() - std::chrono::hours(1);
+  mhs::stop_condition spent{.time_limit = std::chrono::seconds(60), .check_every = 4};
+  ASSERT_TRUE(TypeParam::run(g, 0, far, 1, 1, spent).solved());
+  spent = mhs::counted_from(spent, long_ago);
+  const auto r = TypeParam::run(g, 0, far, 1, 1, spent);
+  EXPECT_EQ(r.status, mhs::status::stopped);
+  EXPECT_EQ(r.stats.stopped_by, mhs::stop_reason::time_limit);
+  EXPECT_LE(r.stats.expansions, 4u);
+  // An earlier start is kept: the limit never moves later.
+  EXPECT_EQ(mhs::counted_from(spent, std::chrono::steady_clock::now()).since, long_ago);
 }
 
 // The node budget stops the search with node_limit (the CLI's memory_limit), and the peak memory

@@ -123,9 +123,9 @@ plan_result plan(const arm_environment& env, const plan_request& req) {
     out.proved_unsolvable("walled_off");
     return out;
   }
-  // The limit covers the whole plan: the search gets what the set-up left.
+  // The limit covers the whole plan, set-up included.
   // An arm expansion costs up to milliseconds: read the clock at every one, not every 64th.
-  stop_condition stop = remaining(req.stop, std::chrono::steady_clock::now() - t0);
+  stop_condition stop = counted_from(req.stop, t0);
   stop.check_every = 1;
   const auto anchor = [&h](const arm_state& s) { return std::max(h.king_at(s), h.to_goal_square(s)); };
   const auto sbpl_2d = [&h](const arm_state& s) {

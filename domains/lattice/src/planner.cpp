@@ -203,9 +203,9 @@ plan_result plan(const environment& env, const primitive_set& prims, const plan_
   if (!m.inside(gx, gy)) return invalid(where("goal", req.goal) + " is off the map");
   if (!d.pose_free(sx, sy, sh)) return invalid(where("start", req.start) + " is blocked");
   if (!d.pose_free(gx, gy, gh)) return invalid(where("goal", req.goal) + " is blocked");
-  // The limit covers the whole plan: the search gets what the set-up left.
+  // The limit covers the whole plan, the heuristic tables' set-up included.
   plan_request rest = req;
-  rest.stop = remaining(req.stop, std::chrono::steady_clock::now() - t0);
+  rest.stop = counted_from(req.stop, t0);
   std::optional<recorder> telemetry;
   if (req.record_telemetry) {
     out.telemetry.queues = queue_names(req.planner);

@@ -59,6 +59,9 @@ struct search_stats {
 /// clock and on every expansion for the counters.
 struct stop_condition {
   std::optional<std::chrono::duration<double>> time_limit{};
+  /// Where time_limit counts from: a planner's own start, so that its set-up before the search
+  /// counts too. Unset, it counts from the search's start.
+  std::optional<std::chrono::steady_clock::time_point> since{};
   std::uint64_t max_expansions = std::numeric_limits<std::uint64_t>::max();
   std::size_t max_nodes = std::numeric_limits<std::size_t>::max();
   /// The budget for search nodes, counted at their engine's full cost each (bytes_per_node of
@@ -68,12 +71,10 @@ struct stop_condition {
   std::uint32_t check_every = 64;
 };
 
-/// What is left of a stop condition once `spent` has gone by (a planner's set-up before its
-/// search): the time limit shrinks by it, down to zero; the other limits stay.
-inline stop_condition remaining(stop_condition c, std::chrono::steady_clock::duration spent) {
-  if (c.time_limit)
-    c.time_limit = std::max(std::chrono::duration<double>(0),
-                            *c.time_limit - std::chrono::duration<double>(spent));
+/// A stop condition whose time limit counts from t0 (a planner's start), unless it already
+/// counts from an earlier point.
+inline stop_condition counted_from(stop_condition c, std::chrono::steady_clock::time_point t0) {
+  if (!c.since) c.since = t0;
   return c;
 }
 
@@ -81,7 +82,10 @@ inline stop_condition remaining(stop_condition c, std::chrono::steady_clock::dur
 class stop_watch {
 public:
   using clock = std::chrono::steady_clock;
-  explicit stop_watch(const stop_condition& c) : cond_(&c), begin_(clock::now()) {}
+  explicit stop_watch(const stop_condition& c) : cond_(&c), begin_(clock::now()) {
+    if (c.time_limit)
+      deadline_ = c.since.value_or(begin_) + std::chrono::duration_cast<clock::duration>(*c.time_limit);
+  }
 
   double elapsed_ms() const {
     return std::chrono::duration<double, std::milli>(clock::now() - begin_).count();
@@ -105,13 +109,14 @@ private:
     tick_ = 0;
     if (cond_->cancel && cond_->cancel->load(std::memory_order_relaxed))
       return stop_reason::cancelled;
-    if (cond_->time_limit && clock::now() - begin_ >= *cond_->time_limit)
+    if (deadline_ && clock::now() >= *deadline_)
       return stop_reason::time_limit;
     return stop_reason::none;
   }
 
   const stop_condition* cond_;
   clock::time_point begin_;
+  std::optional<clock::time_point> deadline_;
   std::uint32_t tick_ = 0;
 };
 
