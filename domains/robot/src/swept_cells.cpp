@@ -47,15 +47,53 @@ bool clip(point2 a, point2 b, cell2 c, double& t0, double& t1) {
   return true;
 }
 
-/// The cells of the bounding box of [a, b] grown by r, in cell indices.
-template <class F> void for_box(point2 a, point2 b, double r, F&& f) {
-  const int x0 = static_cast<int>(std::floor(std::min(a.x, b.x) - r)) - 1;
-  const int x1 = static_cast<int>(std::floor(std::max(a.x, b.x) + r)) + 1;
-  const int y0 = static_cast<int>(std::floor(std::min(a.y, b.y) - r)) - 1;
-  const int y1 = static_cast<int>(std::floor(std::max(a.y, b.y) + r)) + 1;
-  for (int y = y0; y <= y1; ++y)
+/// Every cell that may lie within distance r of segment [a, b], row by row: in each row of
+/// cells, those under the part of the segment within r of the row's strip, widened by r. A cell
+/// within r of the segment is within r of one of its points, so none is missed, and a row holds
+/// about as many cells as the shape is wide there, not the bounding box's width.
+template <class F> void for_segment_rows(point2 a, point2 b, double r, F&& f) {
+  if (a.y > b.y) std::swap(a, b);
+  const int y0 = static_cast<int>(std::floor(a.y - r)) - 1;
+  const int y1 = static_cast<int>(std::floor(b.y + r)) + 1;
+  const double dy = b.y - a.y;
+  for (int y = y0; y <= y1; ++y) {
+    // The segment's parameters with y in [y - r, y + 1 + r], then its x there.
+    double t0 = 0.0, t1 = 1.0;
+    if (dy > 0) {
+      t0 = std::max(0.0, (y - r - a.y) / dy);
+      t1 = std::min(1.0, (y + 1 + r - a.y) / dy);
+      if (t0 > t1) continue;
+    } else if (a.y < y - r || a.y > y + 1 + r) {
+      continue;
+    }
+    const double xa = a.x + t0 * (b.x - a.x), xb = a.x + t1 * (b.x - a.x);
+    const int x0 = static_cast<int>(std::floor(std::min(xa, xb) - r)) - 1;
+    const int x1 = static_cast<int>(std::floor(std::max(xa, xb) + r)) + 1;
     for (int x = x0; x <= x1; ++x)
       f(cell2{x, y});
+  }
+}
+
+/// The cells whose centres lie inside the polygon (even-odd rule), by scanlines through the
+/// centres: each row costs its edges plus the cells it fills.
+void cells_with_centre_inside(const std::vector<point2>& polygon, std::vector<cell2>& out) {
+  double lo = polygon[0].y, hi = polygon[0].y;
+  for (const point2 p : polygon)
+    lo = std::min(lo, p.y), hi = std::max(hi, p.y);
+  std::vector<double> xs;
+  const std::size_t n = polygon.size();
+  for (int y = static_cast<int>(std::floor(lo - 0.5)); y <= static_cast<int>(std::floor(hi)); ++y) {
+    const double yc = y + 0.5;
+    xs.clear();
+    for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+      const point2 p = polygon[i], q = polygon[j];
+      if ((p.y > yc) != (q.y > yc)) xs.push_back(p.x + (yc - p.y) * (q.x - p.x) / (q.y - p.y));
+    }
+    std::sort(xs.begin(), xs.end());
+    for (std::size_t k = 0; k + 1 < xs.size(); k += 2)
+      for (int x = static_cast<int>(std::ceil(xs[k] - 0.5)); x + 0.5 <= xs[k + 1]; ++x)
+        out.push_back({x, y});
+  }
 }
 
 } // namespace
@@ -95,35 +133,24 @@ bool polygon_contains(const std::vector<point2>& polygon, point2 p) {
 void segment_interior_cells(point2 a, point2 b, std::vector<cell2>& out) {
   out.push_back({static_cast<int>(std::floor(a.x)), static_cast<int>(std::floor(a.y))});
   out.push_back({static_cast<int>(std::floor(b.x)), static_cast<int>(std::floor(b.y))});
-  for_box(a, b, 0.0, [&](cell2 c) {
+  for_segment_rows(a, b, 0.0, [&](cell2 c) {
     if (segment_meets_interior(a, b, c)) out.push_back(c);
   });
 }
 
 void cells_within(point2 a, point2 b, double r, std::vector<cell2>& out) {
-  for_box(a, b, r, [&](cell2 c) {
+  for_segment_rows(a, b, r, [&](cell2 c) {
     if (segment_square_distance(a, b, c) <= r) out.push_back(c);
   });
 }
 
 void polygon_cells_within(const std::vector<point2>& polygon, double r, std::vector<cell2>& out) {
   if (polygon.empty()) return;
-  point2 lo = polygon[0], hi = polygon[0];
-  for (const point2 p : polygon) {
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
-  }
-  for_box(lo, hi, r, [&](cell2 c) {
-    if (polygon_contains(polygon, {c.x + 0.5, c.y + 0.5})) {
-      out.push_back(c);
-      return;
-    }
-    for (std::size_t i = 0; i < polygon.size(); ++i)
-      if (segment_square_distance(polygon[i], polygon[(i + 1) % polygon.size()], c) <= r) {
-        out.push_back(c);
-        return;
-      }
-  });
+  // A cell within r of the closed region either lies within r of its boundary or, meeting the
+  // region but not its boundary, lies inside it with its centre.
+  cells_with_centre_inside(polygon, out);
+  for (std::size_t i = 0; i < polygon.size(); ++i)
+    cells_within(polygon[i], polygon[(i + 1) % polygon.size()], r, out);
 }
 
 void sort_unique(std::vector<cell2>& cells) {

@@ -7,7 +7,7 @@
 //   cells the closed segment touches). A disk of radius r following the segment sweeps exactly
 //   these.
 // - polygon_cells_within: the cells within distance r of a polygon's closed region.
-// Costs are O(cells in the shape's bounding box).
+// Each walks the shape row by row: its cost is about the cells it returns, plus a few per row.
 #pragma once
 
 #include <vector>
