@@ -53,6 +53,10 @@ add_test(NAME Cli.Limits COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/limits.sh $<TAR
 set_tests_properties(Cli.Limits PROPERTIES LABELS "unit" RUN_SERIAL TRUE)  # timing: alone on the machine
 add_test(NAME Cli.LotAndSweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep.sh $<TARGET_FILE:mhs_cli>)
 set_tests_properties(Cli.LotAndSweep PROPERTIES LABELS "unit")
+add_test(NAME Cli.ShardsAndMerge COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/shards.sh $<TARGET_FILE:mhs_cli> ${MHS_TEST_DATA})
+set_tests_properties(Cli.ShardsAndMerge PROPERTIES LABELS "unit")
+add_test(NAME Cli.ClusterRecipes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cluster_recipes.sh $<TARGET_FILE:mhs_cli>)
+set_tests_properties(Cli.ClusterRecipes PROPERTIES LABELS "unit")
 
 # The Python package: the pytest suite in tests/python, with Debian's interpreter and pytest.
 if(MHS_PYTHON_BUILT)

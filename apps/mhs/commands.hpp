@@ -39,6 +39,10 @@ using mhs::planner_options;
 void add_planner_options(CLI::App& cmd, planner_options& o, bool with_bidirectional,
                          bool with_anytime = false);
 
+/// --shard K/N: only the K-th of N fixed slices of `what`, by their order in the input
+/// (mhs/common/shard.hpp, docs/scale.md). Parsed by the command, with parse_shard.
+void add_shard_option(CLI::App& cmd, std::string& text, const std::string& what);
+
 /// --telemetry: what each queue did, into the plan's JSON (search/telemetry.hpp).
 void add_telemetry_flag(CLI::App& cmd, bool& telemetry);
 

@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "mhs/common/input_error.hpp"
+#include "mhs/common/shard.hpp"
 #include "mhs/grid/movingai.hpp"
 #include "mhs/grid/scenario_solver.hpp"
 
@@ -17,7 +18,7 @@ namespace mhs::app {
 namespace {
 
 struct grid_args {
-  std::string map_path, scen_path, csv_path;
+  std::string map_path, scen_path, csv_path, shard;
   planner_options planner;
   int pivots = 4;
 };
@@ -30,14 +31,17 @@ int run_grid(const grid_args& a) {
     csv_file.open(a.csv_path);
     if (!csv_file) throw make_input_error(a.csv_path, 0, "cannot open output file for writing");
   }
+  const shard_spec shard = a.shard.empty() ? shard_spec{} : parse_shard(a.shard);
   const grid::scenario_solver solver(map, a.planner, a.pivots);
   std::ostringstream out;
   out << "index,cost,optimal,expansions,time_us,bound\n";
   const double bound = bound_of(a.planner);
-  std::size_t solved = 0, within = 0;
+  std::size_t attempted = 0, solved = 0, within = 0;
   std::uint64_t expansions = 0;
   double total_us = 0;
   for (std::size_t i = 0; i < scen.size(); ++i) {
+    if (!shard.holds(i)) continue;
+    ++attempted;
     const auto& s = scen[i];
     const auto r = solver.solve(s);
     const double us = r.stats.time_ms * 1000.0;
@@ -56,10 +60,10 @@ int run_grid(const grid_args& a) {
   }
   std::cout << out.str();
   if (csv_file) csv_file << out.str();
-  std::cerr << "mhs grid: " << solved << "/" << scen.size() << " solved, " << within
+  std::cerr << "mhs grid: " << solved << "/" << attempted << " solved, " << within
             << " within [optimal, " << bound << " x optimal], " << expansions << " expansions, "
             << std::fixed << std::setprecision(1) << total_us / 1000.0 << " ms\n";
-  return solved == scen.size() ? 0 : 1;
+  return solved == attempted ? 0 : 1;
 }
 
 } // namespace
@@ -74,6 +78,7 @@ command add_grid_command(CLI::App& app) {
   cmd->add_option("--csv", args->csv_path, "also write the CSV to this file");
   cmd->add_option("--pivots", args->pivots, "pivots of the differential heuristic (SMHA*/IMHA*)")
       ->check(CLI::Range(1, 64));
+  add_shard_option(*cmd, args->shard, "scenario lines");
   return [args] { return run_grid(*args); };
 }
 

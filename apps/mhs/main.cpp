@@ -16,6 +16,12 @@ void add_telemetry_flag(CLI::App& cmd, bool& telemetry) {
                "heuristic values, and the queue that expanded each state of the path");
 }
 
+void add_shard_option(CLI::App& cmd, std::string& text, const std::string& what) {
+  cmd.add_option("--shard", text,
+                 "K/N: only the K-th of N fixed slices of the " + what +
+                     ", for one node of a cluster (docs/scale.md)");
+}
+
 void add_planner_options(CLI::App& cmd, planner_options& o, bool with_bidirectional,
                          bool with_anytime) {
   std::vector<std::string> allowed{"astar", "wastar", "smha", "imha"};

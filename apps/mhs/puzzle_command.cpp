@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "mhs/common/input_error.hpp"
+#include "mhs/common/shard.hpp"
 #include "mhs/puzzle/instance_solver.hpp"
 #include "mhs/puzzle/instances.hpp"
 
@@ -18,7 +19,7 @@ namespace {
 
 struct puzzle_args {
   std::string path;
-  std::string ids;
+  std::string ids, shard;
   planner_options planner;
 };
 
@@ -41,9 +42,11 @@ std::set<int> parse_ids(const std::string& text) {
 int solve_all(const puzzle_args& a, const std::vector<puzzle::puzzle_instance>& instances,
               const std::set<int>& ids) {
   std::cout << "id,cost,optimal,expansions,time_ms,moves,bound\n";
-  std::size_t attempted = 0, solved = 0, optimal_matches = 0;
+  const shard_spec shard = a.shard.empty() ? shard_spec{} : parse_shard(a.shard);
+  std::size_t chosen = 0, attempted = 0, solved = 0, optimal_matches = 0;
   for (const auto& inst : instances) {
     if (!ids.empty() && !ids.count(inst.id)) continue;
+    if (!shard.holds(chosen++)) continue;
     ++attempted;
     const auto [r, moves, parity] = puzzle::solve_instance(inst, a.planner);
     std::cout << inst.id << ',';
@@ -86,6 +89,7 @@ command add_puzzle_command(CLI::App& app) {
   cmd->add_option("INSTANCES", args->path, "instance file")->required();
   add_planner_options(*cmd, args->planner, true, true);
   cmd->add_option("--ids", args->ids, "instance ids to solve, e.g. 1,5-9 (default: all)");
+  add_shard_option(*cmd, args->shard, "instances (of those --ids picks)");
   return [args] { return run_puzzle(*args); };
 }
 

@@ -1,5 +1,5 @@
 # libFuzzer targets (clang only): configure with -DCMAKE_CXX_COMPILER=clang++ -DMHS_FUZZ=ON.
-set(targets tpcap movingai puzzle vehicle mprim nav2 sbplcfg rosmap robarm)
+set(targets tpcap movingai puzzle vehicle mprim nav2 sbplcfg rosmap robarm shard)
 set(id 1)
 foreach(t IN LISTS targets)
   add_executable(fuzz_${t} fuzz_parsers.cpp)

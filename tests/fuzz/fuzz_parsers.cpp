@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "mhs/common/input_error.hpp"
 #include "mhs/arm/robarm.hpp"
@@ -10,6 +11,7 @@
 #include "mhs/lattice/environment.hpp"
 #include "mhs/lattice/primitives.hpp"
 #include "mhs/parking/scenario.hpp"
+#include "mhs/parking/sweep.hpp"
 #include "mhs/parking/vehicle.hpp"
 #include "mhs/puzzle/instances.hpp"
 #include "mhs/robot/costmap.hpp"
@@ -42,6 +44,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       (void)mhs::robot::parse_ros_map(text.substr(0, cut), "fuzz.yaml", text.substr(cut + 9), "fuzz.pgm");
 #elif MHS_FUZZ_TARGET == 9
     (void)mhs::arm::parse_robarm(text, "fuzz.cfg");
+#elif MHS_FUZZ_TARGET == 10
+    // Shard records of mhs bench sweep --shard, separated by "---shard---", merged.
+    std::vector<mhs::parking::shard_record> records;
+    for (std::size_t at = 0;;) {
+      const auto cut = text.find("---shard---", at);
+      records.push_back({"fuzz" + std::to_string(records.size()) + ".json", text.substr(at, cut - at)});
+      if (cut == std::string::npos) break;
+      at = cut + 11;
+    }
+    (void)mhs::parking::merge_shards(records);
 #endif
   } catch (const mhs::input_error&) {
   }

@@ -79,4 +79,19 @@ void apply_plan_setting(plan_options& o, map_options& m, std::string_view name, 
                     ", bidirectional, shortcut, anytime)");
 }
 
+std::string describe_plan_settings(const plan_options& o, const map_options& m) {
+  static constexpr const char* directions[] = {"automatic", "one_way", "both_ways"};
+  std::ostringstream d;
+  d.precision(17);
+  d << "planner=" << to_string(o.planner)
+    << " direction=" << directions[static_cast<int>(o.direction)];
+  for (const auto& s : plan_settings())
+    d << ' ' << s.name << '=' << s.get(o, m);
+  d << " shortcut=" << o.shortcut << " anytime=" << o.anytime
+    << " extra_heuristics=" << o.extra_heuristics.size()
+    << " collision_resolution=" << m.collision_resolution
+    << " heuristic_resolution=" << m.heuristic_resolution;
+  return d.str();
+}
+
 } // namespace mhs::parking

@@ -10,8 +10,12 @@
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <tuple>
+
+#include <nlohmann/json.hpp>
 
 #include "mhs/common/input_error.hpp"
+#include "mhs/parking/plan_settings.hpp"
 
 namespace mhs::parking {
 
@@ -34,18 +38,72 @@ sweep_planner make_sweep_planner(const std::string& name, const plan_options& ba
   return p;
 }
 
+sweep_axis parse_sweep_axis(const std::string& text) {
+  const auto bad = [&](const std::string& what) {
+    return make_input_error("--grid", 0, "'" + text + "': " + what);
+  };
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) throw bad("not NAME=V1,V2,...");
+  sweep_axis axis{text.substr(0, eq), {}};
+  std::replace(axis.setting.begin(), axis.setting.end(), '-', '_');
+  std::istringstream values(text.substr(eq + 1));
+  for (std::string v; std::getline(values, v, ',');) {
+    const auto number = parse_double(v);
+    if (!number) throw bad("'" + v + "' is not a number");
+    axis.values.push_back(*number);
+  }
+  if (axis.values.empty()) throw bad("no values");
+  return axis;
+}
+
+std::vector<sweep_planner> make_sweep_planners(const std::vector<std::string>& names,
+                                               const plan_options& base, const map_options& maps,
+                                               const std::vector<sweep_axis>& axes) {
+  std::vector<sweep_planner> out;
+  std::vector<std::size_t> at(axes.size(), 0); // the grid point, an odometer over the axes
+  for (;;) {
+    plan_options o = base;
+    map_options m = maps;
+    std::ostringstream point;
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+      const double v = axes[a].values[at[a]];
+      try {
+        apply_plan_setting(o, m, axes[a].setting, v);
+      } catch (const input_error& e) {
+        throw input_error(std::string("--grid: ") + e.what());
+      }
+      point << '_' << axes[a].setting << '=' << v;
+    }
+    for (const auto& name : names) {
+      try {
+        out.push_back(make_sweep_planner(name, o));
+      } catch (const std::invalid_argument& e) {
+        throw input_error(std::string("--planners: ") + e.what());
+      }
+      out.back().name += point.str();
+    }
+    std::size_t a = axes.size();
+    while (a > 0 && ++at[a - 1] == axes[a - 1].values.size())
+      at[--a] = 0;
+    if (a == 0) return out;
+  }
+}
+
 std::vector<plan_result> run_sweep(const std::vector<scenario>& cases, const vehicle& v,
                                    const map_options& maps,
                                    const std::vector<sweep_planner>& planners, int jobs,
-                                   const sweep_progress& progress) {
-  const std::size_t total = cases.size() * planners.size();
-  std::vector<plan_result> results(total);
+                                   const sweep_progress& progress, const std::vector<bool>& held) {
+  std::vector<plan_result> results(cases.size() * planners.size());
+  std::vector<std::size_t> runs;
+  for (std::size_t i = 0; i < results.size(); ++i)
+    if (held.empty() || held[i]) runs.push_back(i);
+  const std::size_t total = runs.size();
   std::atomic<std::size_t> next{0};
   std::mutex report;
   std::size_t done = 0;
   const auto worker = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < total;) {
-      const std::size_t c = i / planners.size(), p = i % planners.size();
+    for (std::size_t k; (k = next.fetch_add(1)) < total;) {
+      const std::size_t i = runs[k], c = i / planners.size(), p = i % planners.size();
       results[i] = plan(cases[c], v, planners[p].options, maps);
       const std::lock_guard lock(report);
       ++done;
@@ -80,7 +138,13 @@ const kpi kpis[] = {
 };
 
 bool is_baseline(const std::string& planner) {
-  return planner.find("hybrid-astar") != std::string::npos;
+  return planner.substr(0, planner.find('_')).find("hybrid-astar") != std::string::npos;
+}
+
+/// A planner's option set: its name from the first '_' (make_sweep_planners).
+std::string option_set_of(const std::string& planner) {
+  const auto cut = planner.find('_');
+  return cut == std::string::npos ? std::string() : planner.substr(cut);
 }
 
 std::string fixed(double v, int decimals) {
@@ -176,7 +240,8 @@ std::vector<improvement> sweep_improvements(const sweep_table& t) {
   for (std::size_t b = 0; b < t.planners.size(); ++b) {
     if (!is_baseline(t.planners[b])) continue;
     for (std::size_t p = 0; p < t.planners.size(); ++p) {
-      if (is_baseline(t.planners[p])) continue;
+      if (is_baseline(t.planners[p]) || option_set_of(t.planners[p]) != option_set_of(t.planners[b]))
+        continue;
       const auto common = solved_by_all(t, {b, p});
       improvement imp{t.planners[p], t.planners[b], common.size(), {}};
       for (const auto& k : kpis) {
@@ -317,5 +382,183 @@ std::vector<std::string> sweep_case_files(const std::vector<std::string>& inputs
   return files;
 }
 
+
+std::vector<bool> shard_runs(const sweep_table& t, shard_spec s) {
+  const std::size_t np = t.planners.size(), total = t.cases.size() * np;
+  std::vector<std::size_t> order(total);
+  for (std::size_t i = 0; i < total; ++i)
+    order[i] = i;
+  // Ranked by a hash of the names, ties by the names: sorted by name alone, N dividing the
+  // planner count would give every run of one planner (all the slow ones) to one shard.
+  std::vector<std::uint64_t> hash(total);
+  for (std::size_t i = 0; i < total; ++i)
+    hash[i] = fnv1a(t.cases[i / np] + '\n' + t.planners[i % np]);
+  const auto rank_key = [&](std::size_t i) {
+    return std::tie(hash[i], t.cases[i / np], t.planners[i % np]);
+  };
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return rank_key(a) < rank_key(b); });
+  std::vector<bool> held(total, false);
+  for (std::size_t rank = 0; rank < total; ++rank)
+    held[order[rank]] = s.holds(rank);
+  return held;
+}
+
+namespace {
+
+constexpr const char* shard_format = "mhs-sweep-shard/1";
+
+nlohmann::ordered_json origin_json(const sweep_table& t, const sweep_origin& o) {
+  nlohmann::ordered_json j;
+  j["cases"] = t.cases;
+  j["case_digests"] = o.case_digests;
+  j["planners"] = t.planners;
+  j["planner_settings"] = o.planner_settings;
+  j["vehicle"] = o.vehicle;
+  return j;
+}
+
+} // namespace
+
+std::string shard_json(const sweep_table& t, const std::vector<bool>& held, shard_spec s,
+                       const sweep_origin& origin) {
+  nlohmann::ordered_json j;
+  j["format"] = shard_format;
+  j["shard"] = {s.index, s.count};
+  j["origin"] = origin_json(t, origin);
+  auto runs = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < t.results.size(); ++i) {
+    if (!held[i]) continue;
+    const plan_result& r = t.results[i];
+    nlohmann::ordered_json run;
+    run["run"] = i;
+    run["status"] = r.status;
+    run["stopped_by"] = r.stopped_by;
+    run["proof"] = r.proof;
+    for (const auto& k : kpis)
+      run[k.name] = k.get(r);
+    runs.push_back(run);
+  }
+  j["runs"] = runs;
+  return j.dump(1) + "\n";
+}
+
+namespace {
+
+/// One shard's record, parsed and checked on its own.
+struct parsed_shard {
+  std::string file;
+  shard_spec spec;
+  nlohmann::ordered_json origin, runs;
+};
+
+parsed_shard parse_shard_record(const shard_record& rec) {
+  const auto bad = [&](const std::string& what) {
+    return make_input_error(rec.file, 0, "not a shard record of mhs bench sweep --shard (" + what + ")");
+  };
+  nlohmann::ordered_json j;
+  try {
+    j = nlohmann::ordered_json::parse(rec.text);
+  } catch (const nlohmann::json::exception& e) {
+    throw bad(e.what());
+  }
+  try {
+    if (!j.is_object() || !j.contains("format") || j.at("format") != shard_format)
+      throw bad("no format " + std::string(shard_format));
+    parsed_shard p{rec.file, {j.at("shard").at(0).get<std::size_t>(), j.at("shard").at(1).get<std::size_t>()},
+                   j.at("origin"), j.at("runs")};
+    if (p.spec.index < 1 || p.spec.index > p.spec.count || p.spec.count > 100000)
+      throw bad("shard " + p.spec.text());
+    const auto& o = p.origin;
+    const std::size_t runs = o.at("cases").size() * o.at("planners").size();
+    if (!p.runs.is_array() || o.at("case_digests").size() != o.at("cases").size() ||
+        o.at("planner_settings").size() != o.at("planners").size() || !o.at("vehicle").is_string())
+      throw bad("inconsistent origin");
+    for (const auto& r : p.runs)
+      if (r.at("run").get<std::size_t>() >= runs) throw bad("a run index past the table");
+    return p;
+  } catch (const nlohmann::json::exception& e) {
+    throw bad(e.what());
+  }
+}
+
+/// What two origins differ in, for the error; empty when they agree.
+std::string origin_difference(const nlohmann::ordered_json& a, const nlohmann::ordered_json& b) {
+  for (const char* key : {"cases", "case_digests", "planners", "planner_settings", "vehicle"})
+    if (a.at(key) != b.at(key)) {
+      if (std::string(key) == "case_digests") return "the case files' contents differ";
+      if (std::string(key) == "planner_settings") return "the planners' options differ";
+      return std::string("the ") + (std::string(key) == "vehicle" ? "vehicle differs" : std::string(key) + " differ");
+    }
+  return {};
+}
+
+plan_result result_of(const nlohmann::ordered_json& run) {
+  plan_result r;
+  r.status = run.at("status").get<std::string>();
+  r.stopped_by = run.at("stopped_by").get<std::string>();
+  r.proof = run.at("proof").get<std::string>();
+  r.kpis.expanded_states = run.at("expanded_states").get<std::uint64_t>();
+  r.kpis.iterations = run.at("iterations").get<std::uint64_t>();
+  r.kpis.time_ms = run.at("time_ms").get<double>();
+  r.kpis.path_length_m = run.at("path_length_m").get<double>();
+  r.kpis.reverse_length_m = run.at("reverse_length_m").get<double>();
+  r.kpis.direction_changes = run.at("direction_changes").get<int>();
+  return r;
+}
+
+} // namespace
+
+sweep_table merge_shards(const std::vector<shard_record>& records) {
+  if (records.empty()) throw input_error("mhs bench merge: no shards given");
+  std::vector<parsed_shard> shards;
+  for (const auto& rec : records)
+    shards.push_back(parse_shard_record(rec));
+  const parsed_shard& first = shards.front();
+  const std::size_t n = first.spec.count;
+  std::vector<const parsed_shard*> by_index(n + 1, nullptr);
+  for (const auto& s : shards) {
+    if (s.spec.count != n)
+      throw make_input_error(s.file, 0, "shard " + s.spec.text() + " is cut " + std::to_string(s.spec.count) +
+                                            " ways, " + first.file + " " + std::to_string(n) + " ways");
+    if (const std::string d = origin_difference(first.origin, s.origin); !d.empty())
+      throw make_input_error(s.file, 0, "cut from another sweep than " + first.file + ": " + d);
+    if (by_index[s.spec.index])
+      throw make_input_error(s.file, 0, "shard " + s.spec.text() + " is given twice (also " +
+                                            by_index[s.spec.index]->file + ")");
+    by_index[s.spec.index] = &s;
+  }
+  std::string missing;
+  for (std::size_t k = 1; k <= n; ++k)
+    if (!by_index[k]) missing += (missing.empty() ? "" : ", ") + shard_spec{k, n}.text();
+  if (!missing.empty()) throw input_error("mhs bench merge: shard " + missing + " missing");
+  sweep_table t;
+  try {
+    t.cases = first.origin.at("cases").get<std::vector<std::string>>();
+    t.planners = first.origin.at("planners").get<std::vector<std::string>>();
+  } catch (const nlohmann::json::exception& e) {
+    throw make_input_error(first.file, 0, std::string("bad origin (") + e.what() + ")");
+  }
+  t.results.resize(t.cases.size() * t.planners.size());
+  std::vector<const parsed_shard*> owner(t.results.size(), nullptr);
+  for (const auto& s : shards) {
+    const auto held = shard_runs(t, s.spec);
+    for (const auto& run : s.runs) {
+      const std::size_t i = run.at("run").get<std::size_t>();
+      if (!held[i] || owner[i])
+        throw make_input_error(s.file, 0, "run " + std::to_string(i) + " does not belong to shard " + s.spec.text());
+      owner[i] = &s;
+      try {
+        t.results[i] = result_of(run);
+      } catch (const nlohmann::json::exception& e) {
+        throw make_input_error(s.file, 0, std::string("bad run (") + e.what() + ")");
+      }
+    }
+    for (std::size_t i = 0; i < held.size(); ++i)
+      if (held[i] && !owner[i])
+        throw make_input_error(s.file, 0, "run " + std::to_string(i) + " of shard " + s.spec.text() + " is missing");
+  }
+  return t;
+}
 
 } // namespace mhs::parking

@@ -4,6 +4,7 @@
 // values and reject the same ones.
 #pragma once
 
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -27,5 +28,9 @@ const std::vector<plan_setting>& plan_settings();
 /// Sets `name` to `value` after checking it against its range; throws mhs::input_error
 /// "NAME: VALUE is out of range [LO, HI]" (or "is not a whole number", or "unknown setting").
 void apply_plan_setting(plan_options& o, map_options& m, std::string_view name, double value);
+
+/// Every option a plan is made with, as "planner=smha direction=automatic ... w1=2 w2=5 ...":
+/// the numeric settings at full precision, then the switches. Equal texts, equal plans.
+std::string describe_plan_settings(const plan_options& o, const map_options& m);
 
 } // namespace mhs::parking
