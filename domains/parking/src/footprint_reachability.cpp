@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <optional>
 #include <queue>
 #include <vector>
 
@@ -65,77 +66,64 @@ private:
   unsigned shift_ = 64;
 };
 
-} // namespace
+/// The cells of (x, y, heading) over the planning region, numbered (y * w + x) * bins + k.
+struct pose_cells {
+  point origin;
+  double cell, bin;
+  std::int64_t w, h, bins;
 
-reachability footprint_reachability(const environment& env, const pose2d& from, const pose2d& to,
-                                    const reachability_options& o) {
-  const occupancy_grid& grid = env.grid();
-  const vehicle& car = env.car();
-  const double cell = o.xy_cell, bin = 2 * std::numbers::pi / o.heading_bins;
-  const auto w = static_cast<std::int64_t>(std::ceil(grid.width() * grid.resolution() / cell));
-  const auto h = static_cast<std::int64_t>(std::ceil(grid.height() * grid.resolution() / cell));
-  const std::int64_t bins = o.heading_bins;
-  // A pose within the cell of centre c differs from c by at most half the cell's diagonal in
-  // position and half a bin in heading, which moves a footprint point at distance r from the
-  // rear axle by at most r times that angle.
-  const double farthest = std::hypot(std::max(car.front(), -car.rear()), car.half_width());
-  const double shrink = cell * std::numbers::sqrt2 / 2 + farthest * bin / 2;
-  if (shrink >= car.half_width()) return reachability::unknown;
-
-  const point origin = grid.origin();
-  const auto bin_of = [&](double theta) {
+  std::int64_t bin_of(double theta) const {
     const auto k = static_cast<std::int64_t>(std::lround(theta / bin)) % bins;
     return k < 0 ? k + bins : k;
-  };
-  const auto cell_of = [&](const pose2d& p) -> std::int64_t {
+  }
+  std::int64_t cell_of(const pose2d& p) const {
     const std::int64_t x = std::clamp<std::int64_t>(floor_int((p.x - origin.x) / cell), 0, w - 1);
     const std::int64_t y = std::clamp<std::int64_t>(floor_int((p.y - origin.y) / cell), 0, h - 1);
     return (y * w + x) * bins + bin_of(p.theta);
-  };
-  const auto centre = [&](std::int64_t i) {
+  }
+  pose2d centre(std::int64_t i) const {
     const std::int64_t k = i % bins, xy = i / bins;
     return pose2d{origin.x + (static_cast<double>(xy % w) + 0.5) * cell,
                   origin.y + (static_cast<double>(xy / w) + 0.5) * cell,
                   static_cast<double>(k) * bin};
-  };
-  const std::int64_t roots[2] = {cell_of(from), cell_of(to)};
-  if (roots[0] == roots[1]) return reachability::connected;
-  // Two searches, one from either pose, each best first toward the other's cell: the way there
-  // (the 2D table for the start's search, the straight distance for the goal's), plus a little
-  // for the heading. A cell that both reach joins them; a search that runs out of cells
-  // has proved the other pose out of reach. The start's search takes three turns in four: a
-  // pose that can be reached is mostly found by it, while a goal in a small closed place is
-  // still proved out of reach at a few times the cost of its own cells. Each cell is tested
-  // once, for both.
-  cell_flags flags;
-  const std::uint8_t reached_by[2] = {reached_from_start, reached_from_goal};
-  const pose2d aims[2] = {centre(roots[1]), centre(roots[0])};
-  std::priority_queue<std::pair<float, std::int64_t>, std::vector<std::pair<float, std::int64_t>>,
-                      std::greater<>>
-      open[2];
-  // The poses' own cells hold a free pose each, so they are not blocked.
-  for (int a = 0; a < 2; ++a) {
-    flags[static_cast<std::uint64_t>(roots[a])] |= reached_by[a] | tested | unblocked;
-    open[a].push({0.0f, roots[a]});
   }
-  const axle_raster& axle = env.axle_cells();
-  resumable_grid_dijkstra to_goal = axle.table_to(to);
-  // The start's search goes by the goal's 2D table, the goal's by the straight distance.
-  const auto way = [&](int a, const pose2d& p) {
-    if (a == 1) return std::hypot(p.x - aims[1].x, p.y - aims[1].y);
-    const double d = to_goal(axle.cell_x(p.x), axle.cell_y(p.y));
-    return std::isfinite(d) ? d : 1e9;
-  };
-  const auto priority = [&](int a, const pose2d& p) {
-    const double turn = std::abs(std::remainder(p.theta - aims[a].theta, 2 * std::numbers::pi));
-    return static_cast<float>(way(a, p) + 0.5 * turn);
-  };
-  std::size_t count = 0;
-  for (std::size_t turn = 0;; ++turn) {
-    const int a = turn % 4 == 3 ? 1 : 0;
-    if (open[a].empty()) return reachability::separated;
-    const std::int64_t i = open[a].top().second;
-    open[a].pop();
+};
+
+/// Two searches, one from either pose, each best first toward the other's cell: the way there
+/// (the 2D table for the start's search, the straight distance for the goal's), plus a little
+/// for the heading. A cell that both reach joins them; a search that runs out of cells has
+/// proved the other pose out of reach. The start's search takes three turns in four: a pose that
+/// can be reached is mostly found by it, while a goal in a small closed place is still proved
+/// out of reach at a few times the cost of its own cells. Each cell is tested once, for both.
+class two_way_search {
+public:
+  two_way_search(const environment& env, const pose_cells& cells, double shrink,
+                 const std::int64_t (&roots)[2], const pose2d& to, const reachability_options& o)
+      : env_(env), cells_(cells), shrink_(shrink), o_(o), axle_(env.axle_cells()),
+        to_goal_(axle_.table_to(to)), aims_{cells.centre(roots[1]), cells.centre(roots[0])} {
+    // The poses' own cells hold a free pose each, so they are not blocked.
+    for (int a = 0; a < 2; ++a) {
+      flags_[static_cast<std::uint64_t>(roots[a])] |= reached_by[a] | tested | unblocked;
+      open_[a].push({0.0f, roots[a]});
+    }
+  }
+
+  reachability run() {
+    for (std::size_t turn = 0;; ++turn) {
+      const int a = turn % 4 == 3 ? 1 : 0;
+      if (open_[a].empty()) return reachability::separated;
+      const std::int64_t i = open_[a].top().second;
+      open_[a].pop();
+      if (const auto verdict = expand(a, i)) return *verdict;
+    }
+  }
+
+private:
+  static constexpr std::uint8_t reached_by[2] = {reached_from_start, reached_from_goal};
+
+  /// Search a's step from cell i to its 26 neighbours; a verdict when one settles the question.
+  std::optional<reachability> expand(int a, std::int64_t i) {
+    const std::int64_t bins = cells_.bins, w = cells_.w, h = cells_.h;
     const std::int64_t k = i % bins, xy = i / bins, x = xy % w, y = xy / w;
     for (std::int64_t dy = -1; dy <= 1; ++dy) {
       if (y + dy < 0 || y + dy >= h) continue;
@@ -144,24 +132,71 @@ reachability footprint_reachability(const environment& env, const pose2d& from, 
         for (std::int64_t dk = -1; dk <= 1; ++dk) {
           if (dx == 0 && dy == 0 && dk == 0) continue;
           const std::int64_t j = ((y + dy) * w + x + dx) * bins + (k + dk + bins) % bins;
-          std::uint8_t& f = flags[static_cast<std::uint64_t>(j)];
+          std::uint8_t& f = flags_[static_cast<std::uint64_t>(j)];
           if (f & reached_by[a]) continue;
           f |= reached_by[a];
-          const pose2d c = centre(j);
+          const pose2d c = cells_.centre(j);
           if (!(f & tested)) {
-            if (++count > o.max_cells) return reachability::unknown;
-            if (count % 4096 == 0 && std::chrono::steady_clock::now() >= o.deadline)
+            if (++count_ > o_.max_cells) return reachability::unknown;
+            if (count_ % 4096 == 0 && std::chrono::steady_clock::now() >= o_.deadline)
               return reachability::unknown;
             f |= tested;
-            if (!env.checker().surely_overlaps(c, shrink)) f |= unblocked;
+            if (!env_.checker().surely_overlaps(c, shrink_)) f |= unblocked;
           }
           if (!(f & unblocked)) continue;
           if (f & reached_by[1 - a]) return reachability::connected;
-          open[a].push({priority(a, c), j});
+          open_[a].push({priority(a, c), j});
         }
       }
     }
+    return std::nullopt;
   }
+
+  /// The start's search goes by the goal's 2D table, the goal's by the straight distance.
+  double way(int a, const pose2d& p) {
+    if (a == 1) return std::hypot(p.x - aims_[1].x, p.y - aims_[1].y);
+    const double d = to_goal_(axle_.cell_x(p.x), axle_.cell_y(p.y));
+    return std::isfinite(d) ? d : 1e9;
+  }
+  float priority(int a, const pose2d& p) {
+    const double turn = std::abs(std::remainder(p.theta - aims_[a].theta, 2 * std::numbers::pi));
+    return static_cast<float>(way(a, p) + 0.5 * turn);
+  }
+
+  const environment& env_;
+  const pose_cells& cells_;
+  double shrink_;
+  const reachability_options& o_;
+  const axle_raster& axle_;
+  resumable_grid_dijkstra to_goal_;
+  pose2d aims_[2];
+  cell_flags flags_;
+  std::priority_queue<std::pair<float, std::int64_t>, std::vector<std::pair<float, std::int64_t>>,
+                      std::greater<>>
+      open_[2];
+  std::size_t count_ = 0;
+};
+
+} // namespace
+
+reachability footprint_reachability(const environment& env, const pose2d& from, const pose2d& to,
+                                    const reachability_options& o) {
+  const occupancy_grid& grid = env.grid();
+  const vehicle& car = env.car();
+  const double cell = o.xy_cell, bin = 2 * std::numbers::pi / o.heading_bins;
+  const pose_cells cells{grid.origin(), cell, bin,
+                         static_cast<std::int64_t>(std::ceil(grid.width() * grid.resolution() / cell)),
+                         static_cast<std::int64_t>(std::ceil(grid.height() * grid.resolution() / cell)),
+                         o.heading_bins};
+  // A pose within the cell of centre c differs from c by at most half the cell's diagonal in
+  // position and half a bin in heading, which moves a footprint point at distance r from the
+  // rear axle by at most r times that angle.
+  const double farthest = std::hypot(std::max(car.front(), -car.rear()), car.half_width());
+  const double shrink = cell * std::numbers::sqrt2 / 2 + farthest * bin / 2;
+  if (shrink >= car.half_width()) return reachability::unknown;
+  const std::int64_t roots[2] = {cells.cell_of(from), cells.cell_of(to)};
+  if (roots[0] == roots[1]) return reachability::connected;
+  return two_way_search(env, cells, shrink, roots, to, o).run();
 }
 
 } // namespace mhs::parking
