@@ -50,6 +50,35 @@ bool in_any(const std::vector<index_range>& ranges, std::size_t i) {
                      [&](const index_range& r) { return r.lo <= i && i <= r.hi; });
 }
 
+/// Puts `piece` in place of the samples (a, b] and keeps the rest in step: the running totals,
+/// the waypoints (the replaced ones out, the piece's own in, those elsewhere the same poses) and
+/// the changed ranges, whose indices after the piece move by the change in its number of
+/// samples while those inside it become its end. The piece's samples are changed (a's pose and
+/// the direction into it stay). Returns the index of the piece's end.
+std::size_t replace_piece(const hybrid_domain& d, sampled_path& path, std::size_t a, std::size_t b,
+                          const sampled_path& piece, double waypoint_spacing, running_totals& t,
+                          std::vector<std::size_t>& waypoints, std::vector<index_range>& changed,
+                          std::vector<index_range>& changed_now) {
+  path.erase(path.begin() + static_cast<std::ptrdiff_t>(a) + 1,
+             path.begin() + static_cast<std::ptrdiff_t>(b) + 1);
+  path.insert(path.begin() + static_cast<std::ptrdiff_t>(a) + 1, piece.begin(), piece.end());
+  t = totals_of(d, path);
+  const std::size_t end = a + piece.size();
+  const auto moved = [&](std::size_t i) { return i <= a ? i : i <= b ? end : i - b + end; };
+  std::vector<std::size_t> edited;
+  for (const std::size_t i : waypoints)
+    if (i <= a) edited.push_back(i);
+  append_waypoints_between(path, t.arc, a, end, waypoint_spacing, edited);
+  for (const std::size_t i : waypoints)
+    if (i >= b) edited.push_back(moved(i));
+  waypoints = std::move(edited);
+  for (auto* list : {&changed, &changed_now})
+    for (index_range& r : *list)
+      r = {moved(r.lo), moved(r.hi)};
+  changed_now.push_back({a + 1, end});
+  return end;
+}
+
 } // namespace
 
 double sampled_cost(const hybrid_domain& d, const sampled_path& path) {
@@ -108,26 +137,9 @@ shortcut_stats shortcut(const hybrid_domain& d, sampled_path& path, double step,
         sampled_path piece;
         hybrid_domain::rs_samples(from, word, step, 1).append_to(piece);
         piece.back().first = to; // end exactly on the waypoint
-        path.erase(path.begin() + static_cast<std::ptrdiff_t>(a) + 1,
-                   path.begin() + static_cast<std::ptrdiff_t>(b) + 1);
-        path.insert(path.begin() + static_cast<std::ptrdiff_t>(a) + 1, piece.begin(), piece.end());
         ++stats.replaced;
-        t = totals_of(d, path);
-        // Indices after the piece move by the change in its number of samples; those inside it
-        // become its end.
-        const std::size_t end = a + piece.size();
-        const auto moved = [&](std::size_t i) { return i <= a ? i : i <= b ? end : i - b + end; };
-        std::vector<std::size_t> edited;
-        for (const std::size_t i : waypoints)
-          if (i <= a) edited.push_back(i);
-        append_waypoints_between(path, t.arc, a, end, o.waypoint_spacing, edited);
-        for (const std::size_t i : waypoints)
-          if (i >= b) edited.push_back(moved(i));
-        waypoints = std::move(edited);
-        for (auto* list : {&changed, &changed_now})
-          for (index_range& r : *list)
-            r = {moved(r.lo), moved(r.hi)};
-        changed_now.push_back({a + 1, end}); // a's pose and the direction into it stay
+        const std::size_t end =
+            replace_piece(d, path, a, b, piece, o.waypoint_spacing, t, waypoints, changed, changed_now);
         a = end; // the piece is the cheapest curve between its ends: go on from its end
         replaced = true;
         break;
