@@ -129,6 +129,22 @@ void draw_pictures(const sweep_args& a, const fs::path& out, const parking::swee
     }
 }
 
+/// A shard's own kpis.csv (its runs' lines) and its record, shard.json; the tables wait for the
+/// merge.
+void write_shard(const fs::path& out, const parking::sweep_table& table,
+                 const std::vector<bool>& held, shard_spec shard,
+                 const parking::sweep_origin& origin) {
+  std::ostringstream csv;
+  std::istringstream all(parking::sweep_csv(table));
+  std::string line;
+  std::getline(all, line);
+  csv << line << '\n';
+  for (std::size_t i = 0; std::getline(all, line); ++i)
+    if (held[i]) csv << line << '\n';
+  write_file((out / "kpis.csv").string(), csv.str());
+  write_file((out / "shard.json").string(), parking::shard_json(table, held, shard, origin));
+}
+
 int run_sweep_command(const sweep_args& a) {
   const bool sharded = !a.shard.empty();
   const shard_spec shard = sharded ? parse_shard(a.shard) : shard_spec{};
@@ -170,17 +186,7 @@ int run_sweep_command(const sweep_args& a) {
     return summarise("mhs bench sweep", table, held,
                      (out / "table.md").string() + ", kpis.csv, improvements.svg, plans/ and pictures/");
   }
-  // A shard's own kpis.csv lists its runs; the tables wait for the merge.
-  parking::sweep_table mine{table.cases, table.planners, {}};
-  std::ostringstream csv;
-  std::istringstream all(parking::sweep_csv(table));
-  std::string line;
-  std::getline(all, line);
-  csv << line << '\n';
-  for (std::size_t i = 0; std::getline(all, line); ++i)
-    if (held[i]) csv << line << '\n';
-  write_file((out / "kpis.csv").string(), csv.str());
-  write_file((out / "shard.json").string(), parking::shard_json(table, held, shard, origin));
+  write_shard(out, table, held, shard, origin);
   return summarise("mhs bench sweep", table, held,
                    (out / "shard.json").string() + " (shard " + shard.text() +
                        "), kpis.csv, plans/ and pictures/");
