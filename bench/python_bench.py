@@ -119,8 +119,9 @@ def main():
         return med(out)
 
     case = os.path.join(here, "../tests/data/tpcap/Case7.csv")
-    plan_ms = delay(lambda: mhs.parking.plan(case, planner="hybrid-astar", time_limit=600,
-                                             xy_resolution=0.05, heading_bins=720,
+    # One way: both ways, the planner solves the case before the signal comes.
+    plan_ms = delay(lambda: mhs.parking.plan(case, planner="hybrid-astar", bidirectional=False,
+                                             time_limit=600, xy_resolution=0.05, heading_bins=720,
                                              max_expansions=1e9))
     search_ms = delay(lambda: mhs.search(0, lambda n: [(n + 1, 1.0)], lambda n: False,
                                          lambda n: 0.0))
