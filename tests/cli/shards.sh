@@ -90,6 +90,7 @@ expect "no shard.json here" -- "$mhs" bench merge "$tmp/out" "$tmp/lot"
 echo '{"format": "mhs-sweep-shard/1", "shard": [1' >"$tmp/broken.json"
 mkdir "$tmp/broken" && mv "$tmp/broken.json" "$tmp/broken/shard.json"
 expect "w1: 0.5 is out of range" -- "$mhs" bench sweep "$tmp/lot" --grid w1=0.5,2 --out "$tmp/x"
+expect "margin sets the map" -- "$mhs" bench sweep "$tmp/lot" --grid margin=3,5 --out "$tmp/x"
 expect "not NAME=V1,V2" -- "$mhs" bench sweep "$tmp/lot" --grid w1 --out "$tmp/x"
 expect "'x' is not a number" -- "$mhs" bench sweep "$tmp/lot" --grid w1=2,x --out "$tmp/x"
 expect "not K/N" -- "$mhs" grid "$movingai/arena.map" "$movingai/arena.map.scen" --shard 2/1

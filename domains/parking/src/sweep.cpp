@@ -72,6 +72,9 @@ std::vector<sweep_planner> make_sweep_planners(const std::vector<std::string>& n
       } catch (const input_error& e) {
         throw input_error(std::string("--grid: ") + e.what());
       }
+      // A sweep plans every run on one set of map options, so an axis may not move them.
+      if (m.margin != maps.margin)
+        throw input_error("--grid: " + axes[a].setting + " sets the map, not the planner; give it once, as --margin");
       point << '_' << axes[a].setting << '=' << v;
     }
     for (const auto& name : names) {
