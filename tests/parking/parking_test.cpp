@@ -559,6 +559,24 @@ TEST(Planning, APocketThatOnlyTheFinestLatticeLeavesIsSolvedAndVerified) {
   }
 }
 
+// A Case 7 variant whose slot is 4.996 m long: the backward leg runs dry on every lattice. Both
+// ways, the plan then ends as one way does, at once: the forward finish from the coarse lattice
+// cannot enter the pocket and searched the whole lot until the time limit (380,000 expansions
+// in 3 s). Whether a steered way out exists is not known, so there is no proof.
+TEST(Planning, APocketThatNoLatticeLeavesEndsBothWaysAsOneWay) {
+  const vehicle v = tpcap_vehicle();
+  const scenario s =
+      tight::moved_obstacles(load_tpcap(case_path(7)), {{0.0789, -0.0406}, {-0.1145, 0.0541}, {0.0068, -0.0424}});
+  for (const bool bidirectional : {false, true}) {
+    plan_options o;
+    o.direction = bidirectional ? search_direction::both_ways : search_direction::one_way;
+    const auto r = plan(s, v, o);
+    EXPECT_EQ(r.status, "no_solution") << "bidirectional " << bidirectional;
+    EXPECT_EQ(r.proof, "") << "bidirectional " << bidirectional;
+    EXPECT_LT(r.kpis.expanded_states, 50'000u) << "bidirectional " << bidirectional;
+  }
+}
+
 TEST(Planning, StartInCollisionIsInvalidInput) {
   auto s = load_tpcap(case_path(1));
   s.obstacles.push_back({{-1, -1}, {1, -1}, {1, 1}, {-1, 1}});

@@ -618,7 +618,11 @@ private:
       back = backward(levels[level]);
       cut = cut || back.cut;
     }
-    // The goal's neighbourhood cannot be left backwards at all, or not within the finer shares.
+    // A goal pocket that every lattice ran dry in, backwards, is the one-way plan's answer: it
+    // ends the plan at once. A forward finish would end only by a shot into the pocket, after
+    // searching the whole lot. Otherwise the goal's neighbourhood cannot be left backwards, or
+    // not within the finer shares: the plan finishes forwards.
+    if (ran_dry(back) && pocket && !cut) return fail(back.result);
     if (ran_dry(back)) return finish_forward(forward_rest({levels[forward_levels].first, every.end}), cut);
     if (!back.result.solved()) return fail(back.result);
     result_.path = std::move(fwd_samples);
