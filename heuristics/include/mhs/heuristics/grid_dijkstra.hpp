@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <span>
 #include <utility>
 #include <vector>
@@ -27,7 +28,7 @@ public:
                           int source_x, int source_y, double cell_size = 1.0)
       : width_(width), height_(height), pw_(width + 2),
         state_(static_cast<std::size_t>(pw_) * (height + 2), blocked),
-        dist_(state_.size(), std::numeric_limits<double>::infinity()), straight_(cell_size),
+        dist_(new double[state_.size()]), straight_(cell_size),
         diagonal_(std::sqrt(2.0) * cell_size) {
     // The search runs on a copy framed by one row and column of blocked cells, so a neighbour
     // is one offset away and never out of bounds.
@@ -38,6 +39,7 @@ public:
     if (!in_bounds(source_x, source_y) || state_[padded(source_x, source_y)] == blocked) return;
     const std::ptrdiff_t src = padded(source_x, source_y);
     dist_[src] = 0.0;
+    state_[src] = reached;
     queue_[0].push_back({0.0, src});
   }
 
@@ -66,7 +68,10 @@ public:
   }
 
 private:
-  static constexpr std::uint8_t blocked = 0, open = 1, settled = 2; // nonzero: passable
+  // Nonzero: passable. A cell's distance is written when it is first reached, and read only
+  // after: the table is never filled, so a search that settles a corner of a large map touches
+  // only that corner's memory (fresh pages are mapped when first written).
+  static constexpr std::uint8_t blocked = 0, open = 1, reached = 2, settled = 3;
   struct entry {
     double d;
     std::ptrdiff_t cell;
@@ -94,7 +99,8 @@ private:
       if (d > dist_[i]) continue;
       state_[i] = settled;
       const auto relax = [&](std::ptrdiff_t j, double nd, int kind) {
-        if (nd < dist_[j]) {
+        if (state_[j] == open || (state_[j] == reached && nd < dist_[j])) {
+          state_[j] = reached;
           dist_[j] = nd;
           queue_[kind].push_back({nd, j});
         }
@@ -113,8 +119,8 @@ private:
 
   int width_, height_;
   std::ptrdiff_t pw_;
-  std::vector<std::uint8_t> state_; // blocked, open or settled; padded layout
-  std::vector<double> dist_;        // padded layout
+  std::vector<std::uint8_t> state_;  // blocked, open, reached or settled; padded layout
+  std::unique_ptr<double[]> dist_; // padded layout; set from reached on
   double straight_, diagonal_;
   std::vector<entry> queue_[2];
   std::size_t head_[2] = {0, 0};
