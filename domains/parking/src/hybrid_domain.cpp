@@ -212,9 +212,10 @@ std::size_t hybrid_domain::memo_slot(const car_state& s) {
 }
 
 reeds_shepp_path hybrid_domain::cheapest_shot(const car_state& from) const {
-  if (!memo_.empty()) {
+  if (memo_.size() != 0) {
     const remembered_word& m = memo_[memo_slot(from)];
-    if (m.from.x == from.x && m.from.y == from.y && m.from.theta == from.theta && m.dir == from.dir)
+    if (m.filled && m.from.x == from.x && m.from.y == from.y && m.from.theta == from.theta &&
+        m.dir == from.dir)
       return m.path;
   }
   return cheapest_between(from.pose(), goal_, from.dir);
@@ -223,8 +224,8 @@ reeds_shepp_path hybrid_domain::cheapest_shot(const car_state& from) const {
 std::pair<reeds_shepp_path, reeds_shepp_path>
 hybrid_domain::words_to_goal(const car_state& s) const {
   auto words = reeds_shepp_shortest_and_cheapest(s.pose(), goal_, radius_, priced_by(*this, s.dir));
-  if (memo_.empty()) memo_.resize(std::size_t{1} << memo_bits);
-  memo_[memo_slot(s)] = {s.pose(), s.dir, words.second};
+  memo_.reserve(std::size_t{1} << memo_bits);
+  memo_[memo_slot(s)] = {s.pose(), s.dir, true, words.second};
   return words;
 }
 

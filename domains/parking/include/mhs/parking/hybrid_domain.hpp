@@ -20,6 +20,7 @@
 #include "mhs/heuristics/reeds_shepp.hpp"
 #include "mhs/parking/collision.hpp"
 #include "mhs/parking/vehicle.hpp"
+#include "mhs/search/zeroed_array.hpp"
 
 namespace mhs::parking {
 
@@ -237,14 +238,17 @@ private:
   /// cheapest_shot reads it). Direct-mapped: a slot keeps the last state hashed to it, so a
   /// state generated long before its expansion may have to be solved again. It is a cache,
   /// so the domain stays logically const; like the search that uses it, it serves one thread.
+  /// Its slots read as zero (empty) until written: a plan of a few expansions touches a few of
+  /// its pages, not all 200 KB.
   struct remembered_word {
-    pose2d from{std::numeric_limits<double>::quiet_NaN(), 0, 0}; // NaN: an empty slot
-    int dir = 0;
+    pose2d from;
+    int dir;
+    bool filled; // false in a slot never written
     reeds_shepp_path path;
   };
   static constexpr unsigned memo_bits = 11;
   static std::size_t memo_slot(const car_state& s);
-  mutable std::vector<remembered_word> memo_; // allocated at the first words_to_goal
+  mutable zeroed_array<remembered_word> memo_; // allocated at the first words_to_goal
 
   const vehicle* vehicle_;
   const collision_checker* checker_;
