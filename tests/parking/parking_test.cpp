@@ -235,12 +235,16 @@ TEST(Collision, RoomProvesNearbyPosesFree) {
 
 // The distance transform against brute force: every cell's distance to the nearest occupied
 // cell centre, by looking at every occupied cell. Stored distances are floats rounded down.
+// Case 19's grid is large enough for its own huge-page mapping (mhs/common/page_buffer.hpp).
 TEST(DistanceTransform, MatchesBruteForceOnEveryCell) {
   int compared = 0;
-  for (int i : {1, 7, 14}) {
+  for (const auto& [i, resolution] : {std::pair{1, 0.4}, {7, 0.4}, {14, 0.4}, {19, 0.2}}) {
     const scenario s = load_tpcap(case_path(i));
-    const occupancy_grid grid(s, 0.4, 5.0, 10'000'000);
+    const occupancy_grid grid(s, resolution, 5.0, 10'000'000);
     const int w = grid.width(), h = grid.height();
+    if (i == 19) {
+      ASSERT_GE(sizeof(float) * w * h, mhs::page_buffer<float>::huge_from);
+    }
     std::vector<std::pair<int, int>> occupied;
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x)

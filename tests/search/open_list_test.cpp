@@ -9,6 +9,7 @@
 #include "mhs/search/open_list.hpp"
 #include "mhs/search/radix_heap.hpp"
 #include "mhs/search/zeroed_array.hpp"
+#include "mhs/common/page_buffer.hpp"
 
 namespace {
 
@@ -170,3 +171,31 @@ TEST(ZeroedArray, ReadsZeroUntilWrittenAndKeepsValuesAsItGrows) {
 }
 
 } // namespace
+
+// Below the threshold the heap serves; from it on the buffer is mapped on its own, at a 2 MB
+// boundary. Either way every element holds what was written, and a move hands the block over.
+TEST(PageBuffer, HoldsWhatIsWrittenOnTheHeapAndMappedOnItsOwn) {
+  using buffer = mhs::page_buffer<std::uint32_t>;
+  for (const std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{1000},
+                              buffer::huge_from / 4, std::size_t{3'000'000}}) {
+    buffer b(n);
+    ASSERT_EQ(b.size(), n);
+    for (std::size_t i = 0; i < n; ++i)
+      b[i] = static_cast<std::uint32_t>(i * 2654435761u);
+    const bool mapped = n * sizeof(std::uint32_t) >= buffer::huge_from;
+#if defined(__linux__)
+    if (mapped) {
+      EXPECT_EQ(reinterpret_cast<std::uintptr_t>(b.data()) % buffer::huge_page, 0u) << n;
+    }
+#endif
+    buffer moved(std::move(b));
+    EXPECT_EQ(b.size(), 0u);
+    EXPECT_EQ(b.data(), nullptr);
+    buffer assigned(5);
+    assigned = std::move(moved);
+    ASSERT_EQ(assigned.size(), n);
+    for (std::size_t i = 0; i < n; ++i)
+      ASSERT_EQ(assigned[i], static_cast<std::uint32_t>(i * 2654435761u)) << n << " at " << i;
+    (void)mapped;
+  }
+}

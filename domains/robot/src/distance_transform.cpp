@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 namespace mhs::robot {
 
@@ -57,16 +59,16 @@ private:
 
 } // namespace
 
-std::unique_ptr<float[]> euclidean_distance_transform(const std::vector<std::uint8_t>& occupied,
+page_buffer<float> euclidean_distance_transform(std::span<const std::uint8_t> occupied,
                                                       int width, int height, double scale) {
   // Columns first, by two linear scans (the input is binary, so the 1D distance is a count), both
   // row by row so memory is read in order; then the exact 1D transform along each row, in place.
   // One buffer, never zero-filled: every cell is written before it is read (fresh memory is
-  // what a plan's set-up spends most on).
+  // what a plan's set-up spends most on, hence page_buffer).
   const std::size_t w = static_cast<std::size_t>(width), h = static_cast<std::size_t>(height);
   constexpr float none = 1e9f; // no occupied cell in the column (counts stay exact in float)
-  std::unique_ptr<float[]> out(new float[w * h]);
-  float* g = out.get();
+  page_buffer<float> out(w * h);
+  float* g = out.data();
   for (std::size_t x = 0; x < w; ++x)
     g[x] = occupied[x] ? 0.0f : none;
   for (std::size_t y = 1; y < h; ++y)

@@ -5,9 +5,10 @@
 #pragma once
 
 #include <cstdint>
-#include <memory>
+#include <span>
 #include <vector>
 
+#include "mhs/common/page_buffer.hpp"
 #include "mhs/parking/scenario.hpp"
 
 namespace mhs::parking {
@@ -28,7 +29,7 @@ public:
   int width() const { return width_; }
   int height() const { return height_; }
   point origin() const { return origin_; }
-  const std::vector<std::uint8_t>& occupied() const { return occ_; }
+  std::span<const std::uint8_t> occupied() const { return {occ_.data(), occ_.size()}; }
   /// Free cells (1) and occupied (0), for grid searches.
   std::vector<std::uint8_t> passable() const;
 
@@ -68,8 +69,8 @@ private:
   double res_;
   int width_ = 0, height_ = 0;
   point origin_;
-  std::vector<std::uint8_t> occ_;
-  std::unique_ptr<float[]> dist_; // metres; float halves the memory (and page faults) of a plan
+  page_buffer<std::uint8_t> occ_; // written whole at once, as dist_ is
+  page_buffer<float> dist_; // metres; float halves the memory (and page faults) of a plan
 };
 
 } // namespace mhs::parking

@@ -4,16 +4,18 @@
 #pragma once
 
 #include <cstdint>
-#include <memory>
-#include <vector>
+#include <span>
+
+#include "mhs/common/page_buffer.hpp"
 
 namespace mhs::robot {
 
 /// For each cell of the row-major `width` x `height` grid, the distance in cells to the nearest
 /// cell whose `occupied` entry is not 0 (0 on such cells), times `scale`, rounded down when
 /// stored as float so that bounds built on it stay conservative. With no occupied cell at all,
-/// every cell reads `scale * (width + height)`, rounded down the same way. O(cells).
-std::unique_ptr<float[]> euclidean_distance_transform(const std::vector<std::uint8_t>& occupied,
+/// every cell reads `scale * (width + height)`, rounded down the same way. O(cells). The
+/// buffer is written whole at once, so it comes in huge pages where the kernel allows them.
+page_buffer<float> euclidean_distance_transform(std::span<const std::uint8_t> occupied,
                                                       int width, int height, double scale);
 
 } // namespace mhs::robot
