@@ -235,7 +235,7 @@ TEST(Collision, RoomProvesNearbyPosesFree) {
 
 // The distance transform against brute force: every cell's distance to the nearest occupied
 // cell centre, by looking at every occupied cell. Stored distances are floats rounded down.
-// Case 19's grid is large enough for its own huge-page mapping (mhs/common/page_buffer.hpp).
+// Case 19's grid is large enough for its own huge-page mapping (mhs/search/page_buffer.hpp).
 TEST(DistanceTransform, MatchesBruteForceOnEveryCell) {
   int compared = 0;
   for (const auto& [i, resolution] : {std::pair{1, 0.4}, {7, 0.4}, {14, 0.4}, {19, 0.2}}) {

@@ -9,7 +9,7 @@
 #include "mhs/search/open_list.hpp"
 #include "mhs/search/radix_heap.hpp"
 #include "mhs/search/zeroed_array.hpp"
-#include "mhs/common/page_buffer.hpp"
+#include "mhs/search/page_buffer.hpp"
 
 namespace {
 

@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "mhs/search/page_buffer.hpp"
 #include "mhs/lattice/lattice_domain.hpp"
 #include "mhs/search/radix_heap.hpp"
 #include "mhs/search/result.hpp"
@@ -71,9 +72,10 @@ private:
   std::vector<relaxed_move> moves_;
   euclidean_cost_to_go straight_;
   bool from_source_;
-  mutable std::vector<double> dist_; ///< by padded cell
-  mutable std::vector<float> travel_;
-  mutable std::vector<std::uint8_t> settled_;
+  // By padded cell; a map's worth each, filled at once, so they come in huge pages.
+  mutable page_buffer<double> dist_;
+  mutable page_buffer<float> travel_;
+  mutable page_buffer<std::uint8_t> settled_;
   mutable radix_heap<std::int32_t> open_;
 };
 

@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "mhs/common/page_buffer.hpp"
+#include "mhs/search/page_buffer.hpp"
 #include "mhs/parking/scenario.hpp"
 
 namespace mhs::parking {

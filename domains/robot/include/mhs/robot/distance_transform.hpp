@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <span>
 
-#include "mhs/common/page_buffer.hpp"
+#include "mhs/search/page_buffer.hpp"
 
 namespace mhs::robot {
 

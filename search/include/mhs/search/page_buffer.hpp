@@ -1,11 +1,14 @@
 // A fixed-size array for large buffers that are written whole as soon as they are made: a
-// distance transform, a raster. Fresh memory is mapped by the kernel one 4 KB page at a time, at
-// its first write, and on a virtual machine such a fault can cost more than the work that
-// writes the page (about 8 us on the project's machine, docs/benchmarks.md). A buffer of
-// `huge_from` bytes or more is therefore mapped on its own, aligned to 2 MB and advised as huge
-// pages (madvise), so that writing it takes one fault per 2 MB where the kernel allows huge
-// pages, and one per 4 KB where it does not. Smaller buffers come from the heap. The elements
-// are left uninitialised: the owner writes each before reading it.
+// distance transform, a raster, a table filled at once. Fresh memory is mapped by the kernel one
+// 4 KB page at a time, at its first write, and on a virtual machine such a fault can cost more
+// than the work that writes the page (about 8 us on the project's machine, against about 0.25 us
+// per 4 KB when the kernel maps a 2 MB huge page; docs/benchmarks.md). A buffer of `huge_from`
+// bytes or more is therefore mapped on its own, aligned to 2 MB and advised as huge pages
+// (madvise), so that writing it takes one fault per 2 MB where the kernel allows huge pages, and
+// one per 4 KB where it does not. Smaller buffers come from the heap. The elements are left
+// uninitialised: the owner writes each before reading it.
+// Not for sparse arrays (zeroed_array): mapping the search's node index over willow's key range
+// in huge pages made plans slower and their times erratic (docs/design-notes.md).
 #pragma once
 
 #include <cstddef>
@@ -22,12 +25,13 @@
 namespace mhs {
 
 template <class T> class page_buffer {
-  static_assert(std::is_trivially_default_constructible_v<T> && std::is_trivially_destructible_v<T>,
-                "mhs::page_buffer: T must be trivial");
+  // Never constructed nor destroyed element by element: written before it is read.
+  static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_destructible_v<T>,
+                "mhs::page_buffer: T must be trivially copyable and destructible");
 
 public:
   static constexpr std::size_t huge_page = std::size_t{2} << 20;
-  /// Measured break-even: a 2 MB page costs about as much as 16 faults of 4 KB.
+  /// From this size on, page_buffer(n) is mapped on its own (the measured break-even).
   static constexpr std::size_t huge_from = std::size_t{128} << 10;
 
   page_buffer() = default;
