@@ -7,9 +7,9 @@
 
 #include "mhs/search/monotone_open_list.hpp"
 #include "mhs/search/open_list.hpp"
+#include "mhs/search/page_buffer.hpp"
 #include "mhs/search/radix_heap.hpp"
 #include "mhs/search/zeroed_array.hpp"
-#include "mhs/search/page_buffer.hpp"
 
 namespace {
 
@@ -170,8 +170,6 @@ TEST(ZeroedArray, ReadsZeroUntilWrittenAndKeepsValuesAsItGrows) {
   EXPECT_EQ(copy.size(), a.size());
 }
 
-} // namespace
-
 // Below the threshold the heap serves; from it on the buffer is mapped on its own, at a 2 MB
 // boundary. Either way every element holds what was written, and a move hands the block over.
 TEST(PageBuffer, HoldsWhatIsWrittenOnTheHeapAndMappedOnItsOwn) {
@@ -182,9 +180,8 @@ TEST(PageBuffer, HoldsWhatIsWrittenOnTheHeapAndMappedOnItsOwn) {
     ASSERT_EQ(b.size(), n);
     for (std::size_t i = 0; i < n; ++i)
       b[i] = static_cast<std::uint32_t>(i * 2654435761u);
-    const bool mapped = n * sizeof(std::uint32_t) >= buffer::huge_from;
 #if defined(__linux__)
-    if (mapped) {
+    if (n * sizeof(std::uint32_t) >= buffer::huge_from) {
       EXPECT_EQ(reinterpret_cast<std::uintptr_t>(b.data()) % buffer::huge_page, 0u) << n;
     }
 #endif
@@ -196,6 +193,10 @@ TEST(PageBuffer, HoldsWhatIsWrittenOnTheHeapAndMappedOnItsOwn) {
     ASSERT_EQ(assigned.size(), n);
     for (std::size_t i = 0; i < n; ++i)
       ASSERT_EQ(assigned[i], static_cast<std::uint32_t>(i * 2654435761u)) << n << " at " << i;
-    (void)mapped;
   }
+  buffer filled(buffer::huge_from, 7u); // mapped on its own, every element written
+  for (std::size_t i = 0; i < filled.size(); ++i)
+    ASSERT_EQ(filled[i], 7u) << i;
 }
+
+} // namespace

@@ -141,10 +141,8 @@ std::vector<relaxed_move> relaxed_moves(const lattice_domain& d) {
 
 relaxed_cost_to_go::relaxed_cost_to_go(const lattice_domain& d, int gx, int gy, bool from_source)
     : domain_(&d), moves_(relaxed_moves(d)), straight_(d, gx, gy), from_source_(from_source),
-      dist_(d.cells()), travel_(d.cells()), settled_(d.cells()) {
-  std::fill(dist_.data(), dist_.data() + dist_.size(), lattice_domain::infinite);
-  std::fill(travel_.data(), travel_.data() + travel_.size(), 0.0f);
-  std::fill(settled_.data(), settled_.data() + settled_.size(), std::uint8_t{0});
+      dist_(d.cells(), lattice_domain::infinite), travel_(d.cells(), 0.0f),
+      settled_(d.cells(), 0) {
   if (!d.env().map.inside(gx, gy)) return;
   const std::int32_t g = d.padded(gx, gy);
   if (d.padded_costs()[static_cast<std::size_t>(g)] >= d.center_threshold()) return;

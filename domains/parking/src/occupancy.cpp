@@ -28,8 +28,7 @@ occupancy_grid::occupancy_grid(const scenario& s, double resolution, double marg
   origin_ = {x0, y0};
   width_ = static_cast<int>(std::ceil((x1 - x0) / res_));
   height_ = static_cast<int>(std::ceil((y1 - y0) / res_));
-  occ_ = page_buffer<std::uint8_t>(static_cast<std::size_t>(width_) * height_);
-  std::fill(occ_.data(), occ_.data() + occ_.size(), std::uint8_t{0});
+  occ_ = page_buffer<std::uint8_t>(static_cast<std::size_t>(width_) * height_, 0);
   for (const auto& p : s.obstacles)
     rasterise(p);
   distance_transform();

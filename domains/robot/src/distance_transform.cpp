@@ -59,8 +59,8 @@ private:
 
 } // namespace
 
-page_buffer<float> euclidean_distance_transform(std::span<const std::uint8_t> occupied,
-                                                      int width, int height, double scale) {
+page_buffer<float> euclidean_distance_transform(std::span<const std::uint8_t> occupied, int width,
+                                                int height, double scale) {
   // Columns first, by two linear scans (the input is binary, so the 1D distance is a count), both
   // row by row so memory is read in order; then the exact 1D transform along each row, in place.
   // One buffer, never zero-filled: every cell is written before it is read (fresh memory is

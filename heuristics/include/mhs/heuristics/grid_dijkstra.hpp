@@ -119,8 +119,8 @@ private:
 
   int width_, height_;
   std::ptrdiff_t pw_;
-  std::vector<std::uint8_t> state_;  // blocked, open, reached or settled; padded layout
-  std::unique_ptr<double[]> dist_; // padded layout; set from reached on
+  std::vector<std::uint8_t> state_; // blocked, open, reached or settled; padded layout
+  std::unique_ptr<double[]> dist_;  // padded layout; set from reached on
   double straight_, diagonal_;
   std::vector<entry> queue_[2];
   std::size_t head_[2] = {0, 0};

@@ -11,6 +11,7 @@
 // in huge pages made plans slower and their times erratic (docs/design-notes.md).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -41,6 +42,8 @@ public:
     data_ = static_cast<T*>(std::malloc(bytes == 0 ? 1 : bytes));
     if (!data_) throw std::bad_alloc();
   }
+  /// n elements, each `value` (written at once, as the buffers this is for are).
+  page_buffer(std::size_t n, const T& value) : page_buffer(n) { std::fill(data_, data_ + n, value); }
   page_buffer(const page_buffer&) = delete;
   page_buffer& operator=(const page_buffer&) = delete;
   page_buffer(page_buffer&& o) noexcept

@@ -17,8 +17,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "mhs/search/page_buffer.hpp"
 #include "mhs/lattice/lattice_domain.hpp"
+#include "mhs/search/page_buffer.hpp"
 #include "mhs/search/radix_heap.hpp"
 #include "mhs/search/result.hpp"
 

@@ -8,8 +8,8 @@
 #include <span>
 #include <vector>
 
-#include "mhs/search/page_buffer.hpp"
 #include "mhs/parking/scenario.hpp"
+#include "mhs/search/page_buffer.hpp"
 
 namespace mhs::parking {
 
@@ -70,7 +70,7 @@ private:
   int width_ = 0, height_ = 0;
   point origin_;
   page_buffer<std::uint8_t> occ_; // written whole at once, as dist_ is
-  page_buffer<float> dist_; // metres; float halves the memory (and page faults) of a plan
+  page_buffer<float> dist_;       // metres; float halves the memory (and page faults) of a plan
 };
 
 } // namespace mhs::parking

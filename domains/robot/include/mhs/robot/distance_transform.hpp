@@ -15,7 +15,7 @@ namespace mhs::robot {
 /// stored as float so that bounds built on it stay conservative. With no occupied cell at all,
 /// every cell reads `scale * (width + height)`, rounded down the same way. O(cells). The
 /// buffer is written whole at once, so it comes in huge pages where the kernel allows them.
-page_buffer<float> euclidean_distance_transform(std::span<const std::uint8_t> occupied,
-                                                      int width, int height, double scale);
+page_buffer<float> euclidean_distance_transform(std::span<const std::uint8_t> occupied, int width,
+                                                int height, double scale);
 
 } // namespace mhs::robot
