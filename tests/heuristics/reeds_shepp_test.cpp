@@ -3,6 +3,7 @@
 // its resumable form against the whole table.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <fstream>
@@ -150,6 +151,27 @@ TEST(GridDijkstra, ResumableLookupsInAnyOrderEqualTheWholeTable) {
       const int cx = x(rng), cy = y(rng);
       EXPECT_EQ(lazy(cx, cy), whole(cx, cy)) << "line " << s.line << " at " << cx << ", " << cy;
     }
+  }
+}
+
+TEST(GridDijkstra, TwoSourcesGiveTheNearerSourcesDistance) {
+  // With a second source, every cell's value is the smaller of the two one-source tables; each
+  // of those equals MovingAI's optimum at its scenario's start.
+  const std::string dir = std::string(MHS_DATA_DIR) + "/movingai/";
+  const auto map = mhs::grid::load_movingai_map(dir + "den312d.map");
+  const auto scen = mhs::grid::load_movingai_scen(dir + "den312d.map.scen", &map);
+  for (std::size_t i = 0; i + 1 < scen.size(); i += 53) {
+    const auto &a = scen[i], &b = scen[i + 1];
+    const mhs::grid_dijkstra from_a(map.width, map.height, map.passable, a.goal_x, a.goal_y);
+    const mhs::grid_dijkstra from_b(map.width, map.height, map.passable, b.goal_x, b.goal_y);
+    EXPECT_NEAR(from_a(a.start_x, a.start_y), a.optimal, 1e-6) << "line " << a.line;
+    EXPECT_NEAR(from_b(b.start_x, b.start_y), b.optimal, 1e-6) << "line " << b.line;
+    mhs::resumable_grid_dijkstra both(map.width, map.height, map.passable, a.goal_x, a.goal_y);
+    both.add_source(b.goal_x, b.goal_y);
+    for (int y = 0; y < map.height; y += 3)
+      for (int x = 0; x < map.width; x += 3)
+        EXPECT_EQ(both(x, y), std::min(from_a(x, y), from_b(x, y)))
+            << "lines " << a.line << ", " << b.line << " at " << x << ", " << y;
   }
 }
 

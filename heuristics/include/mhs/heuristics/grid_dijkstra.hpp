@@ -1,7 +1,7 @@
-// Exact 2D cost-to-go on an occupancy grid: Dijkstra from one source cell over 8-connected moves
-// (cost 1 straight, sqrt 2 diagonal, scaled by the cell size), no corner cutting: a diagonal move
-// needs both orthogonal neighbours free. With two edge costs, two FIFO queues replace the heap, so
-// the whole table costs O(V). Unreachable cells read +infinity. It is consistent for any 8- or
+// Exact 2D cost-to-go on an occupancy grid: Dijkstra from a source cell (or several, for the cost
+// to the nearest) over 8-connected moves (cost 1 straight, sqrt 2 diagonal, scaled by the cell
+// size), no corner cutting: a diagonal move needs both orthogonal neighbours free. With two edge
+// costs, two FIFO queues replace the heap, so the whole table costs O(V). Unreachable cells read +infinity. It is consistent for any 8- or
 // 4-connected motion on that grid.
 // Two forms of the one search: resumable_grid_dijkstra settles cells in order of distance only as
 // far as its lookups need (a search from a start near the source never pays for the far side of
@@ -36,8 +36,14 @@ public:
       for (int x = 0; x < width; ++x)
         state_[padded(x, y)] =
             passable[static_cast<std::size_t>(y) * width + x] != 0 ? open : blocked;
-    if (!in_bounds(source_x, source_y) || state_[padded(source_x, source_y)] == blocked) return;
-    const std::ptrdiff_t src = padded(source_x, source_y);
+    add_source(source_x, source_y);
+  }
+
+  /// Makes (x, y) a source too, before the first lookup: every cell's value is then its cost to
+  /// the nearest source. A source out of bounds or blocked adds nothing.
+  void add_source(int x, int y) {
+    if (!in_bounds(x, y) || state_[padded(x, y)] != open) return;
+    const std::ptrdiff_t src = padded(x, y);
     dist_[src] = 0.0;
     state_[src] = reached;
     queue_[0].push_back({0.0, src});
