@@ -581,6 +581,29 @@ TEST(Planning, APocketThatNoLatticeLeavesEndsBothWaysAsOneWay) {
   }
 }
 
+// TPCAP Case 9 with the start moved by a few centimetres and a fraction of a degree: the forward
+// leg stops elsewhere near the goal, and from some of those poses the backward leg needed
+// 24,000-33,000 expansions to join the forward end (the nominal case: 1,806). Aimed at the start
+// as well, it joins in under 10,000, and the plan passes the verifier.
+TEST(Planning, TheBackwardLegJoinsSoonWhereverTheForwardLegStops) {
+  const vehicle v = tpcap_vehicle();
+  const scenario nominal = load_tpcap(case_path(9));
+  const double moves[][3] = {{0.0367, -0.0494, 0.006}, {0.0203, -0.0048, 0.450},
+                             {-0.0343, -0.0262, -0.778}, {0.0006, 0.0424, 0.181}};
+  for (const auto& m : moves) {
+    scenario s = nominal;
+    s.start = {s.start.x + m[0], s.start.y + m[1], s.start.theta + m[2] * std::numbers::pi / 180};
+    plan_options o;
+    o.direction = search_direction::both_ways;
+    const auto r = plan(s, v, o);
+    const std::string what = "start moved by " + std::to_string(m[0]) + ", " + std::to_string(m[1]);
+    ASSERT_EQ(r.status, "solved") << what;
+    EXPECT_LT(r.kpis.expanded_states, 10'000u) << what;
+    const auto errors = verify::check_plan(s, v, r);
+    EXPECT_TRUE(errors.empty()) << what << ": " << errors.front();
+  }
+}
+
 TEST(Planning, StartInCollisionIsInvalidInput) {
   auto s = load_tpcap(case_path(1));
   s.obstacles.push_back({{-1, -1}, {1, -1}, {1, 1}, {-1, 1}});

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <utility>
+#include <vector>
 
 namespace mhs::parking {
 
@@ -37,12 +38,20 @@ environment::environment(scenario lot, const vehicle& car, const map_options& op
       checker_(car_, lot_, grid_),
       axle_(rasterise_axle_cells(grid_, car_, options.heuristic_resolution)) {}
 
-resumable_grid_dijkstra axle_raster::table_to(const pose2d& target) const {
+resumable_grid_dijkstra axle_raster::table_to(std::span<const pose2d> targets) const {
   std::vector<std::uint8_t> open = passable;
-  const int tx = std::clamp(cell_x(target.x), 0, width - 1);
-  const int ty = std::clamp(cell_y(target.y), 0, height - 1);
-  open[static_cast<std::size_t>(ty) * width + tx] = 1;
-  return {width, height, open, tx, ty, resolution};
+  std::vector<std::pair<int, int>> cells;
+  for (const pose2d& t : targets) {
+    const int tx = std::clamp(cell_x(t.x), 0, width - 1);
+    const int ty = std::clamp(cell_y(t.y), 0, height - 1);
+    open[static_cast<std::size_t>(ty) * width + tx] = 1;
+    cells.emplace_back(tx, ty);
+  }
+  resumable_grid_dijkstra table(width, height, open, cells.front().first, cells.front().second,
+                                resolution);
+  for (const auto& [x, y] : cells)
+    table.add_source(x, y);
+  return table;
 }
 
 bool environment::covers(const pose2d& p) const {

@@ -20,9 +20,10 @@ auto priced_by(const hybrid_domain& d, int prev) {
 } // namespace
 
 hybrid_domain::hybrid_domain(const vehicle& v, const collision_checker& checker, const pose2d& root,
-                             const pose2d& goal, double sample_step, const domain_options& o)
-    : vehicle_(&v), checker_(&checker), root_(root), goal_(goal), sample_step_(sample_step),
-      radius_(v.min_turning_radius()), options_(o) {
+                             const pose2d& goal, double sample_step, const domain_options& o,
+                             std::optional<pose2d> second_goal)
+    : vehicle_(&v), checker_(&checker), root_(root), goal_(goal), second_goal_(second_goal),
+      sample_step_(sample_step), radius_(v.min_turning_radius()), options_(o) {
   const int n = std::max(3, o.steering_angles | 1);
   for (int i = 0; i < n; ++i) {
     const double steer = v.max_steer * (1.0 - 2.0 * i / (n - 1)); // left first
@@ -31,8 +32,8 @@ hybrid_domain::hybrid_domain(const vehicle& v, const collision_checker& checker,
 }
 
 hybrid_domain::key_type hybrid_domain::key(const car_state& s) const {
-  // The analytic goal is its own node, apart from the lattice.
-  if (s.analytic) return ~0ull;
+  // Each analytic goal is its own node, apart from the lattice.
+  if (s.analytic) return at_second_goal(s) ? ~1ull : ~0ull;
   // The clearance lookup is skipped when the fine lattice is off (the usual case): key() runs
   // for every successor.
   const bool tight = options_.tight_room > -std::numeric_limits<double>::infinity() &&
@@ -255,13 +256,18 @@ bool hybrid_domain::path_free(const pose2d& from, const reeds_shepp_path& path) 
   return true;
 }
 
-bool hybrid_domain::shoot(const car_state& s, car_state& out, double& cost) const {
-  const auto path = cheapest_shot(s);
+reeds_shepp_path hybrid_domain::cheapest_to(const car_state& from, const pose2d& target) const {
+  return &target == &goal_ ? cheapest_shot(from) : cheapest_between(from.pose(), target, from.dir);
+}
+
+bool hybrid_domain::shoot(const car_state& s, const pose2d& target, car_state& out,
+                          double& cost) const {
+  const auto path = cheapest_to(s, target);
   if (!path_free(s.pose(), path)) return false;
   const int last_dir = path.last_direction() != 0 ? path.last_direction() : s.dir;
-  out = {goal_.x,
-         goal_.y,
-         goal_.theta,
+  out = {target.x,
+         target.y,
+         target.theta,
          static_cast<std::int8_t>(last_dir),
          0,
          true,
@@ -280,8 +286,9 @@ void hybrid_domain::sample_motion(const car_state& from, const car_state& to, do
     out.emplace_back(to.pose(), to.dir); // the stored end, exactly
     return;
   }
-  rs_samples(from.pose(), cheapest_shot(from), step, 1).append_to(out);
-  if (!out.empty()) out.back().first = goal_; // end exactly on the goal
+  const pose2d& target = at_second_goal(to) ? *second_goal_ : goal_;
+  rs_samples(from.pose(), cheapest_to(from, target), step, 1).append_to(out);
+  if (!out.empty()) out.back().first = target; // end exactly on the goal
 }
 
 hybrid_domain::rs_samples::rs_samples(const pose2d& from, const reeds_shepp_path& path, double step,

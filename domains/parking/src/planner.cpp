@@ -40,13 +40,16 @@ namespace {
 
 using clock_type = std::chrono::steady_clock;
 
-/// 2D cost-to-go from one pose on the environment's coarse grid of cells the rear-axle centre may
-/// occupy (the target's own cell is let in, so a target beside an obstacle still has a table).
-/// The table is settled only as far as the leg's lookups reach, so it is owned by that one leg.
+/// 2D cost-to-go to the nearest of one or more poses on the environment's coarse grid of cells
+/// the rear-axle centre may occupy (the targets' own cells are let in, so a target beside an
+/// obstacle still has a table). The table is settled only as far as the leg's lookups reach, so
+/// it is owned by that one leg.
 class holonomic_heuristic {
 public:
+  holonomic_heuristic(const axle_raster& cells, std::span<const pose2d> targets)
+      : res_(cells.resolution), origin_(cells.origin), table_(cells.table_to(targets)) {}
   holonomic_heuristic(const axle_raster& cells, const pose2d& target)
-      : res_(cells.resolution), origin_(cells.origin), table_(cells.table_to(target)) {}
+      : holonomic_heuristic(cells, {&target, 1}) {}
   double operator()(const car_state& s) const {
     const double d = table_(cell(s.x, origin_.x), cell(s.y, origin_.y));
     return std::isfinite(d) ? d : unreachable;
@@ -107,7 +110,10 @@ struct directed_heuristic {
 /// since the 48 words are those that can be shortest, not those that can be cheapest. SMHA*'s
 /// queues ask about the same state one after the other, so the last answers are kept in a cache
 /// that the leg owns (and every copy shares), both from one pass over the words when the leg
-/// asks for costs at all (`with_cost`).
+/// asks for costs at all (`with_cost`). A domain with a second goal gets the smaller value over
+/// the two (a minimum of consistent heuristics, each to one of the goals, is consistent for
+/// reaching either); the second goal's words are solved only when the straight line to it, which
+/// bounds them from below, is shorter than the first goal's value.
 struct rs_heuristic {
   struct cache {
     bool with_cost = false;
@@ -128,11 +134,28 @@ struct rs_heuristic {
         last->length = shortest.length();
         last->cost = domain->path_cost(s.dir, cheapest.lengths);
       } else {
-        last->length =
-            reeds_shepp_shortest(s.pose(), domain->goal(), domain->turning_radius()).length();
+        last->length = shortest_length(s, domain->goal());
       }
+      if (const pose2d* other = domain->second_goal()) to_second_goal(s, *other);
     }
     return by_cost ? last->cost : last->length;
+  }
+  double shortest_length(const car_state& s, const pose2d& to) const {
+    return reeds_shepp_shortest(s.pose(), to, domain->turning_radius()).length();
+  }
+  void to_second_goal(const car_state& s, const pose2d& other) const {
+    const double line = std::hypot(s.x - other.x, s.y - other.y);
+    if (line >= (last->with_cost ? last->cost : last->length)) return; // costs >= lengths
+    if (!last->with_cost) {
+      last->length = std::min(last->length, shortest_length(s, other));
+      return;
+    }
+    const auto [shortest, cheapest] = reeds_shepp_shortest_and_cheapest(
+        s.pose(), other, domain->turning_radius(), [&](const auto&, const auto& lengths) {
+          return domain->path_cost(s.dir, lengths);
+        });
+    last->length = std::min(last->length, shortest.length());
+    last->cost = std::min(last->cost, domain->path_cost(s.dir, cheapest.lengths));
   }
 };
 
@@ -466,12 +489,12 @@ private:
     r.stats.stopped_by = stop_reason::expansion_limit;
   }
 
-  /// One leg from `from` on lattices rooted at `root`, aimed at `target`, climbing the ladder's
-  /// rungs in `tries` until one does not run dry.
+  /// One leg from `from` on lattices rooted at `root`, aimed at `target` (and at `second`, if
+  /// given), climbing the ladder's rungs in `tries` until one does not run dry.
   template <class Goal>
   leg solve_leg(const domain_options& base, const pose2d& root, const pose2d& target,
                 const car_state& from, const Goal& goal_test, const holonomic_heuristic& h,
-                attempts tries = every) {
+                attempts tries = every, std::optional<pose2d> second = std::nullopt) {
     leg out;
     for (int attempt = tries.first; attempt < tries.end; ++attempt) {
       const rung& r = ladder[attempt];
@@ -479,7 +502,8 @@ private:
         out.result.status = status::no_solution;
         break;
       }
-      out.domain.emplace(v_, checker_, root, target, o_.sample_step, options_for(r, base, o_));
+      out.domain.emplace(v_, checker_, root, target, o_.sample_step, options_for(r, base, o_),
+                         second);
       const std::uint64_t left = expansions_left();
       const std::uint64_t budget = r.finer() ? std::min(left, o_.tight_expansions) : left;
       out.started_ms = elapsed_ms();
@@ -574,18 +598,26 @@ private:
       }
       if (tried.result.status == status::no_solution) return plan_forward();
     }
-    return join_backward(fwd.result.path.back(), std::move(fwd_samples));
+    return join_backward(fwd.result.path.back(), fwd.result.path.size() > 1,
+                         std::move(fwd_samples));
   }
 
   /// Algorithm 1's backward leg, from the goal toward the forward end. Within d_fw2 of it, every
   /// expansion tries to join the two with a collision-free Reeds-Shepp curve (the backward
   /// domain's analytic shot, aimed at the forward end); a failed join is retried from the next
-  /// state expanded. Where it cannot join, the plan finishes forwards from the forward end
-  /// instead, where analytic shots into the goal may still succeed.
-  plan_result join_backward(const car_state& fwd_end, std::vector<std::pair<pose2d, int>> fwd_samples) {
-    const holonomic_heuristic h_fwd_end(env_.axle_cells(), fwd_end.pose());
+  /// state expanded. The leg aims at the start as well (`moved`: the forward leg left it), with
+  /// shots to it and the nearer of the two in its heuristics: a forward end whose pose is awkward
+  /// to join (a heading that needs a long manoeuvre) then costs the leg no more than the route to
+  /// the start, and the plan depends less on where the forward leg happened to stop. A leg that
+  /// reaches the start is the whole plan. Where it cannot join, the plan finishes forwards from
+  /// the forward end instead, where analytic shots into the goal may still succeed.
+  plan_result join_backward(const car_state& fwd_end, bool moved,
+                            std::vector<std::pair<pose2d, int>> fwd_samples) {
+    const pose2d aims[] = {fwd_end.pose(), start_pose_};
+    const holonomic_heuristic h_back(env_.axle_cells(), std::span(aims, moved ? 2 : 1));
+    const auto second = moved ? std::optional(start_pose_) : std::nullopt;
     const auto backward = [&](attempts tries) {
-      return solve_leg(back_opts_, goal_pose_, fwd_end.pose(), goal_state_, is_goal, h_fwd_end, tries);
+      return solve_leg(back_opts_, goal_pose_, aims[0], goal_state_, is_goal, h_back, tries, second);
     };
     const auto forward_rest = [&](attempts tries) {
       return solve_leg(o_.domain, start_pose_, goal_pose_, fwd_end, is_goal, *h_goal_, tries);
@@ -625,7 +657,10 @@ private:
     if (ran_dry(back) && pocket && !cut) return fail(back.result);
     if (ran_dry(back)) return finish_forward(forward_rest({levels[forward_levels].first, every.end}), cut);
     if (!back.result.solved()) return fail(back.result);
-    result_.path = std::move(fwd_samples);
+    if (back.domain->at_second_goal(back.result.path.back()))
+      result_.path = {{start_pose_, 0}};
+    else
+      result_.path = std::move(fwd_samples);
     append_reversed(back);
     return finish("solved");
   }

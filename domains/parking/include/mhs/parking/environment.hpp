@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "mhs/heuristics/grid_dijkstra.hpp"
@@ -35,9 +36,11 @@ struct axle_raster {
 
   int cell_x(double x) const { return floor_int((x - origin.x) / resolution); }
   int cell_y(double y) const { return floor_int((y - origin.y) / resolution); }
-  /// The 2D cost-to-go to the target's cell over these cells, with the target's own cell let in
-  /// (so a target beside an obstacle still has a table), settled only as far as it is asked.
-  resumable_grid_dijkstra table_to(const pose2d& target) const;
+  /// The 2D cost-to-go to the nearest of the targets' cells over these cells, with the targets'
+  /// own cells let in (so a target beside an obstacle still has a table), settled only as far as
+  /// it is asked.
+  resumable_grid_dijkstra table_to(std::span<const pose2d> targets) const;
+  resumable_grid_dijkstra table_to(const pose2d& target) const { return table_to({&target, 1}); }
 };
 
 class environment {

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <span>
 #include <utility>
 #include <vector>
@@ -73,9 +74,11 @@ public:
   using cost_type = double;
 
   /// `root` is where the search starts: the lattice is aligned to it, so the root's own cell
-  /// is centred the same way for the forward and the backward leg.
+  /// is centred the same way for the forward and the backward leg. With `second_goal`, the
+  /// analytic shots aim at it too, and reaching either goal ends the search.
   hybrid_domain(const vehicle& v, const collision_checker& checker, const pose2d& root,
-                const pose2d& goal, double sample_step, const domain_options& o);
+                const pose2d& goal, double sample_step, const domain_options& o,
+                std::optional<pose2d> second_goal = std::nullopt);
 
   key_type key(const car_state& s) const;
 
@@ -88,12 +91,13 @@ public:
         if (!drive(s, dir, static_cast<std::int8_t>(k), lim, start_room, next)) continue;
         sink(next, motion_cost(s.dir, dir, next.length));
       }
-    if (options_.analytic_expansion &&
-        std::hypot(s.x - goal_.x, s.y - goal_.y) <= options_.analytic_radius) {
-      car_state g;
-      double c;
-      if (shoot(s, g, c)) sink(g, c);
-    }
+    if (!options_.analytic_expansion) return;
+    for (const pose2d* target : {&goal_, second_goal_ ? &*second_goal_ : nullptr})
+      if (target && std::hypot(s.x - target->x, s.y - target->y) <= options_.analytic_radius) {
+        car_state g;
+        double c;
+        if (shoot(s, *target, g, c)) sink(g, c);
+      }
   }
 
   /// Cost of driving `length` in direction dir after a motion in direction prev.
@@ -163,6 +167,13 @@ public:
   };
 
   const pose2d& goal() const { return goal_; }
+  /// The second goal, or null.
+  const pose2d* second_goal() const { return second_goal_ ? &*second_goal_ : nullptr; }
+  /// Is s the analytic shot's end at the second goal?
+  bool at_second_goal(const car_state& s) const {
+    return s.analytic && second_goal_ && s.x == second_goal_->x && s.y == second_goal_->y &&
+           s.theta == second_goal_->theta;
+  }
   const vehicle& car() const { return *vehicle_; }
   double turning_radius() const { return radius_; }
   const domain_options& options() const { return options_; }
@@ -191,7 +202,10 @@ private:
   }
   bool drive(const car_state& s, std::int8_t dir, std::int8_t steer, const motion_limits& lim,
              double& start_room, car_state& out) const;
-  bool shoot(const car_state& s, car_state& out, double& cost) const;
+  /// The analytic shot from s to `target` (the goal or the second goal).
+  bool shoot(const car_state& s, const pose2d& target, car_state& out, double& cost) const;
+  /// The cheapest word from `from` to `target`: the goal's from the memo when it is there.
+  reeds_shepp_path cheapest_to(const car_state& from, const pose2d& target) const;
   pose2d arc_pose(const pose2d& p, int dir, double curvature, double d) const;
   /// The pose `d` metres along the arc from p, given p's sine and cosine, with its own.
   struct arc_point {
@@ -254,6 +268,7 @@ private:
   const collision_checker* checker_;
   pose2d root_;
   pose2d goal_;
+  std::optional<pose2d> second_goal_;
   double sample_step_;
   double radius_;
   domain_options options_;
