@@ -402,10 +402,12 @@ public:
         start_{start.x, start.y, start.theta, 0, 0, false, 0},
         goal_state_{goal.x, goal.y, goal.theta, 0, 0, false, 0} {
     // A backward leg searches time-reversed from its root toward its target; a join within d_fw2
-    // of the target (an analytic shot, aimed at it) ends it.
+    // of the target (an analytic shot, aimed at it) ends it, and so does a shot at the start
+    // from within d_fw1 of it (where the forward leg would have stopped for the goal).
     back_opts_ = o.domain;
     back_opts_.time_reversed = true;
     back_opts_.analytic_radius = o.d_fw2;
+    back_opts_.second_goal_radius = o.d_fw1;
   }
 
   plan_result run() {

@@ -62,6 +62,8 @@ struct domain_options {
   bool analytic_expansion = true;
   /// Analytic shots are tried only from states within this distance of the goal, metres.
   double analytic_radius = 1e9;
+  /// The same for the second goal, if the domain has one.
+  double second_goal_radius = 1e9;
   /// For the backward leg of a bidirectional search: motions are driven backwards in time, so a
   /// "forward" motion here is a real reverse one and pays the reverse factor.
   bool time_reversed = false;
@@ -93,7 +95,8 @@ public:
       }
     if (!options_.analytic_expansion) return;
     for (const pose2d* target : {&goal_, second_goal_ ? &*second_goal_ : nullptr})
-      if (target && std::hypot(s.x - target->x, s.y - target->y) <= options_.analytic_radius) {
+      if (target && std::hypot(s.x - target->x, s.y - target->y) <=
+                        (target == &goal_ ? options_.analytic_radius : options_.second_goal_radius)) {
         car_state g;
         double c;
         if (shoot(s, *target, g, c)) sink(g, c);
