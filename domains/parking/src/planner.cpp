@@ -608,10 +608,10 @@ private:
   /// expansion tries to join the two with a collision-free Reeds-Shepp curve (the backward
   /// domain's analytic shot, aimed at the forward end); a failed join is retried from the next
   /// state expanded. The leg aims at the start as well (`moved`: the forward leg left it), with
-  /// shots to it and the nearer of the two in its heuristics: a forward end whose pose is awkward
-  /// to join (a heading that needs a long manoeuvre) then costs the leg no more than the route to
-  /// the start, and the plan depends less on where the forward leg happened to stop. A leg that
-  /// reaches the start is the whole plan. Where it cannot join, the plan finishes forwards from
+  /// shots to it from within d_fw1 and the nearer of the two in its heuristics: a forward end
+  /// whose pose is awkward to join (a heading that needs a long manoeuvre) may then be passed by
+  /// for the start, and the plan depends less on where the forward leg happened to stop (TPCAP
+  /// Case 9's start variants: docs/parking.md). A leg that reaches the start is the whole plan. Where it cannot join, the plan finishes forwards from
   /// the forward end instead, where analytic shots into the goal may still succeed.
   plan_result join_backward(const car_state& fwd_end, bool moved,
                             std::vector<std::pair<pose2d, int>> fwd_samples) {
