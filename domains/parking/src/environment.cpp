@@ -49,7 +49,7 @@ resumable_grid_dijkstra axle_raster::table_to(std::span<const pose2d> targets) c
   }
   resumable_grid_dijkstra table(width, height, open, cells.front().first, cells.front().second,
                                 resolution);
-  for (const auto& [x, y] : cells)
+  for (const auto& [x, y] : std::span(cells).subspan(1))
     table.add_source(x, y);
   return table;
 }

@@ -224,10 +224,15 @@ reeds_shepp_path hybrid_domain::cheapest_shot(const car_state& from) const {
 
 std::pair<reeds_shepp_path, reeds_shepp_path>
 hybrid_domain::words_to_goal(const car_state& s) const {
-  auto words = reeds_shepp_shortest_and_cheapest(s.pose(), goal_, radius_, priced_by(*this, s.dir));
+  auto words = words_between(s, goal_);
   memo_.reserve(std::size_t{1} << memo_bits);
   memo_[memo_slot(s)] = {s.pose(), s.dir, true, words.second};
   return words;
+}
+
+std::pair<reeds_shepp_path, reeds_shepp_path>
+hybrid_domain::words_between(const car_state& s, const pose2d& to) const {
+  return reeds_shepp_shortest_and_cheapest(s.pose(), to, radius_, priced_by(*this, s.dir));
 }
 
 reeds_shepp_path hybrid_domain::cheapest_between(const pose2d& from, const pose2d& to,

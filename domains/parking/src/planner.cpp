@@ -150,10 +150,7 @@ struct rs_heuristic {
       last->length = std::min(last->length, shortest_length(s, other));
       return;
     }
-    const auto [shortest, cheapest] = reeds_shepp_shortest_and_cheapest(
-        s.pose(), other, domain->turning_radius(), [&](const auto&, const auto& lengths) {
-          return domain->path_cost(s.dir, lengths);
-        });
+    const auto [shortest, cheapest] = domain->words_between(s, other);
     last->length = std::min(last->length, shortest.length());
     last->cost = std::min(last->cost, domain->path_cost(s.dir, cheapest.lengths));
   }
@@ -611,8 +608,9 @@ private:
   /// shots to it from within d_fw1 and the nearer of the two in its heuristics: a forward end
   /// whose pose is awkward to join (a heading that needs a long manoeuvre) may then be passed by
   /// for the start, and the plan depends less on where the forward leg happened to stop (TPCAP
-  /// Case 9's start variants: docs/parking.md). A leg that reaches the start is the whole plan. Where it cannot join, the plan finishes forwards from
-  /// the forward end instead, where analytic shots into the goal may still succeed.
+  /// Case 9's start variants: docs/parking.md). A leg that reaches the start is the whole plan.
+  /// Where it cannot join, the plan finishes forwards from the forward end instead, where
+  /// analytic shots into the goal may still succeed.
   plan_result join_backward(const car_state& fwd_end, bool moved,
                             std::vector<std::pair<pose2d, int>> fwd_samples) {
     const pose2d aims[] = {fwd_end.pose(), start_pose_};

@@ -1,8 +1,8 @@
 // Exact 2D cost-to-go on an occupancy grid: Dijkstra from a source cell (or several, for the cost
 // to the nearest) over 8-connected moves (cost 1 straight, sqrt 2 diagonal, scaled by the cell
 // size), no corner cutting: a diagonal move needs both orthogonal neighbours free. With two edge
-// costs, two FIFO queues replace the heap, so the whole table costs O(V). Unreachable cells read +infinity. It is consistent for any 8- or
-// 4-connected motion on that grid.
+// costs, two FIFO queues replace the heap, so the whole table costs O(V). Unreachable cells read
+// +infinity. It is consistent for any 8- or 4-connected motion on that grid.
 // Two forms of the one search: resumable_grid_dijkstra settles cells in order of distance only as
 // far as its lookups need (a search from a start near the source never pays for the far side of
 // the map); grid_dijkstra runs it to the end and answers every lookup in O(1), const.

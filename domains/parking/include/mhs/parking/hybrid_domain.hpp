@@ -94,13 +94,14 @@ public:
         sink(next, motion_cost(s.dir, dir, next.length));
       }
     if (!options_.analytic_expansion) return;
-    for (const pose2d* target : {&goal_, second_goal_ ? &*second_goal_ : nullptr})
-      if (target && std::hypot(s.x - target->x, s.y - target->y) <=
-                        (target == &goal_ ? options_.analytic_radius : options_.second_goal_radius)) {
-        car_state g;
-        double c;
-        if (shoot(s, *target, g, c)) sink(g, c);
-      }
+    const auto shot_at = [&](const pose2d& target, double radius) {
+      car_state g;
+      double c;
+      if (std::hypot(s.x - target.x, s.y - target.y) <= radius && shoot(s, target, g, c))
+        sink(g, c);
+    };
+    shot_at(goal_, options_.analytic_radius);
+    if (second_goal_) shot_at(*second_goal_, options_.second_goal_radius);
   }
 
   /// Cost of driving `length` in direction dir after a motion in direction prev.
@@ -119,6 +120,9 @@ public:
   /// one pass over the candidates, for a heuristic. The cheapest is remembered, so the shot
   /// tried when s is expanded takes it from memory instead of solving the 48 words again.
   std::pair<reeds_shepp_path, reeds_shepp_path> words_to_goal(const car_state& s) const;
+  /// The same two words from s to any pose, by the same rule, remembering nothing.
+  std::pair<reeds_shepp_path, reeds_shepp_path> words_between(const car_state& s,
+                                                              const pose2d& to) const;
   /// The Reeds-Shepp word of least cost by that rule between two poses, entered after a motion
   /// in direction prev.
   reeds_shepp_path cheapest_between(const pose2d& from, const pose2d& to, int prev) const;
