@@ -107,6 +107,17 @@ TEST(ArmPlans, GeneratedArmsOutOfTheEndEffectorsLocalMinima) {
   }
 }
 
+TEST(ArmPlans, AGeneratedArmThatMustReachOverABlock) {
+  // arm16_20's joint steps to its goal configurations start at 2.8 times the anchor's estimate,
+  // so the anchor's rule shut that queue out of the whole search: it stopped at 10 s after over
+  // 60,000 expansions. The same queue in the anchor's units solves it well within 10,000.
+  const auto env = load_robarm(generated + "arm16_20.cfg");
+  const auto r = plan(env, {.planner = planner_kind::smha, .w1 = 2, .w2 = 2, .stop = {.max_expansions = 10000}});
+  ASSERT_EQ(r.status, "solved");
+  EXPECT_EQ(arm_test::check_arm_path(env, r.path), "");
+  EXPECT_DOUBLE_EQ(r.cost, static_cast<double>(r.path.size() - 1));
+}
+
 TEST(ArmPlans, WithinBoundOfAStar) {
   // Three links round a wall, small enough for A* to prove its optimum.
   const auto env = parse_robarm("environmentsize(meters): 12.0 12.0\ndiscretization(cells): 12 12\n"

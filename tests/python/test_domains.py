@@ -144,7 +144,7 @@ def test_lattice_and_arm_telemetry_match_their_json(data, cli, tmp_path):
     # The lattice expands every state of its path but the last; the arm's path lists every state
     # (its shots' walks were not expanded: -1).
     for plan, queues, lowest in ((lambda **kw: mhs.lattice.plan(env, prims, planner="smha", w1=2, w2=2, **kw), 3, 0),
-                                 (lambda **kw: mhs.arm.plan(arm, **kw), 4, -1)):
+                                 (lambda **kw: mhs.arm.plan(arm, **kw), 5, -1)):
         assert plan().telemetry is None
         p = plan(telemetry=True)
         t = p.telemetry

@@ -68,7 +68,8 @@ using recorder = telemetry_recorder<arm_state, arm_state_hash>;
 /// Each queue's heuristic, by name, as the planner orders them.
 std::vector<std::string> queue_names(planner_kind p) {
   if (p == planner_kind::smha || p == planner_kind::imha)
-    return {"max(king, to goal square) (anchor)", "SBPL's 2D", "king moves", "joint steps to a goal configuration"};
+    return {"max(king, to goal square) (anchor)", "SBPL's 2D", "king moves",
+            "joint steps to a goal configuration", "joint steps, in the anchor's units"};
   return {"max(king, to goal square)"};
 }
 
@@ -134,7 +135,7 @@ plan_result plan(const arm_environment& env, const plan_request& req) {
     out.proved_unsolvable("walled_off");
     return out;
   }
-  // Configurations in the goal: the targets of the shots, and of the third queue.
+  // Configurations in the goal: the targets of the shots, and of the last two queues.
   const joint_steps_to_goals to_goals(goal_configurations(d));
   d.aim_at(to_goals.goals());
   // The limit covers the whole plan, set-up included.
@@ -172,10 +173,19 @@ plan_result plan(const arm_environment& env, const plan_request& req) {
                         .stop = stop,
                         .anytime = req.anytime,
                         .schedule = req.schedule};
+    // SMHA* expands from a queue only while its key is within w2 of the anchor's, and joint steps
+    // run up to three times the end effector's distance: unscaled, the queue can be shut out of
+    // the whole search. The second copy is scaled to equal the anchor at the start, so it runs,
+    // at the price of being less greedy; neither alone serves every arm (docs/robots.md).
+    const double start_steps = to_goals(start);
+    const double scale = start_steps > 0 ? anchor(start) / start_steps : 1.0;
     const auto to_configuration = [&to_goals, &h](const arm_state& s) {
       return to_goals.goals().empty() ? h.king_at(s) : to_goals(s);
     };
-    const auto queues = std::tuple{sbpl_2d, king, to_configuration};
+    const auto to_configuration_scaled = [&to_configuration, scale](const arm_state& s) {
+      return scale * to_configuration(s);
+    };
+    const auto queues = std::tuple{sbpl_2d, king, to_configuration, to_configuration_scaled};
     if (req.planner == planner_kind::smha)
       into_plan(smha_star(d, start, is_goal, anchor, queues, o, rec));
     else
