@@ -86,38 +86,62 @@ bool arm_domain::clear_by(const moved_links& m, double r, bool& touch) const {
       if (e.x < r || e.y < r || e.x > w - r || e.y > h - r) clear = false;
     }
     if (far_from_blocked(a, b, r)) continue;
-    // Only blocked cells near the link need a distance: free ones are skipped unmeasured.
-    const int x0 = std::max(0, static_cast<int>(std::floor(std::min(a.x, b.x) - r)) - 1);
-    const int x1 = std::min(env_->width - 1, static_cast<int>(std::floor(std::max(a.x, b.x) + r)) + 1);
-    const int y0 = std::max(0, static_cast<int>(std::floor(std::min(a.y, b.y) - r)) - 1);
-    const int y1 = std::min(env_->height - 1, static_cast<int>(std::floor(std::max(a.y, b.y) + r)) + 1);
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) {
-        if (!env_->blocked[static_cast<std::size_t>(y) * env_->width + x]) continue;
-        const double d = robot::segment_square_distance(a, b, {x, y});
-        if (d <= 0.0) {
-          touch = true;
-          return false;
-        }
-        if (d <= r) clear = false;
-      }
+    if (!band_clear(a, b, r, clear)) {
+      touch = true;
+      return false;
+    }
   }
   return clear;
 }
 
-bool arm_domain::far_from_blocked(robot::point2 a, robot::point2 b, double r) const {
-  // Samples at most a cell apart: every point of the segment is within half a cell of one, and
-  // that sample within sqrt(2)/2 of its cell's centre, so each sample's cell must clear r by
-  // 1/2 + sqrt(2) (the last sqrt(2)/2 for the blocked square around its centre).
-  const double need = r + 0.5 + std::numbers::sqrt2;
-  const int n = static_cast<int>(std::ceil(std::hypot(b.x - a.x, b.y - a.y)));
-  for (int k = 0; k <= n; ++k) {
-    const double t = n == 0 ? 0.0 : static_cast<double>(k) / n;
-    const int x = std::clamp(static_cast<int>(a.x + t * (b.x - a.x)), 0, env_->width - 1);
-    const int y = std::clamp(static_cast<int>(a.y + t * (b.y - a.y)), 0, env_->height - 1);
-    if (clearance_[static_cast<std::size_t>(y) * env_->width + x] <= need) return false;
+bool arm_domain::band_clear(robot::point2 a, robot::point2 b, double r, bool& clear) const {
+  // Only blocked cells that a point of the segment comes within r of can matter: row by row, the
+  // part of the segment within r of the row, widened by r and a cell. Free cells go unmeasured.
+  const int y0 = std::max(0, static_cast<int>(std::floor(std::min(a.y, b.y) - r)) - 1);
+  const int y1 = std::min(env_->height - 1, static_cast<int>(std::floor(std::max(a.y, b.y) + r)) + 1);
+  const double dy = b.y - a.y;
+  for (int y = y0; y <= y1; ++y) {
+    double t0 = 0, t1 = 1;
+    if (std::fabs(dy) > 1e-12) {
+      const double u0 = (y - r - a.y) / dy, u1 = (y + 1 + r - a.y) / dy;
+      t0 = std::max(0.0, std::min(u0, u1));
+      t1 = std::min(1.0, std::max(u0, u1));
+      if (t0 > t1) continue;
+    } else if (a.y < y - r || a.y > y + 1 + r) {
+      continue;
+    }
+    const double xa = a.x + t0 * (b.x - a.x), xb = a.x + t1 * (b.x - a.x);
+    const int x0 = std::max(0, static_cast<int>(std::floor(std::min(xa, xb) - r)) - 1);
+    const int x1 = std::min(env_->width - 1, static_cast<int>(std::floor(std::max(xa, xb) + r)) + 1);
+    const std::uint8_t* row = env_->blocked.data() + static_cast<std::size_t>(y) * env_->width;
+    for (int x = x0; x <= x1; ++x) {
+      if (!row[x]) continue;
+      const double d = robot::segment_square_distance(a, b, {x, y});
+      if (d <= 0.0) return false;
+      if (d <= r) clear = false;
+    }
   }
   return true;
+}
+
+bool arm_domain::far_from_blocked(robot::point2 a, robot::point2 b, double r) const {
+  // Sphere tracing on the distance transform. A point p of the segment lies within sqrt(2)/2 of
+  // its cell's centre, so it is at least clearance - sqrt(2) from every blocked square (the
+  // other sqrt(2)/2 for the square round the blocked centre), and so is farther than r from them
+  // with a margin m = clearance - sqrt(2) - r: every point within m of p is clear too, and the
+  // trace moves on by m. A margin under a tenth of a cell gives up (the cell walk decides).
+  constexpr double least_step = 0.1;
+  const double len = std::hypot(b.x - a.x, b.y - a.y);
+  for (double t = 0;;) {
+    const double f = len > 0 ? std::min(1.0, t / len) : 0.0;
+    const int x = std::clamp(static_cast<int>(a.x + f * (b.x - a.x)), 0, env_->width - 1);
+    const int y = std::clamp(static_cast<int>(a.y + f * (b.y - a.y)), 0, env_->height - 1);
+    const double margin =
+        clearance_[static_cast<std::size_t>(y) * env_->width + x] - std::numbers::sqrt2 - r;
+    if (margin < least_step) return false;
+    if (t + margin >= len) return true;
+    t += 0.99 * margin; // strictly inside the margin
+  }
 }
 
 bool arm_domain::valid(const std::vector<double>& q) const {

@@ -111,6 +111,9 @@ private:
   /// True when the distance transform alone shows segment [a, b] farther than r from every
   /// blocked cell (see clearance_); false says nothing.
   bool far_from_blocked(robot::point2 a, robot::point2 b, double r) const;
+  /// The exact test of segment [a, b] against the blocked cells it may come within r of: false
+  /// when it touches one; `clear` set false when one is within r.
+  bool band_clear(robot::point2 a, robot::point2 b, double r, bool& clear) const;
   /// Link i of the arm with joints p, at angle `at` there, turned anywhere in [q0, q1].
   bool interval_free(std::span<const robot::point2> p, std::size_t i, double at, double q0, double q1) const;
   /// The nearest target when the straight walk to it is free over its whole motion and more than
