@@ -69,7 +69,7 @@ bool arm_domain::at_goal(const arm_state& s) const {
   return end_cell(s) == std::pair{env_->goal_x, env_->goal_y};
 }
 
-bool arm_domain::clear_by(const moved_links& m, double r, bool& touch) const {
+bool arm_domain::clear_by(const moved_links& m, double r, bool& touch, std::uint64_t* near) const {
   touch = false;
   const double w = env_->width, h = env_->height;
   const auto moved = [&m](std::size_t j) {
@@ -77,19 +77,23 @@ bool arm_domain::clear_by(const moved_links& m, double r, bool& touch) const {
   };
   bool clear = true;
   for (std::size_t i = m.from; i + 1 < m.p.size(); ++i) {
+    if (i < 64 && !(m.only >> i & 1u)) continue;
     const robot::point2 a = moved(i), b = moved(i + 1);
+    bool link_clear = true;
     for (const robot::point2 e : {a, b}) {
       if (e.x < 0 || e.y < 0 || e.x > w || e.y > h) {
         touch = true;
         return false;
       }
-      if (e.x < r || e.y < r || e.x > w - r || e.y > h - r) clear = false;
+      if (e.x < r || e.y < r || e.x > w - r || e.y > h - r) link_clear = false;
     }
-    if (far_from_blocked(a, b, r)) continue;
-    if (!band_clear(a, b, r, clear)) {
+    if (!far_from_blocked(a, b, r) && !band_clear(a, b, r, link_clear)) {
       touch = true;
       return false;
     }
+    if (link_clear) continue;
+    clear = false;
+    if (near && i < 64) *near |= std::uint64_t{1} << i;
   }
   return clear;
 }
@@ -152,7 +156,7 @@ bool arm_domain::valid(const std::vector<double>& q) const {
 }
 
 bool arm_domain::interval_free(std::span<const robot::point2> p, std::size_t i, double at, double q0,
-                               double q1) const {
+                               double q1, std::uint64_t only) const {
   // Over [q0, q1] no point of links i.. moves farther from its place at the middle than the
   // arc its link-i tip sweeps in half the interval.
   const double mid = 0.5 * (q0 + q1);
@@ -160,9 +164,12 @@ bool arm_domain::interval_free(std::span<const robot::point2> p, std::size_t i, 
   const robot::point2 shift{lengths_[i] * (std::cos(mid) - std::cos(at)),
                             -lengths_[i] * (std::sin(mid) - std::sin(at))};
   bool touch = false;
-  if (clear_by({p, i, shift}, r, touch)) return true;
+  // A link farther than r from every blocked cell at the middle stays clear over the interval,
+  // and so over both halves: they test only the links that came within r.
+  std::uint64_t near = 0;
+  if (clear_by({p, i, shift, only}, r, touch, &near)) return true;
   if (touch || r < min_clearance) return false;
-  return interval_free(p, i, at, q0, mid) && interval_free(p, i, at, mid, q1);
+  return interval_free(p, i, at, q0, mid, near) && interval_free(p, i, at, mid, q1, near);
 }
 
 bool arm_domain::motion_free(const arm_state& s, std::size_t i, int dir) const {

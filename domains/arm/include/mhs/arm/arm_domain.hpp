@@ -100,14 +100,17 @@ public:
 private:
   /// Links from..N-1 of the arm whose joints are p, with link `from` turned about its joint so
   /// that its tip, and so every later joint (angles are absolute), moves by `shift`.
+  /// `only`: of the links below 64, those whose bit is set (later links are always tested).
   struct moved_links {
     std::span<const robot::point2> p;
     std::size_t from;
     robot::point2 shift;
+    std::uint64_t only = ~std::uint64_t{0};
   };
   /// True when the links stay farther than r from every blocked cell and the world's edge;
-  /// `touch` is set when they touch one (r = 0 distance).
-  bool clear_by(const moved_links& links, double r, bool& touch) const;
+  /// `touch` is set when they touch one (r = 0 distance). `near` gets the bits of the links
+  /// below 64 that come within r.
+  bool clear_by(const moved_links& links, double r, bool& touch, std::uint64_t* near = nullptr) const;
   /// True when the distance transform alone shows segment [a, b] farther than r from every
   /// blocked cell (see clearance_); false says nothing.
   bool far_from_blocked(robot::point2 a, robot::point2 b, double r) const;
@@ -115,7 +118,9 @@ private:
   /// when it touches one; `clear` set false when one is within r.
   bool band_clear(robot::point2 a, robot::point2 b, double r, bool& clear) const;
   /// Link i of the arm with joints p, at angle `at` there, turned anywhere in [q0, q1].
-  bool interval_free(std::span<const robot::point2> p, std::size_t i, double at, double q0, double q1) const;
+  /// Only the links in `only` (as moved_links) need testing: the others are known clear.
+  bool interval_free(std::span<const robot::point2> p, std::size_t i, double at, double q0, double q1,
+                     std::uint64_t only = ~std::uint64_t{0}) const;
   /// The nearest target when the straight walk to it is free over its whole motion and more than
   /// one step long (one step is an ordinary successor), else nullptr.
   const arm_state* shot_from(const arm_state& s) const;
