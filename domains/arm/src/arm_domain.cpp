@@ -103,7 +103,10 @@ bool arm_domain::band_clear(robot::point2 a, robot::point2 b, double r, bool& cl
   // part of the segment within r of the row, widened by r and a cell. Free cells go unmeasured.
   const int y0 = std::max(0, static_cast<int>(std::floor(std::min(a.y, b.y) - r)) - 1);
   const int y1 = std::min(env_->height - 1, static_cast<int>(std::floor(std::max(a.y, b.y) + r)) + 1);
-  const double dy = b.y - a.y;
+  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+  // A square is at least its centre's distance less sqrt(2)/2 away: centres farther than
+  // r + sqrt(2)/2 from the segment need no exact distance.
+  const double reach = r + std::numbers::sqrt2 / 2, reach2 = reach * reach;
   for (int y = y0; y <= y1; ++y) {
     double t0 = 0, t1 = 1;
     if (std::fabs(dy) > 1e-12) {
@@ -114,12 +117,15 @@ bool arm_domain::band_clear(robot::point2 a, robot::point2 b, double r, bool& cl
     } else if (a.y < y - r || a.y > y + 1 + r) {
       continue;
     }
-    const double xa = a.x + t0 * (b.x - a.x), xb = a.x + t1 * (b.x - a.x);
+    const double xa = a.x + t0 * dx, xb = a.x + t1 * dx;
     const int x0 = std::max(0, static_cast<int>(std::floor(std::min(xa, xb) - r)) - 1);
     const int x1 = std::min(env_->width - 1, static_cast<int>(std::floor(std::max(xa, xb) + r)) + 1);
     const std::uint8_t* row = env_->blocked.data() + static_cast<std::size_t>(y) * env_->width;
     for (int x = x0; x <= x1; ++x) {
       if (!row[x]) continue;
+      const double cx = x + 0.5 - a.x, cy = y + 0.5 - a.y;
+      const double t = len2 > 0 ? std::clamp((cx * dx + cy * dy) / len2, 0.0, 1.0) : 0.0;
+      if ((cx - t * dx) * (cx - t * dx) + (cy - t * dy) * (cy - t * dy) > reach2) continue;
       const double d = robot::segment_square_distance(a, b, {x, y});
       if (d <= 0.0) return false;
       if (d <= r) clear = false;
