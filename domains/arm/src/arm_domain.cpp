@@ -17,6 +17,7 @@ arm_domain::arm_domain(const arm_environment& env)
     const double d = 2.0 * std::asin(1.0 / (2.0 * cells));
     lengths_.push_back(cells);
     delta_.push_back(d);
+    reach_.push_back(std::max(reach_.empty() ? 0.0 : reach_.back(), cells * d));
     limit_.push_back(static_cast<int>(std::floor(std::numbers::pi / d)));
     auto& at_step = link_.emplace_back();
     for (int k = -limit_.back(); k <= limit_.back(); ++k) {
@@ -179,8 +180,30 @@ bool arm_domain::interval_free(std::span<const robot::point2> p, std::size_t i, 
 }
 
 bool arm_domain::motion_free(const arm_state& s, std::size_t i, int dir) const {
+  return step_free(joints(s), s, i, dir);
+}
+
+bool arm_domain::step_free(std::span<const robot::point2> p, const arm_state& s, std::size_t i, int dir) const {
   const double q = start_[i] + s.steps[i] * delta_[i]; // as angles(s) has it
-  return interval_free(joints(s), i, q, q, q + dir * delta_[i]);
+  return interval_free(p, i, q, q, q + dir * delta_[i]);
+}
+
+std::vector<std::uint8_t> arm_domain::roomy_from(std::span<const robot::point2> p) const {
+  // A step of joint i <= j moves link j's points by at most reach_[j], so at the step's middle
+  // they are farther than reach_[j] / 2 >= step_free's first growth from everything: its very
+  // first test passes, and the decision is the same.
+  std::vector<std::uint8_t> roomy(links() + 1, 0);
+  roomy[links()] = 1;
+  const double w = env_->width, h = env_->height;
+  for (std::size_t j = links(); j-- > 0;) {
+    const double r = reach_[j];
+    bool inside = true;
+    for (const robot::point2 e : {p[j], p[j + 1]})
+      inside = inside && e.x >= r && e.y >= r && e.x <= w - r && e.y <= h - r;
+    if (!inside || !far_from_blocked(p[j], p[j + 1], r)) break;
+    roomy[j] = 1;
+  }
+  return roomy;
 }
 
 int arm_domain::steps_between(const arm_state& a, const arm_state& b) {

@@ -52,12 +52,14 @@ public:
 
   const arm_state& key(const arm_state& s) const { return s; }
   template <class Sink> void successors(const arm_state& s, Sink&& sink) const {
+    const std::vector<robot::point2> p = joints(s);
+    const std::vector<std::uint8_t> roomy = roomy_from(p);
     arm_state next = s;
     for (std::size_t i = 0; i < links(); ++i)
       for (const int dir : {1, -1}) {
         const int k = s.steps[i] + dir;
         if (k > limit_[i] || k < -limit_[i]) continue;
-        if (!motion_free(s, i, dir)) continue;
+        if (!roomy[i] && !step_free(p, s, i, dir)) continue;
         next.steps[i] = static_cast<std::int16_t>(k);
         sink(next, 1.0);
         next.steps[i] = s.steps[i];
@@ -118,6 +120,11 @@ private:
   /// when it touches one; `clear` set false when one is within r.
   bool band_clear(robot::point2 a, robot::point2 b, double r, bool& clear) const;
   /// Link i of the arm with joints p, at angle `at` there, turned anywhere in [q0, q1].
+  /// roomy[i]: every link from i on is farther than its reach_ from every blocked cell and the
+  /// world's edge, so that any step of joint i passes (step_free would accept it at once).
+  std::vector<std::uint8_t> roomy_from(std::span<const robot::point2> p) const;
+  /// motion_free for the arm whose joints are p.
+  bool step_free(std::span<const robot::point2> p, const arm_state& s, std::size_t i, int dir) const;
   /// Only the links in `only` (as moved_links) need testing: the others are known clear.
   bool interval_free(std::span<const robot::point2> p, std::size_t i, double at, double q0, double q1,
                      std::uint64_t only = ~std::uint64_t{0}) const;
@@ -131,6 +138,9 @@ private:
 
   const arm_environment* env_;
   std::vector<double> lengths_, delta_, start_; ///< lengths in cells
+  /// reach_[j]: the farthest a step of joint j or of any joint before it moves a point of link j
+  /// (the largest L_i * delta_i for i <= j).
+  std::vector<double> reach_;
   std::vector<int> limit_;
   robot::point2 base_;
   /// Per cell, the distance from its centre to the nearest blocked cell's centre: a point within
