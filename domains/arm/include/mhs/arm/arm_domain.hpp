@@ -119,13 +119,13 @@ private:
   /// The exact test of segment [a, b] against the blocked cells it may come within r of: false
   /// when it touches one; `clear` set false when one is within r.
   bool band_clear(robot::point2 a, robot::point2 b, double r, bool& clear) const;
-  /// Link i of the arm with joints p, at angle `at` there, turned anywhere in [q0, q1].
   /// roomy[i]: every link from i on is farther than its reach_ from every blocked cell and the
   /// world's edge, so that any step of joint i passes (step_free would accept it at once).
   std::vector<std::uint8_t> roomy_from(std::span<const robot::point2> p) const;
   /// motion_free for the arm whose joints are p.
   bool step_free(std::span<const robot::point2> p, const arm_state& s, std::size_t i, int dir) const;
-  /// Only the links in `only` (as moved_links) need testing: the others are known clear.
+  /// Link i of the arm with joints p, at angle `at` there, turned anywhere in [q0, q1]. Only the
+  /// links in `only` (as moved_links) need testing: the others are known clear.
   bool interval_free(std::span<const robot::point2> p, std::size_t i, double at, double q0, double q1,
                      std::uint64_t only = ~std::uint64_t{0}) const;
   /// The nearest target when the straight walk to it is free over its whole motion and more than
