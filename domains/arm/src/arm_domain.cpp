@@ -70,9 +70,12 @@ bool arm_domain::at_goal(const arm_state& s) const {
   return end_cell(s) == std::pair{env_->goal_x, env_->goal_y};
 }
 
+bool arm_domain::within(robot::point2 e, double r) const {
+  return e.x >= r && e.y >= r && e.x <= env_->width - r && e.y <= env_->height - r;
+}
+
 bool arm_domain::clear_by(const moved_links& m, double r, bool& touch, std::uint64_t* near) const {
   touch = false;
-  const double w = env_->width, h = env_->height;
   const auto moved = [&m](std::size_t j) {
     return j <= m.from ? m.p[j] : robot::point2{m.p[j].x + m.shift.x, m.p[j].y + m.shift.y};
   };
@@ -82,11 +85,11 @@ bool arm_domain::clear_by(const moved_links& m, double r, bool& touch, std::uint
     const robot::point2 a = moved(i), b = moved(i + 1);
     bool link_clear = true;
     for (const robot::point2 e : {a, b}) {
-      if (e.x < 0 || e.y < 0 || e.x > w || e.y > h) {
+      if (!within(e, 0.0)) {
         touch = true;
         return false;
       }
-      if (e.x < r || e.y < r || e.x > w - r || e.y > h - r) link_clear = false;
+      if (!within(e, r)) link_clear = false;
     }
     if (!far_from_blocked(a, b, r) && !band_clear(a, b, r, link_clear)) {
       touch = true;
@@ -192,15 +195,10 @@ std::vector<std::uint8_t> arm_domain::roomy_from(std::span<const robot::point2> 
   // A step of joint i <= j moves link j's points by at most reach_[j], so at the step's middle
   // they are farther than reach_[j] / 2 >= step_free's first growth from everything: its very
   // first test passes, and the decision is the same.
-  std::vector<std::uint8_t> roomy(links() + 1, 0);
-  roomy[links()] = 1;
-  const double w = env_->width, h = env_->height;
+  std::vector<std::uint8_t> roomy(links(), 0);
   for (std::size_t j = links(); j-- > 0;) {
     const double r = reach_[j];
-    bool inside = true;
-    for (const robot::point2 e : {p[j], p[j + 1]})
-      inside = inside && e.x >= r && e.y >= r && e.x <= w - r && e.y <= h - r;
-    if (!inside || !far_from_blocked(p[j], p[j + 1], r)) break;
+    if (!within(p[j], r) || !within(p[j + 1], r) || !far_from_blocked(p[j], p[j + 1], r)) break;
     roomy[j] = 1;
   }
   return roomy;

@@ -109,6 +109,8 @@ private:
     robot::point2 shift;
     std::uint64_t only = ~std::uint64_t{0};
   };
+  /// Point e is inside the world and at least r from its edge.
+  bool within(robot::point2 e, double r) const;
   /// True when the links stay farther than r from every blocked cell and the world's edge;
   /// `touch` is set when they touch one (r = 0 distance). `near` gets the bits of the links
   /// below 64 that come within r.
