@@ -243,7 +243,7 @@ TEST(DistanceTransform, MatchesBruteForceOnEveryCell) {
     const occupancy_grid grid(s, resolution, 5.0, 10'000'000);
     const int w = grid.width(), h = grid.height();
     if (i == 19) {
-      ASSERT_GE(sizeof(float) * w * h, mhs::page_buffer<float>::huge_from);
+      ASSERT_GE(sizeof(float) * w * h, mhs::huge_page_from);
     }
     std::vector<std::pair<int, int>> occupied;
     for (int y = 0; y < h; ++y)

@@ -175,14 +175,14 @@ TEST(ZeroedArray, ReadsZeroUntilWrittenAndKeepsValuesAsItGrows) {
 TEST(PageBuffer, HoldsWhatIsWrittenOnTheHeapAndMappedOnItsOwn) {
   using buffer = mhs::page_buffer<std::uint32_t>;
   for (const std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{1000},
-                              buffer::huge_from / 4, std::size_t{3'000'000}}) {
+                              mhs::huge_page_from / 4, std::size_t{3'000'000}}) {
     buffer b(n);
     ASSERT_EQ(b.size(), n);
     for (std::size_t i = 0; i < n; ++i)
       b[i] = static_cast<std::uint32_t>(i * 2654435761u);
 #if defined(__linux__)
-    if (n * sizeof(std::uint32_t) >= buffer::huge_from) {
-      EXPECT_EQ(reinterpret_cast<std::uintptr_t>(b.data()) % buffer::huge_page, 0u) << n;
+    if (n * sizeof(std::uint32_t) >= mhs::huge_page_from) {
+      EXPECT_EQ(reinterpret_cast<std::uintptr_t>(b.data()) % mhs::huge_page, 0u) << n;
     }
 #endif
     buffer moved(std::move(b));
@@ -194,9 +194,32 @@ TEST(PageBuffer, HoldsWhatIsWrittenOnTheHeapAndMappedOnItsOwn) {
     for (std::size_t i = 0; i < n; ++i)
       ASSERT_EQ(assigned[i], static_cast<std::uint32_t>(i * 2654435761u)) << n << " at " << i;
   }
-  buffer filled(buffer::huge_from, 7u); // mapped on its own, every element written
+  buffer filled(mhs::huge_page_from, 7u); // mapped on its own, every element written
   for (std::size_t i = 0; i < filled.size(); ++i)
     ASSERT_EQ(filled[i], 7u) << i;
+}
+
+// A vector on page_allocator grows through heap blocks and mapped ones (from a huge page on)
+// and keeps every element across each move from one to the next.
+TEST(PageAllocator, AVectorKeepsItsElementsAsItGrowsFromTheHeapToMappedBlocks) {
+  std::vector<std::uint64_t, mhs::page_allocator<std::uint64_t>> v;
+  const std::size_t n = 3 * mhs::huge_page / sizeof(std::uint64_t);
+  bool mapped_seen = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    v.push_back(i * 0x9E3779B97F4A7C15ull);
+    if (v.capacity() * sizeof(std::uint64_t) >= mhs::huge_page) {
+#if defined(__linux__)
+      EXPECT_EQ(reinterpret_cast<std::uintptr_t>(v.data()) % mhs::huge_page, 0u) << v.capacity();
+#endif
+      mapped_seen = true;
+    }
+  }
+  EXPECT_TRUE(mapped_seen);
+  for (std::size_t i = 0; i < n; ++i)
+    ASSERT_EQ(v[i], i * 0x9E3779B97F4A7C15ull) << i;
+  v.clear();
+  v.shrink_to_fit(); // hands the mapped block back
+  EXPECT_EQ(v.capacity(), 0u);
 }
 
 } // namespace

@@ -14,6 +14,8 @@
 #include <utility>
 #include <vector>
 
+#include "mhs/search/page_buffer.hpp"
+
 namespace mhs {
 
 template <class Value> class radix_heap {
@@ -84,7 +86,8 @@ private:
     buckets_[i].clear();
   }
 
-  std::array<std::vector<entry>, 65> buckets_;
+  // Buckets grow to megabytes in a table of millions of cells, each block written whole.
+  std::array<std::vector<entry, page_allocator<entry>>, 65> buckets_;
   std::size_t size_ = 0;
   std::uint64_t last_ = 0;
 };
