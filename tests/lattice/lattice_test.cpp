@@ -294,6 +294,40 @@ TEST(LatticeHeuristics, AnchorIsConsistentAndAdmissible) {
   EXPECT_LE(h(d.state(q.env.map.cell_x(q.env.start->x), q.env.map.cell_y(q.env.start->y), 0)), r.cost);
 }
 
+// The 2D table needs no max with the Euclidean bound: at every cell it reaches, under SBPL's
+// costs and under the length model (with Nav2's Ackermann arcs and reverse motions), it is at
+// least the straight-line distance times the least cost per cell of any action.
+TEST(LatticeHeuristics, TableIsNeverBelowTheEuclideanBound) {
+  struct table_case {
+    std::string env, prims;
+    cost_options costs;
+  };
+  const cost_options length{cost_model::length, 1.5, 0.2};
+  for (const table_case& c : {table_case{"sbpl/nav3d/env1.cfg", "sbpl/mprim/pr2.mprim", {}},
+                              table_case{"sbpl/nav3d/env1.cfg", "sbpl/mprim/unicycle_noturninplace.mprim", {}},
+                              table_case{"nav2/maps/tb3_sandbox.yaml", "nav2/lattice/ackermann_5cm_0.5m.json", length},
+                              table_case{"nav2/maps/tb3_sandbox.yaml", "nav2/lattice/diff_5cm_0.5m.json", length}}) {
+    SCOPED_TRACE(c.env + " " + c.prims);
+    query q{load_environment(data + c.env, 0), load_primitives(data + c.prims)};
+    match_resolution(q.env, q.prims.resolution);
+    const lattice_domain d(q.env, q.prims, {}, c.costs);
+    const int gx = q.env.map.width / 2, gy = q.env.map.height / 2;
+    for (const bool from_source : {false, true}) {
+      const relaxed_cost_to_go table(d, gx, gy, from_source);
+      const euclidean_cost_to_go straight(d, gx, gy);
+      int reached = 0;
+      for (int y = 0; y < q.env.map.height; ++y)
+        for (int x = 0; x < q.env.map.width; ++x) {
+          const double h = table.at_cell(x, y);
+          if (!(h < lattice_domain::infinite)) continue;
+          ++reached;
+          ASSERT_GE(h, straight(d.state(x, y, 0))) << x << ", " << y;
+        }
+      EXPECT_GT(reached, 150); // env1 has 198 such cells, tb3_sandbox 7,898
+    }
+  }
+}
+
 // The 2D table settled ahead on a second thread while lookups come in any order on this one
 // (each lookup then settles until its own cell is): every value and best move equals the table
 // settled whole on one thread.

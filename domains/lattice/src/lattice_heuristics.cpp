@@ -140,7 +140,7 @@ std::vector<relaxed_move> relaxed_moves(const lattice_domain& d) {
 } // namespace
 
 relaxed_cost_to_go::relaxed_cost_to_go(const lattice_domain& d, int gx, int gy, bool from_source)
-    : domain_(&d), moves_(relaxed_moves(d)), straight_(d, gx, gy), from_source_(from_source),
+    : domain_(&d), moves_(relaxed_moves(d)), from_source_(from_source),
       dist_(d.cells(), lattice_domain::infinite), travel_(d.cells(), 0.0f),
       settled_(d.cells(), 0) {
   if (!d.env().map.inside(gx, gy)) return;
@@ -175,11 +175,8 @@ bool relaxed_cost_to_go::step() const {
         open_.push(nd, u);
       }
     }
-    // Where the straight-line bound is larger, take it: the max of two consistent bounds.
-    // (Moves back into v do not improve it: dv + cost >= dv.) Written before v is marked
-    // settled, which a lookup on another thread reads first.
-    dist_[static_cast<std::size_t>(v)] =
-        std::max(dv, straight_(domain_->make(static_cast<std::uint32_t>(v), 0)));
+    // dist_[v] == dv was written before v is marked settled, which a lookup on another thread
+    // reads first.
     std::atomic_ref<std::uint8_t>(settled_[static_cast<std::size_t>(v)]).store(1, std::memory_order_release);
     return true;
   }

@@ -5,8 +5,9 @@
 //   cells they all read, and needs free only the cells they all need free. Every lattice move
 //   projects onto such a move that costs no more and is allowed whenever it is, so the table is
 //   a lower bound on the cost-to-go and consistent (h(s) <= c(s, s') + h(s')).
-//   The table also takes the Euclidean bound below where that is larger (a max of consistent
-//   heuristics is consistent), so one lookup gives both.
+//   It is never below the Euclidean bound: a move's base cost is at least the least cost per
+//   cell of any action times its length, and its multiplier at least 1. So a max of the two, which
+//   the table once took at every cell, would change nothing.
 // - euclidean_cost_to_go: the straight-line distance times the least base cost per metre of any
 //   moving action; consistent for the same reason.
 // - free_space_cost_to_go: the exact lattice cost-to-go with no obstacles and no cell costs, in
@@ -84,7 +85,6 @@ private:
 
   const lattice_domain* domain_;
   std::vector<relaxed_move> moves_;
-  euclidean_cost_to_go straight_;
   bool from_source_;
   // By padded cell; a map's worth each, filled at once, so they come in huge pages.
   mutable page_buffer<double> dist_;
