@@ -3,9 +3,9 @@
 // 4 KB page at a time, at its first write, and on a virtual machine such a fault can cost more
 // than the work that writes the page (about 8 us on the project's machine, against about 0.25 us
 // per 4 KB when the kernel maps a 2 MB huge page; docs/benchmarks.md). A buffer of
-// `huge_page_from` bytes or more is therefore mapped on its own, aligned to 2 MB and advised as huge pages
-// (madvise), so that writing it takes one fault per 2 MB where the kernel allows huge pages, and
-// one per 4 KB where it does not. Smaller buffers come from the heap. The elements are left
+// `huge_page_from` bytes or more is therefore mapped on its own, aligned to 2 MB and advised as
+// huge pages (madvise), so that writing it takes one fault per 2 MB where the kernel allows huge
+// pages, and one per 4 KB where it does not. Smaller buffers come from the heap. The elements are left
 // uninitialised: the owner writes each before reading it.
 // page_allocator applies the rule to containers that grow, from a whole huge page on.
 // Not for sparse arrays (zeroed_array): mapping the search's node index over willow's key range
@@ -30,13 +30,18 @@ namespace mhs {
 inline constexpr std::size_t huge_page_from = std::size_t{128} << 10;
 inline constexpr std::size_t huge_page = std::size_t{2} << 20;
 
+/// `bytes` rounded up to whole huge pages: the length map_huge_pages maps.
+constexpr std::size_t huge_page_length(std::size_t bytes) {
+  return (bytes + huge_page - 1) / huge_page * huge_page;
+}
+
 /// Maps `bytes` rounded up to 2 MB at a 2 MB boundary, advised as huge pages (advice the
 /// kernel may ignore), and sets `mapped` to the length to unmap; nullptr where no mapping can be
 /// had (or off Linux).
 inline void* map_huge_pages(std::size_t bytes, std::size_t& mapped) {
   mapped = 0;
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  const std::size_t len = (bytes + huge_page - 1) / huge_page * huge_page;
+  const std::size_t len = huge_page_length(bytes);
   void* raw = ::mmap(nullptr, len + huge_page, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (raw == MAP_FAILED) return nullptr;
   const auto at = reinterpret_cast<std::uintptr_t>(raw);
@@ -115,7 +120,7 @@ private:
 /// reused from one plan to the next as the heap's blocks are.) Growth by
 /// doubling writes every new block whole (the copy, then the new elements), which is what
 /// page_buffer is for; the radix heap's buckets, which grow to megabytes in a table of millions
-/// of cells, took some 5,000 page faults of willow's 2D table this way on 4 KB pages.
+/// of cells, took some 6,000 page faults of a willow plan this way on 4 KB pages.
 /// Stateless: whether a block was mapped follows from its size, so a mapping that fails falls
 /// back to plain pages of its own rather than to the heap.
 template <class T> struct page_allocator {
@@ -125,24 +130,33 @@ template <class T> struct page_allocator {
 
   T* allocate(std::size_t n) {
     const std::size_t bytes = n * sizeof(T);
-    if (bytes < huge_page) {
+    if (!mapped(bytes)) {
       if (void* p = std::malloc(bytes == 0 ? 1 : bytes)) return static_cast<T*>(p);
       throw std::bad_alloc();
     }
-    std::size_t mapped = 0;
-    if (void* p = map_huge_pages(bytes, mapped)) return static_cast<T*>(p);
+    std::size_t len = 0;
+    if (void* p = map_huge_pages(bytes, len)) return static_cast<T*>(p);
 #if defined(__linux__)
-    void* p = ::mmap(nullptr, mapped_length(bytes), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    void* p = ::mmap(nullptr, huge_page_length(bytes), PROT_READ | PROT_WRITE,
+                     MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (p != MAP_FAILED) return static_cast<T*>(p);
 #endif
     throw std::bad_alloc();
   }
   void deallocate(T* p, std::size_t n) noexcept {
     const std::size_t bytes = n * sizeof(T);
-    release_pages(p, bytes < huge_page ? 0 : mapped_length(bytes));
+    release_pages(p, mapped(bytes) ? huge_page_length(bytes) : 0);
   }
-  /// The length map_huge_pages maps for `bytes`, which a plain mapping of the fallback matches.
-  static std::size_t mapped_length(std::size_t bytes) { return (bytes + huge_page - 1) / huge_page * huge_page; }
+  /// Whether a block of `bytes` is mapped on its own: from a huge page on, where mmap exists
+  /// (elsewhere the heap serves every block, as release_pages frees them).
+  static bool mapped(std::size_t bytes) {
+#if defined(__linux__)
+    return bytes >= huge_page;
+#else
+    (void)bytes;
+    return false;
+#endif
+  }
 
   template <class U> bool operator==(const page_allocator<U>&) const noexcept { return true; }
 };
