@@ -65,6 +65,21 @@ long long sbpl_base_cost(const primitive& p, const primitive_set& s, double v, d
   return cost * p.cost_mult;
 }
 
+namespace {
+
+/// An action's cost without the map: SBPL's time-based one, or metres with the penalties.
+double base_cost_of(const primitive& p, const primitive_set& prims, const environment& env,
+                    const cost_options& costs) {
+  if (costs.model == cost_model::sbpl)
+    return static_cast<double>(sbpl_base_cost(p, prims, env.nominal_velocity, env.time_to_turn_45));
+  const double len = linear_distance(p);
+  const double turn =
+      min_unsigned_angle_diff(prims.heading_angles[p.end_heading], prims.heading_angles[p.start_heading]);
+  return len * (p.reverse ? costs.reverse_penalty : 1.0) + (len < 1e-9 ? costs.rotation_penalty * turn : 0.0);
+}
+
+} // namespace
+
 lattice_domain::lattice_domain(const environment& env, const primitive_set& prims,
                                const robot::footprint& shape, const cost_options& costs)
     : env_(&env), prims_(&prims), shape_(shape), headings_(static_cast<std::uint32_t>(prims.num_headings)),
@@ -83,22 +98,7 @@ lattice_domain::lattice_domain(const environment& env, const primitive_set& prim
       for (const robot::cell2 c : *list)
         pad_ = std::max({pad_, std::abs(c.x) + 1, std::abs(c.y) + 1});
   }
-  pw_ = env.map.width + 2 * pad_;
-  ph_ = env.map.height + 2 * pad_;
-  const std::size_t plane = static_cast<std::size_t>(pw_) * ph_;
-  if (plane * headings_ >= std::numeric_limits<std::uint32_t>::max())
-    throw make_input_error(env.source, 0, "map too large for the lattice's 32-bit states");
-  cells_ = static_cast<std::uint32_t>(plane);
-  if ((headings_ & (headings_ - 1)) == 0)
-    for (shift_ = 0; (1u << shift_) < headings_; ++shift_) {
-    }
-  cost_.assign(plane, robot::unknown_cost);
-  for (int y = 0; y < env.map.height; ++y)
-    for (int x = 0; x < env.map.width; ++x)
-      cost_[static_cast<std::size_t>(padded(x, y))] = env.map.at(x, y);
-
-  quiet_ = center_threshold_ > 0 && body_threshold_ > 0 ? robot::quiet_distance(cost_, pw_, ph_)
-                                                        : std::vector<std::uint8_t>(cost_.size(), 0);
+  pad_map();
   actions_.assign(static_cast<std::size_t>(headings_), {});
   into_.assign(static_cast<std::size_t>(headings_), {});
   for (std::size_t i = 0; i < prims.primitives.size(); ++i) {
@@ -110,34 +110,51 @@ lattice_domain::lattice_domain(const environment& env, const primitive_set& prim
     a.start_heading = static_cast<std::uint16_t>(p.start_heading);
     a.end_heading = static_cast<std::uint16_t>(p.end_heading);
     a.primitive = static_cast<std::uint32_t>(i);
-    if (costs.model == cost_model::sbpl) {
-      a.base_cost = static_cast<double>(sbpl_base_cost(p, prims, env.nominal_velocity, env.time_to_turn_45));
-    } else {
-      const double len = linear_distance(p);
-      const double turn = min_unsigned_angle_diff(prims.heading_angles[p.end_heading],
-                                                  prims.heading_angles[p.start_heading]);
-      a.base_cost = len * (p.reverse ? costs.reverse_penalty : 1.0) +
-                    (len < 1e-9 ? costs.rotation_penalty * turn : 0.0);
-    }
-    int reach = 0;
-    const auto append = [&](const std::vector<robot::cell2>& list) {
-      for (const robot::cell2 c : list) {
-        offsets_.push_back(c.y * pw_ + c.x);
-        reach = std::max({reach, std::abs(c.x), std::abs(c.y)});
-      }
-    };
-    a.cost_begin = static_cast<std::uint32_t>(offsets_.size());
-    append(cells[i].cost);
-    a.center_begin = static_cast<std::uint32_t>(offsets_.size());
-    append(cells[i].center);
-    a.body_begin = static_cast<std::uint32_t>(offsets_.size());
-    append(cells[i].body);
-    a.body_end = static_cast<std::uint32_t>(offsets_.size());
-    a.reach = static_cast<std::uint8_t>(std::min(reach, 255));
+    a.base_cost = base_cost_of(p, prims, env, costs);
+    take_cells(a, cells[i].cost, cells[i].center, cells[i].body);
     into_[a.end_heading].push_back(a);
     all_.push_back(a);
     actions_[a.start_heading].push_back(a);
   }
+}
+
+void lattice_domain::pad_map() {
+  const auto& map = env_->map;
+  pw_ = map.width + 2 * pad_;
+  ph_ = map.height + 2 * pad_;
+  const std::size_t plane = static_cast<std::size_t>(pw_) * ph_;
+  if (plane * headings_ >= std::numeric_limits<std::uint32_t>::max())
+    throw make_input_error(env_->source, 0, "map too large for the lattice's 32-bit states");
+  cells_ = static_cast<std::uint32_t>(plane);
+  if ((headings_ & (headings_ - 1)) == 0)
+    for (shift_ = 0; (1u << shift_) < headings_; ++shift_) {
+    }
+  cost_.assign(plane, robot::unknown_cost);
+  for (int y = 0; y < map.height; ++y)
+    for (int x = 0; x < map.width; ++x)
+      cost_[static_cast<std::size_t>(padded(x, y))] = map.at(x, y);
+  quiet_ = center_threshold_ > 0 && body_threshold_ > 0 ? robot::quiet_distance(cost_, pw_, ph_)
+                                                        : std::vector<std::uint8_t>(cost_.size(), 0);
+}
+
+void lattice_domain::take_cells(action& a, const std::vector<robot::cell2>& cost,
+                                const std::vector<robot::cell2>& center,
+                                const std::vector<robot::cell2>& body) {
+  int reach = 0;
+  const auto append = [&](const std::vector<robot::cell2>& list) {
+    for (const robot::cell2 c : list) {
+      offsets_.push_back(c.y * pw_ + c.x);
+      reach = std::max({reach, std::abs(c.x), std::abs(c.y)});
+    }
+  };
+  a.cost_begin = static_cast<std::uint32_t>(offsets_.size());
+  append(cost);
+  a.center_begin = static_cast<std::uint32_t>(offsets_.size());
+  append(center);
+  a.body_begin = static_cast<std::uint32_t>(offsets_.size());
+  append(body);
+  a.body_end = static_cast<std::uint32_t>(offsets_.size());
+  a.reach = static_cast<std::uint8_t>(std::min(reach, 255));
 }
 
 bool lattice_domain::pose_free(int x, int y, int heading) const {

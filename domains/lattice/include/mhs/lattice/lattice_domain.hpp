@@ -151,6 +151,12 @@ public:
   double cell_size() const { return env_->map.cell_size; }
 
 private:
+  /// The padded map (pad_ known): its size, the state shift, the costs and their quiet distance.
+  void pad_map();
+  /// Action a's cells as offsets into the padded map, and its reach.
+  void take_cells(action& a, const std::vector<robot::cell2>& cost, const std::vector<robot::cell2>& center,
+                  const std::vector<robot::cell2>& body);
+
   const environment* env_;
   const primitive_set* prims_;
   robot::footprint shape_;
