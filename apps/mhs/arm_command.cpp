@@ -22,8 +22,10 @@ struct arm_args {
   bool telemetry = false;
 };
 
-/// Which raced search gave the plan, when it was the partner (docs/algorithms/race.md).
+/// Which search gave the plan, when it was not the one asked for: the raced partner
+/// (docs/algorithms/race.md) or the trees from both ends.
 std::string partner_note(const arm::plan_result& r) {
+  if (r.trees && r.trees->found) return "; found by the trees from both ends (no bound)";
   if (!r.race || !r.race->partner_won) return "";
   std::ostringstream s;
   s << "; found by the raced partner (" << to_string(r.race->schedule) << ", w1 " << r.race->w1

@@ -12,6 +12,7 @@ class Plan:
     bound: float
     solutions: list[dict[str, Any]]
     race: dict[str, Any] | None
+    trees: dict[str, Any] | None
     telemetry: dict[str, Any] | None
     path: npt.NDArray[np.float64]
     links: list[float]

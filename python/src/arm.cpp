@@ -38,6 +38,11 @@ arm_plan plan_arm(const std::string& env_path, const std::string& planner, doubl
   return out;
 }
 
+/// An optional part of the plan as its JSON object in Python, or None.
+template <class Part, class Json> py::object part_dict(const std::optional<Part>& part, Json (*to_json)(const Part&)) {
+  return part ? to_python(to_json(*part)) : py::none();
+}
+
 } // namespace
 
 void add_arm(py::module_& m) {
@@ -54,12 +59,14 @@ void add_arm(py::module_& m) {
           "anytime plans: each solution's time_ms, cost, bound and expanded_states")
       .def_property_readonly(
           "race",
-          [](const arm_plan& p) -> py::object {
-            if (!p.result.race) return py::none();
-            return to_python(race_json<nlohmann::ordered_json>(*p.result.race));
-          },
+          [](const arm_plan& p) { return part_dict(p.result.race, &race_json<nlohmann::ordered_json>); },
           "SMHA* and IMHA* without anytime: the search raced beside the one asked for, and "
           "which won (the JSON's race); None otherwise")
+      .def_property_readonly(
+          "trees",
+          [](const arm_plan& p) { return part_dict(p.result.trees, &trees_json<nlohmann::ordered_json>); },
+          "when the race ran out of its share of the time: what the trees from both ends did "
+          "(samples, nodes, found; the JSON's trees); None otherwise")
       .def_property_readonly(
           "telemetry", [](const arm_plan& p) { return telemetry_dict(p.result.telemetry); },
           "with telemetry=True, the JSON's telemetry; None otherwise")

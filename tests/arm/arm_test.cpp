@@ -3,11 +3,14 @@
 // anchor never exceeds the cost-to-go, and bad files get one-line errors.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "../expect_input_error.hpp"
 #include "../telemetry_check.hpp"
 #include "arm_verifier.hpp"
 #include "mhs/arm/arm_domain.hpp"
 #include "mhs/arm/body_routes.hpp"
+#include "mhs/arm/connect_trees.hpp"
 #include "mhs/arm/arm_planner.hpp"
 #include "mhs/arm/goal_configurations.hpp"
 #include "mhs/arm/king_hops.hpp"
@@ -380,6 +383,66 @@ TEST(ArmInput, BadFiles) {
 } // namespace
 
 // Telemetry, as the car's and the lattice's: consistent, one path, and no change to the plan.
+std::vector<std::vector<double>> angles_of(const arm_domain& d, const std::vector<arm_state>& path) {
+  std::vector<std::vector<double>> out;
+  for (const arm_state& s : path)
+    out.push_back(d.angles(s));
+  return out;
+}
+
+TEST(ArmTrees, JoinTheStartToAGoalConfigurationAndPassTheVerifier) {
+  // SBPL's three arms, and two generated arms that the search leaves in a local minimum for
+  // over 10 s (arm139_6, arm282_6: tests/data/generated_arms/SOURCE.md).
+  const std::vector<std::string> files{data + "env1_6d.cfg", data + "env2_6d.cfg", data + "env1_20d.cfg",
+                                       generated + "arm139_6.cfg", generated + "arm282_6.cfg"};
+  const mhs::stop_condition ten_seconds{.time_limit = std::chrono::seconds(10)};
+  for (const std::string& f : files) {
+    const auto env = load_robarm(f);
+    const arm_domain d(env);
+    const auto goals = goal_configurations(d);
+    const connect_result r = connect_trees(d, goals, ten_seconds);
+    ASSERT_FALSE(r.path.empty()) << f;
+    EXPECT_EQ(r.path.front(), d.start()) << f;
+    EXPECT_EQ(arm_test::check_arm_path(env, angles_of(d, r.path)), "") << f;
+    EXPECT_EQ(r.stopped_by, mhs::stop_reason::none) << f;
+    EXPECT_EQ(connect_trees(d, goals, ten_seconds).path, r.path) << f; // the same seed, the same path
+  }
+}
+
+TEST(ArmTrees, NothingToJoinWithoutAGoalConfiguration) {
+  const auto env = load_robarm(data + "env1_6d.cfg");
+  const arm_domain d(env);
+  const mhs::stop_condition stop{.time_limit = std::chrono::seconds(10)};
+  EXPECT_TRUE(connect_trees(d, {}, stop).path.empty());
+  const connect_result r = connect_trees(d, {d.start()}, stop); // the start is not in the goal cell
+  EXPECT_TRUE(r.path.empty());
+  EXPECT_EQ(r.samples, 0u);
+  // A sample limit stops them, and says so.
+  const connect_result few = connect_trees(d, goal_configurations(d), {.max_expansions = 3});
+  EXPECT_TRUE(few.path.empty());
+  EXPECT_EQ(few.stopped_by, mhs::stop_reason::expansion_limit);
+}
+
+TEST(ArmTrees, TakeOverWhenTheRaceRunsOutOfItsShareOfTheTime) {
+  // The race leaves arm282_6 unsolved after 60 s (about 3 M expansions). With a 1 s limit it
+  // stops at half of it, and the trees plan the arm in the rest: a path with no bound.
+  const auto env = load_robarm(generated + "arm282_6.cfg");
+  const auto r = plan(env, {.planner = planner_kind::smha, .w1 = default_w1, .w2 = default_w2,
+                            .stop = {.time_limit = std::chrono::seconds(1)}});
+  ASSERT_EQ(r.status, "solved");
+  ASSERT_TRUE(r.trees.has_value());
+  EXPECT_TRUE(r.trees->found);
+  EXPECT_TRUE(r.stopped_by.empty());
+  EXPECT_FALSE(r.bound < std::numeric_limits<double>::infinity());
+  EXPECT_EQ(arm_test::check_arm_path(env, r.path), "");
+  EXPECT_DOUBLE_EQ(r.cost, static_cast<double>(r.path.size() - 1));
+  // Stopped by anything but the time limit, the plan stays stopped.
+  const auto capped = plan(env, {.planner = planner_kind::smha, .w1 = default_w1, .w2 = default_w2,
+                                 .stop = {.max_expansions = 2000}});
+  EXPECT_EQ(capped.status, "stopped");
+  EXPECT_FALSE(capped.trees.has_value());
+}
+
 TEST(ArmTelemetry, SamplesAddUpAndEveryPathStateHasItsQueue) {
   const auto env = load_robarm(data + "env1_6d.cfg");
   for (const auto p : {planner_kind::smha, planner_kind::imha, planner_kind::wastar}) {

@@ -114,6 +114,16 @@ def test_arm_plan(data):
     assert p.race["winner"] in ("asked", "partner")
     assert json.loads(p.to_json())["race"] == p.race
     assert mhs.arm.plan(str(data / "sbpl/robarm/env1_6d.cfg"), anytime=True, time_limit=1).race is None
+    assert p.trees is None
+
+
+def test_arm_plan_by_the_trees_from_both_ends(data):
+    # The race leaves arm282_6 in a local minimum; after half the limit the trees plan it.
+    p = mhs.arm.plan(str(data / "generated_arms/arm282_6.cfg"), time_limit=1)
+    assert p.status == "solved" and p.trees["found"] and p.trees["samples"] > 0
+    assert p.bound == float("inf") and p.cost == len(p.path) - 1
+    doc = json.loads(p.to_json())
+    assert doc["bound"] is None and doc["trees"] == p.trees
 
 
 def test_anytime_lattice_and_arm_plans_converge_to_the_optimum(data, tmp_path):

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <numbers>
 
 #include "mhs/robot/distance_transform.hpp"
@@ -251,13 +252,22 @@ const arm_state* arm_domain::shot_target(const arm_state& s) const {
 }
 
 bool arm_domain::walk_free(const arm_state& s, const arm_state& t) const {
-  for (arm_state at = s; at != t;) {
-    const std::size_t i = walk_joint(s, at, t);
-    const int dir = walk_direction(at, t, i);
-    if (!motion_free(at, i, dir)) return false;
-    at.steps[i] = static_cast<std::int16_t>(at.steps[i] + dir);
+  return walk_while_free(s, t, std::numeric_limits<int>::max()).at == t;
+}
+
+arm_domain::walk_end arm_domain::walk_while_free(const arm_state& from, const arm_state& to, int max_steps,
+                                                 bool backwards) const {
+  walk_end w{from, 0};
+  while (w.steps < max_steps && w.at != to) {
+    const std::size_t i = walk_joint(from, w.at, to);
+    const int dir = walk_direction(w.at, to, i);
+    arm_state next = w.at;
+    next.steps[i] = static_cast<std::int16_t>(next.steps[i] + dir);
+    if (backwards ? !motion_free(next, i, -dir) : !motion_free(w.at, i, dir)) break;
+    w.at = std::move(next);
+    ++w.steps;
   }
-  return true;
+  return w;
 }
 
 } // namespace mhs::arm

@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "mhs/arm/body_routes.hpp"
+#include "mhs/arm/connect_trees.hpp"
 #include "mhs/arm/goal_configurations.hpp"
 #include "mhs/arm/king_hops.hpp"
 #include "mhs/arm/reach_slack.hpp"
@@ -215,6 +216,15 @@ struct arm_search {
       into_plan(multi_heuristic_search(whole, req.w1, req.w2, req.schedule, stop, rec));
       return;
     }
+    stop_condition share = stop;
+    if (share.time_limit) *share.time_limit *= search_share;
+    raced(whole, share);
+    if (stop.time_limit && out.status == "stopped" && out.stopped_by == to_string(stop_reason::time_limit))
+      trees_take_over();
+  }
+
+  /// The race under `limits`, into the plan.
+  void raced(const whole_arm_queues& whole, const stop_condition& limits) const {
     const double w = std::min(2.0, std::sqrt(req.w1 * req.w2));
     const queue_schedule other =
         req.schedule == queue_schedule::round_robin ? queue_schedule::dts : queue_schedule::round_robin;
@@ -231,11 +241,29 @@ struct arm_search {
       };
     };
     auto [r, winner] = race<search_result<arm_state, double>>(
-        stop, racer(req.w1, req.w2, req.schedule, 0), racer(w, w, other, 1));
+        limits, racer(req.w1, req.w2, req.schedule, 0), racer(w, w, other, 1));
     const auto k = static_cast<std::size_t>(winner);
     take(r, d, records[k] ? &*records[k] : nullptr, out);
     if (rec.recorder) out.telemetry = std::move(seen[k]);
     out.race = race_report{w, w, other, winner == 1};
+  }
+
+  /// The trees from both ends in the rest of the time, after a race that it stopped. A path they
+  /// find is the plan's, with no bound; none leaves the plan stopped, by what stopped them.
+  void trees_take_over() const {
+    const connect_result c = connect_trees(d, to_goals.goals(), stop);
+    out.trees = trees_report{c.samples, c.nodes, !c.path.empty()};
+    if (c.path.empty()) {
+      if (c.stopped_by != stop_reason::none) out.stopped_by = std::string(to_string(c.stopped_by));
+      return;
+    }
+    out.status = std::string(to_string(status::solved));
+    out.stopped_by.clear();
+    out.cost = static_cast<double>(c.path.size() - 1);
+    out.bound = infinite;
+    out.path.clear();
+    for (const arm_state& s : c.path)
+      out.path.push_back(d.angles(s));
   }
 };
 

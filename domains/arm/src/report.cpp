@@ -19,6 +19,7 @@ std::string plan_json(const plan_result& r, const arm_environment& env,
   j["goal_cell"] = {env.goal_x, env.goal_y};
   j["path"] = r.path;
   if (r.race) j["race"] = race_json<nlohmann::ordered_json>(*r.race);
+  if (r.trees) j["trees"] = trees_json<nlohmann::ordered_json>(*r.trees);
   r.write_kpis(j["kpis"]);
   write_solutions(j, r.solutions);
   write_telemetry(j, r.telemetry);

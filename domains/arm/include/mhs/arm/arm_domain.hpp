@@ -82,6 +82,15 @@ public:
   /// step of the joint furthest behind its share of the walk (the lowest such joint on a tie).
   /// The path of a shot is this walk, step by step.
   arm_state walk_step(const arm_state& from, const arm_state& at, const arm_state& to) const;
+  /// Where the straight walk from `from` toward `to` gets while its steps are free, in at most
+  /// max_steps of them, and how many it took. With `backwards`, each step is tested as the
+  /// motion from its end back to its start, for a path that runs the walk in reverse.
+  struct walk_end {
+    arm_state at;
+    int steps = 0;
+  };
+  walk_end walk_while_free(const arm_state& from, const arm_state& to, int max_steps,
+                           bool backwards = false) const;
 
   std::size_t links() const { return lengths_.size(); }
   arm_state start() const { return {std::vector<std::int16_t>(links(), 0)}; }

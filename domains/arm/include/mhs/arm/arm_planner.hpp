@@ -15,6 +15,10 @@
 // SMHA* and IMHA* without anytime race the setting asked for against a partner, the other queue
 // schedule at w1 = w2 = min(2, sqrt(w1 w2)), on a second thread (race.hpp): the one that
 // finishes in fewer expansions gives the plan, so plans stay the same from run to run.
+// Under a time limit the race has half of it. When it stops by that, trees from both ends
+// (connect_trees.hpp) look for any path in the rest of the time: such a path is collision-free
+// and ends in the goal cell, as the search's are, but carries no bound (the JSON's bound is
+// null), and finding none proves nothing.
 #pragma once
 
 #include <cstdint>
@@ -57,10 +61,22 @@ struct race_report {
   bool partner_won = false;
 };
 
+/// The share of a time limit that SMHA* and IMHA* without anytime race in before the trees
+/// from both ends take over.
+inline constexpr double search_share = 0.5;
+
+/// What the trees from both ends did, when they took over from the search.
+struct trees_report {
+  std::uint64_t samples = 0; ///< random states drawn
+  std::size_t nodes = 0;     ///< states in both trees
+  bool found = false;        ///< they gave the plan's path
+};
+
 /// cost counts joint steps.
 struct plan_result : robot::plan_outcome {
   std::vector<std::vector<double>> path; ///< joint angles (radians), start first
   std::optional<race_report> race;       ///< SMHA* and IMHA* without anytime
+  std::optional<trees_report> trees;     ///< when the race ran out of its share of the time
 };
 
 plan_result plan(const arm_environment& env, const plan_request& req);
