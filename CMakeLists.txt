@@ -99,7 +99,7 @@ mhs_domain(lattice
 mhs_domain(arm
   SOURCES domains/arm/src/robarm.cpp domains/arm/src/arm_domain.cpp domains/arm/src/goal_configurations.cpp
           domains/arm/src/body_routes.cpp domains/arm/src/king_hops.cpp
-          domains/arm/src/reach_slack.cpp domains/arm/src/connect_trees.cpp domains/arm/src/arm_planner.cpp domains/arm/src/report.cpp
+          domains/arm/src/reach_slack.cpp domains/arm/src/route_length.cpp domains/arm/src/connect_trees.cpp domains/arm/src/arm_planner.cpp domains/arm/src/report.cpp
   LINKS mhs_search mhs_heuristics mhs_robot mhs_common PRIVATE_LINKS nlohmann_json::nlohmann_json)
 
 if(MHS_BUILD_APPS)

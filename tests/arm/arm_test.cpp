@@ -15,6 +15,7 @@
 #include "mhs/arm/goal_configurations.hpp"
 #include "mhs/arm/king_hops.hpp"
 #include "mhs/arm/reach_slack.hpp"
+#include "mhs/arm/route_length.hpp"
 #include "mhs/arm/robarm.hpp"
 
 namespace {
@@ -362,6 +363,67 @@ TEST(ArmPlans, UnreachableGoalsAreProvedAtOnce) {
   const auto walled = plan(parse_robarm(longer + "endeffectorgoal(cells): 2 2\nenvironment:\n" + ring, "ring.cfg"), {});
   EXPECT_EQ(walled.status, "no_solution");
   EXPECT_EQ(walled.proof, "walled_off");
+}
+
+/// A world of w x h cells with the listed cells blocked (and an arm that the tests do not use).
+arm_environment world(int w, int h, const std::vector<std::pair<int, int>>& blocked) {
+  arm_environment env;
+  env.width = w;
+  env.height = h;
+  env.blocked.assign(static_cast<std::size_t>(w) * h, 0);
+  for (const auto& [x, y] : blocked)
+    env.blocked[static_cast<std::size_t>(y) * w + x] = 1;
+  return env;
+}
+
+TEST(ArmRoute, SegmentsEnterABlockedCellOnlyThroughItsInterior) {
+  const auto env = world(4, 4, {{1, 1}});
+  EXPECT_TRUE(enters_blocked_cell(env, {0.5, 0.5}, {2.5, 2.5}));  // through the middle
+  EXPECT_TRUE(enters_blocked_cell(env, {1.5, 0.5}, {1.5, 1.2}));  // ends inside
+  EXPECT_FALSE(enters_blocked_cell(env, {0.0, 1.0}, {3.0, 1.0})); // along its top edge
+  EXPECT_FALSE(enters_blocked_cell(env, {0.0, 0.0}, {1.0, 1.0})); // to its corner
+  EXPECT_FALSE(enters_blocked_cell(env, {0.0, 2.0}, {2.0, 0.0})); // across its corner (1, 1)
+  EXPECT_FALSE(enters_blocked_cell(env, {2.5, 0.5}, {2.5, 3.5})); // beside it
+}
+
+TEST(ArmRoute, TheShortestRouteRoundAWallIsTheTautString) {
+  // A wall in column 5 from row 2 down: from (2.5, 9.5) to cell (8, 9) the route goes over its
+  // top, round the corners (5, 2) and (6, 2), then straight to the square's corner (8, 9).
+  std::vector<std::pair<int, int>> wall;
+  for (int y = 2; y < 10; ++y)
+    wall.push_back({5, y});
+  const auto env = world(10, 10, wall);
+  const double over = std::hypot(2.5, 7.5) + 1.0 + std::hypot(2.0, 7.0);
+  EXPECT_NEAR(shortest_route_to_cell(env, {2.5, 9.5}, 8, 9, 100), over, 1e-9);
+  // Past `beyond`, it says only that the route is longer.
+  EXPECT_GT(shortest_route_to_cell(env, {2.5, 9.5}, 8, 9, 15), 15);
+  // With nothing in the way it is the straight line to the square.
+  EXPECT_NEAR(shortest_route_to_cell(env, {2.5, 9.5}, 3, 0, 100), std::hypot(0.5, 8.5), 1e-12);
+}
+
+TEST(ArmRoute, NoArmThatPlansIsProvedOutOfReachAndArm278IsAtOnce) {
+  // Every shipped and generated arm that SMHA* solves has its route within its reach (the links
+  // of its final configuration are such a route); arm278_20's goal is 0.25 cells inside its
+  // reach in a straight line, but a block stands on that line, and the route round it is 49.35
+  // cells against 49 of arm.
+  for (const std::string& f : {data + "env1_6d.cfg", data + "env2_6d.cfg", data + "env1_20d.cfg",
+                               generated + "arm0_20.cfg", generated + "arm28_6.cfg", generated + "arm139_6.cfg",
+                               generated + "arm282_6.cfg"}) {
+    const auto env = load_robarm(f);
+    double reach = 0;
+    for (const double l : env.link_lengths)
+      reach += l / env.cell;
+    const mhs::robot::point2 base{env.base_x + 0.5, env.height - 0.5};
+    EXPECT_LE(shortest_route_to_cell(env, base, env.goal_x, env.goal_y, reach), reach) << f;
+  }
+  const auto env = load_robarm(generated + "arm278_20.cfg");
+  const mhs::robot::point2 base{env.base_x + 0.5, env.height - 0.5};
+  EXPECT_NEAR(shortest_route_to_cell(env, base, env.goal_x, env.goal_y, 100),
+              std::hypot(6.5, 27.5) + std::hypot(11.0, 18.0), 1e-9); // round the block's corner (31, 22)
+  const auto r = plan(env, {.planner = planner_kind::smha, .w1 = default_w1, .w2 = default_w2});
+  EXPECT_EQ(r.status, "no_solution");
+  EXPECT_EQ(r.proof, "route");
+  EXPECT_EQ(r.expanded_states, 0u);
 }
 
 TEST(ArmInput, BadFiles) {

@@ -14,6 +14,7 @@
 #include "mhs/arm/goal_configurations.hpp"
 #include "mhs/arm/king_hops.hpp"
 #include "mhs/arm/reach_slack.hpp"
+#include "mhs/arm/route_length.hpp"
 #include "mhs/heuristics/grid_dijkstra.hpp"
 #include "mhs/search/arastar.hpp"
 #include "mhs/search/astar.hpp"
@@ -133,8 +134,9 @@ plan_request request_for(const planner_options& o) {
 namespace {
 
 /// True, with the plan marked, when it is refused before any search: a bad start or goal cell
-/// is invalid input, and a goal beyond the arm's reach or walled off from the end effector's
-/// cell (the end effector moves a cell at a time through free cells) is proved unsolvable.
+/// is invalid input, and a goal beyond the arm's reach (in a straight line, or by the shortest
+/// route past the blocked cells: route_length.hpp) or walled off from the end effector's cell
+/// (the end effector moves a cell at a time through free cells) is proved unsolvable.
 bool refused(const arm_environment& env, const arm_domain& d, const heuristics& h,
              plan_result& out) {
   if (!d.valid(d.angles(d.start()))) {
@@ -156,6 +158,10 @@ bool refused(const arm_environment& env, const arm_domain& d, const heuristics& 
   }
   if (!(h.king_at(d.start()) < infinite)) {
     out.proved_unsolvable("walled_off");
+    return true;
+  }
+  if (shortest_route_to_cell(env, base, env.goal_x, env.goal_y, reach) > reach) {
+    out.proved_unsolvable("route");
     return true;
   }
   return false;
