@@ -134,6 +134,7 @@ std::vector<arm_state> shortened(const arm_domain& d, const std::vector<arm_stat
 
 connect_result connect_trees(const arm_domain& d, const std::vector<arm_state>& goals,
                              const stop_condition& stop, const connect_options& o) {
+  constexpr int all_steps = std::numeric_limits<int>::max(); // each walk goes as far as it is free
   connect_result r;
   state_tree from_start(d.links(), true), from_goals(d.links(), false);
   from_start.root(d.start());
@@ -153,15 +154,19 @@ connect_result connect_trees(const arm_domain& d, const std::vector<arm_state>& 
     ++r.samples;
     // The goal tree's walks run backwards in the path: test each step as it will be driven.
     const std::size_t n = grow->nearest(q, weight);
-    const auto out = d.walk_while_free(grow->state(n), q, o.extend_steps, !grow->from_start());
+    const auto out = d.walk_while_free(grow->state(n), q, all_steps, !grow->from_start());
     if (out.steps > 0) {
       const std::size_t fresh = grow->add(out.at, n, q, out.steps);
       const std::size_t m = other->nearest(out.at, weight);
-      const auto meet =
-          d.walk_while_free(other->state(m), out.at, std::numeric_limits<int>::max(), !other->from_start());
+      const auto meet = d.walk_while_free(other->state(m), out.at, all_steps, !other->from_start());
       const std::size_t reached = meet.steps > 0 ? other->add(meet.at, m, out.at, meet.steps) : m;
       if (meet.at == out.at) {
-        r.path = shortened(d, joined(d, *grow, fresh, *other, reached), watch);
+        r.path = joined(d, *grow, fresh, *other, reached);
+        // Each pass cuts from new states: repeat while one shortens the path.
+        for (std::size_t before = r.path.size() + 1; r.path.size() < before;) {
+          before = r.path.size();
+          r.path = shortened(d, r.path, watch);
+        }
         r.nodes = from_start.size() + from_goals.size();
         return r;
       }

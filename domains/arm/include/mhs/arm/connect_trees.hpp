@@ -1,11 +1,11 @@
 // Trees from both ends (RRT-Connect, after Kuffner and LaValle 2000) on the arm's joint steps:
 // one tree grows from the start and one from the goal configurations (goal_configurations.hpp).
 // Each round draws a state at random (every joint uniform over its steps), walks the nearer tree
-// toward it by the straight walk (arm_domain::walk_step) while its steps are free, at most
-// `extend_steps` of them, and then walks the other tree from its nearest state to the new one as
-// far as it is free. The trees swap roles every round. When a walk reaches its target, the two
+// from its nearest state toward it by the straight walk (arm_domain::walk_step) as far as the
+// steps are free, and then walks the other tree from its nearest state to the new one as far as
+// they are free. The trees swap roles every round. When a walk reaches its target, the two
 // trees' paths join, and the joined path's detours are cut: from each state, the farthest later
-// one that a free straight walk reaches in fewer steps.
+// one that a free straight walk reaches in fewer steps, pass after pass while one shortens it.
 // Nearest is by the farthest any point of the arm moves: the largest over joints of the steps
 // apart times delta_i times the length of links i..N-1.
 // Every step of the joined path is tested as it is driven, from the start toward the goal (the
@@ -27,7 +27,6 @@ namespace mhs::arm {
 
 struct connect_options {
   std::uint64_t seed = 1;
-  int extend_steps = 8; ///< joint steps per walk toward a random state
 };
 
 struct connect_result {
