@@ -21,7 +21,10 @@ bool blocked_inside(const arm_environment& env, int x, int y) {
 
 /// Whether segment [a, b] passes through the open square of cell (cx, cy): its part inside the
 /// closed square (Liang-Barsky) has length and its middle lies inside the open square. A part
-/// along an edge, or a touch at a corner, is not inside.
+/// along an edge, or a touch at a corner, is not inside. Unlike robot::segment_meets_interior,
+/// which collision tests use and which must count a doubtful touch as a hit, this one counts a
+/// touch within rounding as clear: a taut route runs from corner to corner along blocked
+/// squares, and calling it blocked would lengthen the route and make the proof unsound.
 bool passes_inside(point2 a, point2 b, int cx, int cy) {
   const double dx = b.x - a.x, dy = b.y - a.y;
   double t0 = 0, t1 = 1;
