@@ -158,8 +158,13 @@ bucket_queue<std::int32_t> open_list_for(const std::vector<relaxed_move>& moves,
 
 relaxed_cost_to_go::relaxed_cost_to_go(const lattice_domain& d, int gx, int gy, bool from_source)
     : domain_(&d), moves_(relaxed_moves(d)), from_source_(from_source),
-      dist_(d.cells(), lattice_domain::infinite), travel_(d.cells(), 0.0f),
-      settled_(d.cells(), 0), open_(open_list_for(moves_, d)) {
+      dist_(d.cells()), travel_(d.cells(), 0.0f), settled_(d.cells(), 0), open_(open_list_for(moves_, d)) {
+  // A blocked cell (the padding's too) starts below every value a move could give it, so the
+  // relaxation's one test of its value refuses it without reading its cost.
+  const std::uint8_t* cost = d.padded_costs().data();
+  const std::uint8_t ct = d.center_threshold();
+  for (std::size_t c = 0; c < d.cells(); ++c)
+    dist_[c] = cost[c] >= ct ? blocked : lattice_domain::infinite;
   if (!d.env().map.inside(gx, gy)) return;
   const std::int32_t g = d.padded(gx, gy);
   if (d.padded_costs()[static_cast<std::size_t>(g)] >= d.center_threshold()) return;
@@ -168,10 +173,6 @@ relaxed_cost_to_go::relaxed_cost_to_go(const lattice_domain& d, int gx, int gy, 
 }
 
 bool relaxed_cost_to_go::step() const {
-  const auto& cost = domain_->padded_costs();
-  const std::uint8_t ct = domain_->center_threshold();
-  const std::int32_t lo = domain_->pad() * domain_->padded_width();
-  const std::int32_t hi = static_cast<std::int32_t>(domain_->cells()) - lo;
   while (!open_.empty()) {
     // A value popped for the second time was settled from a lower bucket the first time.
     const std::int32_t v = open_.pop();
@@ -185,9 +186,7 @@ bool relaxed_cost_to_go::step() const {
     for (const relaxed_move& m : moves_) {
       // Towards the source cell the move runs from u to v; away from it, from v to u.
       const std::int32_t u = from_source_ ? v + m.target : v - m.target;
-      if (u < lo || u >= hi || dv + m.base >= dist_[static_cast<std::size_t>(u)] ||
-          cost[static_cast<std::size_t>(u)] >= ct)
-        continue;
+      if (dv + m.base >= dist_[static_cast<std::size_t>(u)]) continue; // lower already, or blocked
       const double nd = dv + move_cost(*domain_, m, from_source_ ? v : u);
       if (nd < dist_[static_cast<std::size_t>(u)]) {
         dist_[static_cast<std::size_t>(u)] = nd;

@@ -83,6 +83,8 @@ private:
     return std::atomic_ref<std::uint8_t>(settled_[padded_cell]).load(std::memory_order_acquire);
   }
 
+  static constexpr double blocked = -1; ///< a blocked cell's value in dist_, never settled
+
   const lattice_domain* domain_;
   std::vector<relaxed_move> moves_;
   bool from_source_;
