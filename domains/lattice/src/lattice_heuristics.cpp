@@ -158,7 +158,7 @@ bucket_queue<std::int32_t> open_list_for(const std::vector<relaxed_move>& moves,
 
 relaxed_cost_to_go::relaxed_cost_to_go(const lattice_domain& d, int gx, int gy, bool from_source)
     : domain_(&d), moves_(relaxed_moves(d)), from_source_(from_source),
-      dist_(d.cells()), travel_(d.cells(), 0.0f), settled_(d.cells(), 0), open_(open_list_for(moves_, d)) {
+      dist_(d.cells()), travel_(d.cells()), settled_(d.cells(), 0), open_(open_list_for(moves_, d)) {
   // A blocked cell (the padding's too) starts below every value a move could give it, so the
   // relaxation's one test of its value refuses it without reading its cost.
   const std::uint8_t* cost = d.padded_costs().data();
@@ -169,6 +169,7 @@ relaxed_cost_to_go::relaxed_cost_to_go(const lattice_domain& d, int gx, int gy, 
   const std::int32_t g = d.padded(gx, gy);
   if (d.padded_costs()[static_cast<std::size_t>(g)] >= d.center_threshold()) return;
   dist_[static_cast<std::size_t>(g)] = 0;
+  travel_[static_cast<std::size_t>(g)] = 0; // no move there; every other cell's comes with its value
   open_.push(0.0, g);
 }
 

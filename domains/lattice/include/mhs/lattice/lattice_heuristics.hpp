@@ -88,10 +88,10 @@ private:
   const lattice_domain* domain_;
   std::vector<relaxed_move> moves_;
   bool from_source_;
-  // By padded cell; a map's worth each, filled at once, so they come in huge pages.
-  mutable page_buffer<double> dist_;
-  mutable page_buffer<float> travel_;
-  mutable page_buffer<std::uint8_t> settled_;
+  // By padded cell; a map's worth each, so they come in huge pages.
+  mutable page_buffer<double> dist_;          ///< filled at once
+  mutable page_buffer<float> travel_;         ///< written with the value, read where settled
+  mutable page_buffer<std::uint8_t> settled_; ///< filled at once
   mutable bucket_queue<std::int32_t> open_; ///< buckets as wide as the least move's cost
   mutable std::mutex settling_;           ///< held by whoever steps the Dijkstra
   mutable std::atomic<bool> wanted_{false}; ///< a lookup waits for settling_
