@@ -298,7 +298,8 @@ TEST(LatticeHeuristics, AnchorIsConsistentAndAdmissible) {
 
 // The 2D table needs no max with the Euclidean bound: at every cell it reaches, under SBPL's
 // costs and under the length model (with Nav2's Ackermann arcs and reverse motions), it is at
-// least the straight-line distance times the least cost per cell of any action.
+// least the straight-line distance times the least cost per cell of any action. On a blocked
+// cell, which the table marks below every value, it reads infinite.
 TEST(LatticeHeuristics, TableIsNeverBelowTheEuclideanBound) {
   struct table_case {
     std::string env, prims;
@@ -317,15 +318,20 @@ TEST(LatticeHeuristics, TableIsNeverBelowTheEuclideanBound) {
     for (const bool from_source : {false, true}) {
       const relaxed_cost_to_go table(d, gx, gy, from_source);
       const euclidean_cost_to_go straight(d, gx, gy);
-      int reached = 0;
+      int reached = 0, blocked = 0;
       for (int y = 0; y < q.env.map.height; ++y)
         for (int x = 0; x < q.env.map.width; ++x) {
           const double h = table.at_cell(x, y);
+          if (q.env.map.at(x, y) >= d.center_threshold()) { // no move ends on a blocked cell
+            ++blocked;
+            ASSERT_EQ(h, lattice_domain::infinite) << "blocked " << x << ", " << y;
+          }
           if (!(h < lattice_domain::infinite)) continue;
           ++reached;
           ASSERT_GE(h, straight(d.state(x, y, 0))) << x << ", " << y;
         }
       EXPECT_GT(reached, 150); // env1 has 198 such cells, tb3_sandbox 7,898
+      EXPECT_GT(blocked, 0);
     }
   }
 }
