@@ -167,7 +167,7 @@ relaxed_cost_to_go::relaxed_cost_to_go(const lattice_domain& d, int gx, int gy, 
     dist_[c] = cost[c] >= ct ? blocked : lattice_domain::infinite;
   if (!d.env().map.inside(gx, gy)) return;
   const std::int32_t g = d.padded(gx, gy);
-  if (d.padded_costs()[static_cast<std::size_t>(g)] >= d.center_threshold()) return;
+  if (dist_[static_cast<std::size_t>(g)] == blocked) return;
   dist_[static_cast<std::size_t>(g)] = 0;
   travel_[static_cast<std::size_t>(g)] = 0; // no move there; every other cell's comes with its value
   open_.push(0.0, g);

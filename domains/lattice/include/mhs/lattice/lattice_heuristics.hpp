@@ -45,10 +45,10 @@ private:
 /// The relaxed table is settled lazily, nearest cell first (by buckets as wide as the least
 /// move's cost, which settle the same values as a heap: bucket_queue.hpp), only as far as
 /// lookups need: a lookup settles cells until its own is. The values are those of the whole
-/// table, so the heuristic is the same function, consistent, whatever order the lookups come in. One object
-/// serves one search at a time (lookups change its internals), and a second thread may settle
-/// it ahead of that search (settle_ahead): the cells settle in the same order whoever settles
-/// them, so the values, and the best moves, are the same.
+/// table, so the heuristic is the same function, consistent, whatever order the lookups come
+/// in. One object serves one search at a time (lookups change its internals), and a second
+/// thread may settle it ahead of that search (settle_ahead): the cells settle in the same order
+/// whoever settles them, so the values, and the best moves, are the same.
 class relaxed_cost_to_go {
 public:
   /// The cost from every cell to (x, y); with from_source, the cost from (x, y) to every cell
