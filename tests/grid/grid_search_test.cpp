@@ -3,7 +3,9 @@
 // Four small maps run by default; the four 512-cell maps run under the "slow" label.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <memory>
+#include <span>
 
 #include "mhs/grid/grid_heuristics.hpp"
 #include "mhs/grid/grid_problem.hpp"
@@ -110,6 +112,87 @@ TEST_P(MovingAiMap, BoundedEnginesStayWithinBound) {
         EXPECT_NEAR(path_cost_checked(problem, r->path), r->cost, 1e-6);
       }
     }
+  }
+}
+
+/// A heuristic that withholds its value on every third cell, as a table settled on demand does
+/// beyond its frontier (mhs/search/deferred_heuristics.hpp): there its estimate is half the
+/// value, or what is asked for up to 0.9 of the value, and the value itself only when more is
+/// asked. It counts the cells made (first estimates) and the values it gave on those cells.
+template <class H> struct withholding {
+  H h;
+  mutable std::size_t made = 0, given = 0;
+  static bool hidden(std::uint32_t s) { return s % 3 == 0; }
+  double operator()(std::uint32_t s) const {
+    given += hidden(s);
+    return h(s);
+  }
+  mhs::heuristic_estimate estimate(std::uint32_t s, double enough) const {
+    const double v = h(s);
+    if (!hidden(s)) return {v, true};
+    made += enough == -std::numeric_limits<double>::infinity();
+    if (enough <= 0.5 * v) return {0.5 * v, false};
+    if (enough <= 0.9 * v) return {enough, false};
+    ++given;
+    return {v, true};
+  }
+};
+
+// SMHA* and IMHA* defer the values that heuristics withhold: the costs stay within the bound of
+// the published optimum, every expanded state carries its exact values, and some withheld values
+// are never asked for.
+TEST_P(MovingAiMap, DeferredHeuristicsStayWithinBoundAndExpandOnExactValues) {
+  const loaded l(GetParam());
+  const grid_problem problem(l.map);
+  const differential_tables pivots(l.map, 4);
+  for (std::size_t i = 0; i < l.scen.size(); i += 16 * stride()) {
+    const auto& s = l.scen[i];
+    const auto start = problem.cell(s.start_x, s.start_y);
+    const auto goal = problem.cell(s.goal_x, s.goal_y);
+    const auto is_goal = [goal](std::uint32_t c) { return c == goal; };
+    const octile_distance octile{{problem.layout(), s.goal_x, s.goal_y}};
+    const auto differential = pivots.to(problem.layout(), s.goal_x, s.goal_y);
+    const manhattan_distance manhattan{{problem.layout(), s.goal_x, s.goal_y}};
+    struct exact_values {
+      const octile_distance* h0;
+      const decltype(differential)* h1;
+      const manhattan_distance* h2;
+      std::size_t checked = 0;
+      void on_expand(std::uint32_t c, double, std::size_t, std::span<const double> h) {
+        ASSERT_EQ(h.size(), 3u);
+        ASSERT_EQ(h[0], (*h0)(c));
+        ASSERT_EQ(h[1], (*h1)(c));
+        ASSERT_EQ(h[2], (*h2)(c));
+        ++checked;
+      }
+    };
+    for (auto [w1, w2] : {std::pair{1.5, 1.5}, std::pair{3.0, 1.5}})
+      for (const bool shared : {true, false})
+        for (const int mode : {0, 1, 2}) { // plain, DTS, anytime
+          SCOPED_TRACE(GetParam() + " line " + std::to_string(s.line) + (shared ? " SMHA* " : " IMHA* ") +
+                       std::to_string(mode));
+          const withholding<octile_distance> anchor{octile};
+          const auto inad = std::tuple{withholding<decltype(differential)>{differential},
+                                       withholding<manhattan_distance>{manhattan}};
+          exact_values v{&octile, &differential, &manhattan};
+          const mhs::mha_options o{.w1 = w1,
+                                   .w2 = w2,
+                                   .anytime = mode == 2,
+                                   .schedule = mode == 1 ? mhs::queue_schedule::dts
+                                                         : mhs::queue_schedule::round_robin};
+          const auto r = shared ? mhs::smha_star(problem, start, is_goal, anchor, inad, o, v)
+                                : mhs::imha_star(problem, start, is_goal, anchor, inad, o, v);
+          ASSERT_TRUE(r.solved());
+          EXPECT_GE(r.cost, s.optimal - tolerance(s.optimal));
+          EXPECT_LE(r.cost, w1 * w2 * s.optimal + tolerance(s.optimal));
+          EXPECT_NEAR(path_cost_checked(problem, r.path), r.cost, 1e-6);
+          EXPECT_EQ(v.checked, r.stats.expansions);
+          std::size_t made = anchor.made, given = anchor.given;
+          std::apply([&](const auto&... h) { ((made += h.made, given += h.given), ...); }, inad);
+          if (r.stats.expansions > 20 && mode != 1) { // DTS's reward reads every value
+            EXPECT_LT(given, made);
+          }
+        }
   }
 }
 

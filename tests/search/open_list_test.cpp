@@ -1,6 +1,7 @@
 // open_list against a reference ordered set under random pushes, key changes, erases and pops.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <map>
 #include <random>
 #include <set>
@@ -40,6 +41,10 @@ TEST(OpenList, MatchesReferenceUnderRandomOperations) {
     } else if (!ref.empty()) {
       const auto it = best();
       ASSERT_EQ(heap.min_key(), it->second.first);
+      double second = std::numeric_limits<double>::infinity();
+      for (auto j = ref.begin(); j != ref.end(); ++j)
+        if (j != it) second = std::min(second, j->second.first);
+      ASSERT_EQ(heap.second_key(), second);
       const auto top = heap.top();
       ASSERT_EQ(top.key(), it->second.first);
       ASSERT_EQ(top.g(), it->second.second); // ties broken the same way

@@ -7,9 +7,12 @@
 // replaces the old one and the heuristics are evaluated again.
 #pragma once
 
+#include <algorithm>
 #include <concepts>
 #include <cstdint>
+#include <type_traits>
 
+#include "mhs/search/deferred_heuristics.hpp"
 #include "mhs/search/node_table.hpp"
 #include "mhs/search/result.hpp"
 
@@ -22,6 +25,32 @@ struct relax_outcome {
   bool improved = false;
   bool created = false; ///< first time this key is seen
 };
+
+/// Evaluates s's heuristics into node n. An evaluator that defers some of them
+/// (deferred_heuristics.hpp) returns whether it did, as the node's flag_deferred_h.
+template <class EvalH, class State, class Node>
+[[gnu::always_inline]] inline void evaluate(const EvalH& eval_h, const State& s, Node& n) {
+  if constexpr (std::is_void_v<decltype(eval_h(s, n.h))>)
+    eval_h(s, n.h);
+  else
+    n.flags = static_cast<std::uint8_t>((n.flags & ~flag_deferred_h) | eval_h(s, n.h));
+}
+
+/// A deferred node at the top of queue q, asked again (heuristic_set::again) for a bound on h_q
+/// of at least `enough`; each value kept at the higher of its old and new bounds.
+template <class EvalH, class Node>
+void estimate_again(const EvalH& eval_h, Node& n, std::size_t q, double enough) {
+  const auto before = n.h;
+  n.flags = static_cast<std::uint8_t>((n.flags & ~flag_deferred_h) | eval_h.again(n.state, n.h, q, enough));
+  for (std::size_t k = 0; k < before.size(); ++k)
+    n.h[k] = std::max(n.h[k], before[k]);
+}
+
+/// Evaluates a deferred node's heuristics exactly.
+template <class EvalH, class Node> void evaluate_exactly(const EvalH& eval_h, Node& n) {
+  eval_h.exact(n.state, n.h);
+  n.flags &= static_cast<std::uint8_t>(~flag_deferred_h);
+}
 
 /// Offers (state s, cost g via parent) to the table; `eval_h(state, h_array&)` fills heuristics.
 /// With Reopen false, an expanded node is left alone whatever g is offered. `valid`, when given,
@@ -41,7 +70,7 @@ relax(Table& table, const typename Table::key_type& k, const typename Table::sta
   if (existing == no_node) {
     if (!(valid() && ...)) return {no_node, false, false};
     node n{s, g, {}, parent, 0};
-    eval_h(s, n.h);
+    evaluate(eval_h, s, n);
     return {table.add(k, std::move(n)), true, true};
   }
   node& old = table[existing];
@@ -52,7 +81,7 @@ relax(Table& table, const typename Table::key_type& k, const typename Table::sta
     if (expanded) {
       node n{s, g, old.h, parent, old.flags};
       n.flags &= static_cast<std::uint8_t>(~flag_expanded);
-      if constexpr (!same_state) eval_h(s, n.h);
+      if constexpr (!same_state) evaluate(eval_h, s, n);
       return {table.replace(k, std::move(n)), true, false};
     }
   }
@@ -60,7 +89,7 @@ relax(Table& table, const typename Table::key_type& k, const typename Table::sta
   old.parent = parent;
   if constexpr (!same_state) {
     old.state = s;
-    eval_h(s, old.h);
+    evaluate(eval_h, s, old);
   }
   return {existing, true, false};
 }

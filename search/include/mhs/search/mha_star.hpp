@@ -18,6 +18,7 @@
 
 #include "mhs/search/anytime.hpp"
 #include "mhs/search/concepts.hpp"
+#include "mhs/search/deferred_heuristics.hpp"
 #include "mhs/search/detail_relax.hpp"
 #include "mhs/search/node_table.hpp"
 #include "mhs/search/open_list.hpp"
@@ -55,15 +56,6 @@ template <class Opens> auto anchor_rule(const Opens& open, double w2) {
 /// run dry; an infinite key must not pass for a bound that a goal's infinite g meets.
 inline bool only_dead_ends(double least_key) {
   return !(least_key < std::numeric_limits<double>::infinity());
-}
-
-/// Evaluates the anchor into h[0] and inadmissible heuristic i into h[i + 1].
-template <class Cost, class Anchor, class Tuple, std::size_t... I>
-auto make_eval(const Anchor& anchor, const Tuple& inad, std::index_sequence<I...>) {
-  return [&anchor, &inad](const auto& s, auto& hv) {
-    hv[0] = static_cast<Cost>(anchor(s));
-    ((hv[I + 1] = static_cast<Cost>(std::get<I>(inad)(s))), ...);
-  };
 }
 
 /// The readable compile-time checks both MHA* entry points start with.
@@ -156,9 +148,58 @@ private:
     const double k0 = key(n, 0);
     open_[0].push_or_update(i, k0, static_cast<double>(n.g));
     if (n.flags & flag_closed_inad) return;
+    // A deferred node's test waits for its exact values (keyed_again).
+    const bool deferred = this->deferred(i);
     for (std::size_t q = 1; q < NQueues; ++q) {
       const double kq = key(n, q);
-      if (kq <= w2_ * k0) open_[q].push_or_update(i, kq, static_cast<double>(n.g));
+      if (deferred || kq <= w2_ * k0) open_[q].push_or_update(i, kq, static_cast<double>(n.g));
+    }
+  }
+
+  bool deferred(node_index i) const { return EvalH::defers && (table_[i].flags & flag_deferred_h); }
+
+  /// The value of h_q that keys node n at `key` in queue q.
+  double h_for_key(const typename table_type::node& n, double key) const {
+    return (key - static_cast<double>(n.g)) / w1_;
+  }
+
+  /// Until no queue has a deferred node at its top (deferred_heuristics.hpp): such a node is
+  /// estimated again, for a bound that would key it past the runner-up, and keyed by the new
+  /// values; if it is still at that top, it is evaluated exactly. So the least keys that the
+  /// schedule and the termination test read are exact.
+  void settle_tops() {
+    if constexpr (EvalH::defers) {
+      for (bool again = true; again;) {
+        again = false;
+        for (std::size_t q = 0; q < NQueues; ++q) {
+          if (open_[q].empty() || !deferred(open_[q].top().node)) continue;
+          const node_index i = open_[q].top().node;
+          estimate_again(eval_h_, table_[i], q, h_for_key(table_[i], open_[q].second_key()));
+          keyed_again(i);
+          if (!open_[q].empty() && open_[q].top().node == i && deferred(i)) {
+            evaluate_exactly(eval_h_, table_[i]);
+            keyed_again(i);
+          }
+          again = true;
+        }
+      }
+    }
+  }
+
+  /// Keys node i again in every queue that holds it, after its values changed; once they are
+  /// exact, it leaves the inadmissible queues whose key fails the w2 test, as reached() would
+  /// have kept it out.
+  void keyed_again(node_index i) {
+    const auto& n = table_[i];
+    const double g = static_cast<double>(n.g), k0 = key(n, 0);
+    if (open_[0].contains(i)) open_[0].push_or_update(i, k0, g);
+    for (std::size_t q = 1; q < NQueues; ++q) {
+      if (!open_[q].contains(i)) continue;
+      const double kq = key(n, q);
+      if (deferred(i) || kq <= w2_ * k0)
+        open_[q].push_or_update(i, kq, g);
+      else
+        open_[q].erase(i);
     }
   }
 
@@ -169,6 +210,7 @@ private:
       const auto ran_dry = [this] {
         return best_goal_ == no_node ? round_end::exhausted : round_end::solution;
       };
+      settle_tops();
       if (open_[0].empty()) return ran_dry();
       if (should_stop(watch_, result_.stats, table_.size(),
                       table_.size() * table_type::bytes_per_node))
@@ -200,7 +242,13 @@ private:
       const auto r = offer_successor<true>(problem_, table_, cur, g, next, c, result_.stats,
                                            visitor_, eval_h_, valid...);
       if (!r.improved) return;
-      if (adaptive_ && table_[r.node].h[queue] < h) descended = true;
+      if (adaptive_) {
+        if (deferred(r.node)) { // DTS's reward reads the exact value
+          evaluate_exactly(eval_h_, table_[r.node]);
+          keyed_again(r.node);
+        }
+        if (table_[r.node].h[queue] < h) descended = true;
+      }
       reached(r.node);
     });
     return descended;
@@ -264,8 +312,8 @@ smha_star(const P& problem, const typename P::state_type& start, const Goal& is_
   detail::check_mha_arguments<P, Goal, Anchor, Inadmissible...>();
   using cost = typename P::cost_type;
   constexpr std::size_t n_inad = sizeof...(Inadmissible);
-  const auto eval_h =
-      detail::make_eval<cost>(anchor, inadmissible, std::make_index_sequence<n_inad>{});
+  const detail::heuristic_set<cost, typename P::state_type, Anchor, std::tuple<Inadmissible...>>
+      eval_h(anchor, inadmissible);
   detail::smha_search<P, Goal, decltype(eval_h), n_inad + 1, std::remove_reference_t<Visitor>>
       search(problem, is_goal, eval_h, options, visitor);
   return search.run(start);
@@ -371,6 +419,37 @@ private:
     return r.node;
   }
 
+  bool deferred(std::size_t q, node_index i) const {
+    return EvalH::defers && (tables_[q][i].flags & flag_deferred_h);
+  }
+
+  /// Node i of search q, its values changed, keyed again in q's OPEN.
+  void keyed_again(std::size_t q, node_index i) {
+    const auto& n = tables_[q][i];
+    open_[q].push_or_update(i, key(n, q), static_cast<double>(n.g));
+  }
+
+  /// Until no search has a deferred node at the top of its OPEN (deferred_heuristics.hpp): such
+  /// a node is estimated again, for a bound that would key it past the runner-up, and keyed by
+  /// the new values; if it is still at that top, it is evaluated exactly. So the least keys that
+  /// the schedule and the termination test read are exact.
+  void settle_tops() {
+    if constexpr (EvalH::defers) {
+      for (std::size_t q = 0; q < NQueues; ++q) {
+        while (!open_[q].empty() && deferred(q, open_[q].top().node)) {
+          const node_index i = open_[q].top().node;
+          auto& n = tables_[q][i];
+          estimate_again(eval_h_, n, q, (open_[q].second_key() - static_cast<double>(n.g)) / w1_);
+          keyed_again(q, i);
+          if (open_[q].top().node == i && deferred(q, i)) {
+            evaluate_exactly(eval_h_, tables_[q][i]);
+            keyed_again(q, i);
+          }
+        }
+      }
+    }
+  }
+
   /// The searches, chosen by the schedule and the anchor's rule, until the search about to be
   /// expanded holds a goal no costlier than its least key; the anchor running dry ends the round
   /// with the best goal any search holds.
@@ -380,6 +459,7 @@ private:
         winner_ = best_search();
         return winner_ < NQueues ? round_end::solution : round_end::exhausted;
       };
+      settle_tops();
       if (open_[0].empty()) return ran_dry();
       const std::size_t nodes = total_nodes();
       if (should_stop(watch_, result_.stats, nodes, nodes * table_type::bytes_per_node))
@@ -415,7 +495,12 @@ private:
     problem_.successors(s, [&](const state& next, cost c, const auto&... valid) {
       const node_index n = reached(q, offer_successor<Anytime>(problem_, t, cur, g, next, c,
                                                                result_.stats, visitor_, eval_h_, valid...));
-      if (n != no_node && adaptive_ && t[n].h[q] < h) descended = true;
+      if (n == no_node || !adaptive_) return;
+      if (deferred(q, n)) { // DTS's reward reads the exact value
+        evaluate_exactly(eval_h_, t[n]);
+        if (open_[q].contains(n)) keyed_again(q, n);
+      }
+      if (t[n].h[q] < h) descended = true;
     });
     return descended;
   }
@@ -468,8 +553,8 @@ imha_star(const P& problem, const typename P::state_type& start, const Goal& is_
   detail::check_mha_arguments<P, Goal, Anchor, Inadmissible...>();
   using cost = typename P::cost_type;
   constexpr std::size_t n_inad = sizeof...(Inadmissible);
-  const auto eval_h =
-      detail::make_eval<cost>(anchor, inadmissible, std::make_index_sequence<n_inad>{});
+  const detail::heuristic_set<cost, typename P::state_type, Anchor, std::tuple<Inadmissible...>>
+      eval_h(anchor, inadmissible);
   using visitor_type = std::remove_reference_t<Visitor>;
   if (options.anytime) {
     detail::imha_search<P, Goal, decltype(eval_h), n_inad + 1, visitor_type, true> search(

@@ -42,6 +42,16 @@ public:
     return heap_.empty() ? std::numeric_limits<double>::infinity() : heap_.front().key();
   }
 
+  /// The least key after the top's (the least of its children), or +infinity.
+  double second_key() const {
+    const std::size_t last = std::min(heap_.size(), Arity + 1);
+    if (last < 2) return std::numeric_limits<double>::infinity();
+    std::uint64_t least = heap_[1].rank;
+    for (std::size_t c = 2; c < last; ++c)
+      least = std::min(least, heap_[c].rank);
+    return std::bit_cast<double>(from_ordered(least));
+  }
+
   bool contains(node_index n) const { return n < pos_.size() && pos_[n] != 0; }
 
   /// Sizes the position index for node indices below `bound` at once (a direct node table's
