@@ -366,6 +366,51 @@ TEST(LatticeThreads, TableSettledAheadEqualsTheTableSettledWhole) {
   EXPECT_GT(reached, static_cast<int>(order.size()) / 4);
 }
 
+// A lookup's estimate (deferred_heuristics.hpp), first on this thread alone and then while a
+// second thread settles the table ahead: either the value of the table settled whole, or a bound
+// at most that value and at least what was asked for. With nothing asked for (-infinity) it
+// settles nothing, so the first estimates of far cells are bounds.
+TEST(LatticeThreads, EstimatesAreTheValueOrABoundAtLeastTheOneAskedFor) {
+  const auto q = load("sbpl/nav3d/cubicle-25mm-inflated-env.cfg", "sbpl/mprim/pr2.mprim");
+  const lattice_domain d(q.env, q.prims, {}, {});
+  const int gx = q.env.map.cell_x(q.env.goal->x), gy = q.env.map.cell_y(q.env.goal->y);
+  const relaxed_cost_to_go whole(d, gx, gy);
+  whole.settle_all();
+  const int w = q.env.map.width, h = q.env.map.height;
+  double largest = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (const double v = whole.at_cell(x, y); v < lattice_domain::infinite) largest = std::max(largest, v);
+  const relaxed_cost_to_go lazy(d, gx, gy);
+  std::mt19937 rng(3);
+  int bounds = 0, exact = 0;
+  const auto estimates = [&](int n, double most_asked) {
+    for (int k = 0; k < n; ++k) {
+      const int x = static_cast<int>(rng() % static_cast<unsigned>(w));
+      const int y = static_cast<int>(rng() % static_cast<unsigned>(h));
+      const double truth = whole.at_cell(x, y);
+      const double asked = k % 2 ? -lattice_domain::infinite
+                                 : std::uniform_real_distribution<double>(0, most_asked)(rng);
+      const auto e = lazy.estimate(d.state(x, y, 0), asked);
+      if (e.exact) {
+        ++exact;
+        ASSERT_EQ(e.value, truth) << x << ", " << y;
+      } else {
+        ++bounds;
+        ASSERT_LE(e.value, truth) << x << ", " << y;
+        ASSERT_GE(e.value, asked) << x << ", " << y;
+      }
+    }
+  };
+  estimates(1000, 0.3 * largest); // the table settles only as far as asked
+  EXPECT_GT(bounds, 400);
+  {
+    const std::jthread settler([&](std::stop_token stop) { lazy.settle_ahead(stop); });
+    estimates(4000, 1.2 * largest);
+  }
+  EXPECT_GT(exact, 0);
+}
+
 TEST(LatticeNav2, RosMapsWithDiffAndAckermannPrimitives) {
   struct ros_query {
     const char* map;

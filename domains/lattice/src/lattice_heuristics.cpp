@@ -159,6 +159,9 @@ bucket_queue<std::int32_t> open_list_for(const std::vector<relaxed_move>& moves,
 relaxed_cost_to_go::relaxed_cost_to_go(const lattice_domain& d, int gx, int gy, bool from_source)
     : domain_(&d), moves_(relaxed_moves(d)), from_source_(from_source),
       dist_(d.cells()), travel_(d.cells()), settled_(d.cells(), 0), open_(open_list_for(moves_, d)) {
+  least_move_ = lattice_domain::infinite;
+  for (const relaxed_move& m : moves_)
+    least_move_ = std::min(least_move_, m.base);
   // A blocked cell (the padding's too) starts below every value a move could give it, so the
   // relaxation's one test of its value refuses it without reading its cost.
   const std::uint8_t* cost = d.padded_costs().data();
@@ -179,6 +182,9 @@ bool relaxed_cost_to_go::step() const {
     const std::int32_t v = open_.pop();
     if (settled_[static_cast<std::size_t>(v)]) continue;
     const double dv = dist_[static_cast<std::size_t>(v)];
+    // Every open value lies in dv's bucket or above it, and a bucket is narrower than the least
+    // move; released after the cells settled before it.
+    unsettled_from_.store(std::max(0.0, dv - least_move_), std::memory_order_release);
     if (const std::int32_t* next = open_.next_at_hand()) {
       __builtin_prefetch(settled_.data() + *next);
       for (const relaxed_move& m : moves_)
@@ -200,21 +206,29 @@ bool relaxed_cost_to_go::step() const {
     std::atomic_ref<std::uint8_t>(settled_[static_cast<std::size_t>(v)]).store(1, std::memory_order_release);
     return true;
   }
+  unsettled_from_.store(lattice_domain::infinite, std::memory_order_release); // none can settle
   return false;
 }
 
 double relaxed_cost_to_go::at(std::uint32_t c) const {
-  if (!is_settled(c)) {
-    wanted_.store(true, std::memory_order_relaxed);
-    {
-      const std::lock_guard lock(settling_);
-      while (!settled_[c] && step()) {
-      }
+  // A bound of +infinity is reached only when no cell is left to settle.
+  return is_settled(c) ? dist_[c] : settle_towards(c, lattice_domain::infinite).value;
+}
+
+/// Takes the settling over from a thread settling ahead (which waits meanwhile) until cell c
+/// settles or no unsettled cell can settle below `enough`.
+heuristic_estimate relaxed_cost_to_go::settle_towards(std::uint32_t c, double enough) const {
+  wanted_.store(true, std::memory_order_relaxed);
+  {
+    const std::lock_guard lock(settling_);
+    while (!settled_[c] && unsettled_from_.load(std::memory_order_relaxed) < enough && step()) {
     }
-    wanted_.store(false, std::memory_order_release);
-    wanted_.notify_one();
   }
-  return is_settled(c) ? dist_[c] : lattice_domain::infinite;
+  wanted_.store(false, std::memory_order_release);
+  wanted_.notify_one();
+  const double below = unsettled_from_.load(std::memory_order_acquire);
+  if (is_settled(c)) return {dist_[c], true};
+  return {below, false};
 }
 
 stop_reason relaxed_cost_to_go::settle(std::uint32_t c, stop_watch& watch) const {

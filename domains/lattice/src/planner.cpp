@@ -156,6 +156,23 @@ std::optional<std::jthread> settling_ahead(const relaxed_cost_to_go& table) {
   }
 }
 
+/// The second extra queue's heuristic: the largest of the 2D table, the free-space table near the
+/// target and the table on blocks. Where the 2D table's cell is unsettled, its estimate is the
+/// larger of that table's bound and the free-space value, which needs no settling.
+struct heading_aware_cost_to_go {
+  const relaxed_cost_to_go& plane;
+  const free_space_cost_to_go& near;
+  const block_heading_table& blocks;
+  double operator()(lattice_domain::state_type s) const { return std::max({plane(s), near(s), blocks(s)}); }
+  heuristic_estimate estimate(lattice_domain::state_type s, double enough) const {
+    const double free_space = near(s);
+    const heuristic_estimate e =
+        plane.estimate(s, free_space >= enough ? -lattice_domain::infinite : enough);
+    if (!e.exact) return {std::max(e.value, free_space), false};
+    return {std::max({e.value, free_space, blocks(s)}), true};
+  }
+};
+
 /// SMHA* or IMHA* anchored by the 2D table to (tx, ty); the extra queues add the turn to face the
 /// table's best move, and the heading-aware tables: on blocks over the map, and without
 /// obstacles near the target. The anchor settles out to `from` here while the heading-aware
@@ -187,9 +204,7 @@ void multi_heuristic(const query& q, const Problem& problem, lattice_domain::sta
   // The search looks up cells beyond the start's value too: settle them ahead of it meanwhile.
   const auto ahead = settling_ahead(*anchor);
   const turn_aware_cost_to_go<relaxed_cost_to_go> turning(q.d, *anchor);
-  const auto heading_aware = [&](lattice_domain::state_type s) {
-    return std::max({(*anchor)(s), (*near)(s), (*blocks)(s)});
-  };
+  const heading_aware_cost_to_go heading_aware{*anchor, *near, *blocks};
   const mha_options o{.w1 = q.req.w1,
                       .w2 = q.req.w2,
                       .stop = q.req.stop,

@@ -24,6 +24,7 @@
 
 #include "mhs/lattice/lattice_domain.hpp"
 #include "mhs/search/bucket_queue.hpp"
+#include "mhs/search/deferred_heuristics.hpp"
 #include "mhs/search/page_buffer.hpp"
 #include "mhs/search/result.hpp"
 
@@ -59,6 +60,17 @@ public:
   relaxed_cost_to_go& operator=(const relaxed_cost_to_go&) = delete;
 
   double operator()(lattice_domain::state_type s) const { return at(domain_->cell_of(s)); }
+  /// The value where s's cell is settled, else a lower bound on it of at least `enough`: the
+  /// least value that an unsettled cell can still take, settling cells until it reaches
+  /// `enough` or s's cell settles (deferred_heuristics.hpp).
+  heuristic_estimate estimate(lattice_domain::state_type s, double enough) const {
+    const std::uint32_t c = domain_->cell_of(s);
+    // The bound first: it holds for every cell still unsettled when it was written, so a cell
+    // found unsettled after it was read is one of them.
+    const double below = unsettled_from_.load(std::memory_order_acquire);
+    if (is_settled(c)) return {dist_[c], true};
+    return below >= enough ? heuristic_estimate{below, false} : settle_towards(c, enough);
+  }
   /// The value at a padded cell (+infinity where the relaxed graph cannot reach).
   double at(std::uint32_t padded_cell) const;
   double at_cell(int x, int y) const;
@@ -79,6 +91,7 @@ public:
 
 private:
   bool step() const;
+  heuristic_estimate settle_towards(std::uint32_t padded_cell, double enough) const;
   bool is_settled(std::uint32_t padded_cell) const {
     return std::atomic_ref<std::uint8_t>(settled_[padded_cell]).load(std::memory_order_acquire);
   }
@@ -95,6 +108,9 @@ private:
   mutable bucket_queue<std::int32_t> open_; ///< buckets as wide as the least move's cost
   mutable std::mutex settling_;           ///< held by whoever steps the Dijkstra
   mutable std::atomic<bool> wanted_{false}; ///< a lookup waits for settling_
+  double least_move_ = 0; ///< the least base cost of a move: the buckets' width, near enough
+  /// No cell unsettled now will settle below this (+infinity once every reachable cell is).
+  mutable std::atomic<double> unsettled_from_{0.0};
 };
 
 /// For the extra queues: the 2D table plus the least cost of turning from the state's heading to
@@ -111,12 +127,20 @@ public:
       : domain_(&d), table_(&table), per_radian_(least_cost_per_radian(d)) {}
   double operator()(lattice_domain::state_type s) const {
     const std::uint32_t c = domain_->cell_of(s);
-    const double h = table_->at(c); // settles c, so its direction is known
+    return turned(s, c, table_->at(c)); // settles c, so its direction is known
+  }
+  /// The table's estimate, with the turn where that is exact (the bound leaves the turn out).
+  heuristic_estimate estimate(lattice_domain::state_type s, double enough) const {
+    const heuristic_estimate e = table_->estimate(s, enough);
+    return e.exact ? heuristic_estimate{turned(s, domain_->cell_of(s), e.value), true} : e;
+  }
+
+private:
+  double turned(lattice_domain::state_type s, std::uint32_t c, double h) const {
     if (!(h < lattice_domain::infinite) || h == 0) return h;
     return h + per_radian_ * turn_to_face(*domain_, s, table_->travel(c));
   }
 
-private:
   const lattice_domain* domain_;
   const Table* table_;
   double per_radian_ = 0; ///< least base cost per radian of heading change
