@@ -339,12 +339,19 @@ TEST(LatticeHeuristics, TableIsNeverBelowTheEuclideanBound) {
 // The 2D table settled ahead on a second thread while lookups come in any order on this one
 // (each lookup then settles until its own cell is): every value and best move equals the table
 // settled whole on one thread.
+/// Cubicle with pr2, and its 2D table to the file's goal settled whole on one thread: what the
+/// thread tests compare a table settled otherwise with.
+struct cubicle_settled_whole {
+  query q = load("sbpl/nav3d/cubicle-25mm-inflated-env.cfg", "sbpl/mprim/pr2.mprim");
+  lattice_domain d{q.env, q.prims, {}, {}};
+  int gx = q.env.map.cell_x(q.env.goal->x), gy = q.env.map.cell_y(q.env.goal->y);
+  relaxed_cost_to_go whole{d, gx, gy};
+  cubicle_settled_whole() { whole.settle_all(); }
+};
+
 TEST(LatticeThreads, TableSettledAheadEqualsTheTableSettledWhole) {
-  const auto q = load("sbpl/nav3d/cubicle-25mm-inflated-env.cfg", "sbpl/mprim/pr2.mprim");
-  const lattice_domain d(q.env, q.prims, {}, {});
-  const int gx = q.env.map.cell_x(q.env.goal->x), gy = q.env.map.cell_y(q.env.goal->y);
-  const relaxed_cost_to_go whole(d, gx, gy);
-  whole.settle_all();
+  const cubicle_settled_whole c;
+  const auto& [q, d, gx, gy, whole] = c;
   const relaxed_cost_to_go ahead(d, gx, gy);
   const int w = q.env.map.width, h = q.env.map.height;
   std::vector<std::pair<int, int>> order;
@@ -371,11 +378,8 @@ TEST(LatticeThreads, TableSettledAheadEqualsTheTableSettledWhole) {
 // at most that value and at least what was asked for. With nothing asked for (-infinity) it
 // settles nothing, so the first estimates of far cells are bounds.
 TEST(LatticeThreads, EstimatesAreTheValueOrABoundAtLeastTheOneAskedFor) {
-  const auto q = load("sbpl/nav3d/cubicle-25mm-inflated-env.cfg", "sbpl/mprim/pr2.mprim");
-  const lattice_domain d(q.env, q.prims, {}, {});
-  const int gx = q.env.map.cell_x(q.env.goal->x), gy = q.env.map.cell_y(q.env.goal->y);
-  const relaxed_cost_to_go whole(d, gx, gy);
-  whole.settle_all();
+  const cubicle_settled_whole c;
+  const auto& [q, d, gx, gy, whole] = c;
   const int w = q.env.map.width, h = q.env.map.height;
   double largest = 0;
   for (int y = 0; y < h; ++y)
