@@ -8,11 +8,12 @@
 // When a deferred node reaches the top of a queue, the queue's heuristic is asked again, with
 // `enough` the value that would key the node at the runner-up's key: it leaves the top with a
 // higher bound, or it stays with its exact value. A bound is at most the exact value, so every
-// key is at most the node's exact key: the node that a queue expands, at its top with an exact
-// key, is one the eager evaluation would expand there, and the least keys that the anchor's rule
-// and the termination test read are exact. A state that the search never needs exactly is
-// never looked up: its table settles only as far as the bound needed, and a thread settling
-// ahead of the search (lattice_heuristics.hpp) settles the rest meanwhile.
+// key is at most the node's exact key: a queue expands in the order of exact keys, and the least
+// keys that the anchor's rule and the termination test read are exact (the w1 * w2 bound holds;
+// docs/algorithms/smha_star.md says where the expansions may differ from eager evaluation's).
+// A state that the search never needs exactly is never looked up: its table settles only as
+// far as the bound needed, and a thread settling ahead of the search (lattice_heuristics.hpp)
+// settles the rest meanwhile.
 #pragma once
 
 #include <concepts>
