@@ -169,8 +169,8 @@ private:
   /// schedule and the termination test read are exact.
   void settle_tops() {
     if constexpr (EvalH::defers) {
-      for (bool again = true; again;) {
-        again = false;
+      for (bool changed = true; changed;) {
+        changed = false;
         for (std::size_t q = 0; q < NQueues; ++q) {
           if (open_[q].empty() || !deferred(open_[q].top().node)) continue;
           const node_index i = open_[q].top().node;
@@ -180,7 +180,7 @@ private:
             evaluate_exactly(eval_h_, table_[i]);
             keyed_again(i);
           }
-          again = true;
+          changed = true;
         }
       }
     }
@@ -423,6 +423,11 @@ private:
     return EvalH::defers && (tables_[q][i].flags & flag_deferred_h);
   }
 
+  /// The value of h_q that keys node n at `key` in search q's OPEN.
+  double h_for_key(const typename table_type::node& n, double key) const {
+    return (key - static_cast<double>(n.g)) / w1_;
+  }
+
   /// Node i of search q, its values changed, keyed again in q's OPEN.
   void keyed_again(std::size_t q, node_index i) {
     const auto& n = tables_[q][i];
@@ -439,7 +444,7 @@ private:
         while (!open_[q].empty() && deferred(q, open_[q].top().node)) {
           const node_index i = open_[q].top().node;
           auto& n = tables_[q][i];
-          estimate_again(eval_h_, n, q, (open_[q].second_key() - static_cast<double>(n.g)) / w1_);
+          estimate_again(eval_h_, n, q, h_for_key(n, open_[q].second_key()));
           keyed_again(q, i);
           if (open_[q].top().node == i && deferred(q, i)) {
             evaluate_exactly(eval_h_, tables_[q][i]);
