@@ -17,6 +17,7 @@
 #pragma once
 
 #include <concepts>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -43,6 +44,12 @@ namespace detail {
 /// A node whose cached heuristic values include lower bounds, to be evaluated exactly when it
 /// tops a queue.
 inline constexpr std::uint8_t flag_deferred_h = 1u << 5;
+
+/// How many deferred nodes at the queues' tops an engine estimates again before one choice of
+/// queue; beyond it they are evaluated exactly. Each estimate raises a node to the runner-up's
+/// key, so with a heuristic that answers no more than it is asked, nodes could otherwise raise
+/// one another by rounding's last bits without end.
+inline constexpr std::size_t reestimates_per_choice = 64;
 
 /// A heuristic itself, where the caller passed it by std::cref.
 template <class H> const std::unwrap_reference_t<H>& unwrapped(const H& h) { return h; }

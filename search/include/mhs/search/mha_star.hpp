@@ -165,17 +165,23 @@ private:
 
   /// Until no queue has a deferred node at its top (deferred_heuristics.hpp): such a node is
   /// estimated again, for a bound that would key it past the runner-up, and keyed by the new
-  /// values; if it is still at that top, it is evaluated exactly. So the least keys that the
-  /// schedule and the termination test read are exact.
+  /// values; if it is still at that top, or once the tops have been estimated again
+  /// `reestimates_per_choice` times, it is evaluated exactly. So the least keys that the
+  /// schedule and the termination test read are exact, and the loop ends whatever the
+  /// heuristics answer.
   void settle_tops() {
     if constexpr (EvalH::defers) {
+      std::size_t budget = reestimates_per_choice;
       for (bool changed = true; changed;) {
         changed = false;
         for (std::size_t q = 0; q < NQueues; ++q) {
           if (open_[q].empty() || !deferred(open_[q].top().node)) continue;
           const node_index i = open_[q].top().node;
-          estimate_again(eval_h_, table_[i], q, h_for_key(table_[i], open_[q].second_key()));
-          keyed_again(i);
+          if (budget > 0) {
+            --budget;
+            estimate_again(eval_h_, table_[i], q, h_for_key(table_[i], open_[q].second_key()));
+            keyed_again(i);
+          }
           if (!open_[q].empty() && open_[q].top().node == i && deferred(i)) {
             evaluate_exactly(eval_h_, table_[i]);
             keyed_again(i);
@@ -436,16 +442,22 @@ private:
 
   /// Until no search has a deferred node at the top of its OPEN (deferred_heuristics.hpp): such
   /// a node is estimated again, for a bound that would key it past the runner-up, and keyed by
-  /// the new values; if it is still at that top, it is evaluated exactly. So the least keys that
-  /// the schedule and the termination test read are exact.
+  /// the new values; if it is still at that top, or once the tops have been estimated again
+  /// `reestimates_per_choice` times, it is evaluated exactly. So the least keys that the
+  /// schedule and the termination test read are exact, and the loop ends whatever the
+  /// heuristics answer.
   void settle_tops() {
     if constexpr (EvalH::defers) {
+      std::size_t budget = reestimates_per_choice;
       for (std::size_t q = 0; q < NQueues; ++q) {
         while (!open_[q].empty() && deferred(q, open_[q].top().node)) {
           const node_index i = open_[q].top().node;
           auto& n = tables_[q][i];
-          estimate_again(eval_h_, n, q, h_for_key(n, open_[q].second_key()));
-          keyed_again(q, i);
+          if (budget > 0) {
+            --budget;
+            estimate_again(eval_h_, n, q, h_for_key(n, open_[q].second_key()));
+            keyed_again(q, i);
+          }
           if (open_[q].top().node == i && deferred(q, i)) {
             evaluate_exactly(eval_h_, tables_[q][i]);
             keyed_again(q, i);

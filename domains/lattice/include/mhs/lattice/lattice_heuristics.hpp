@@ -65,8 +65,9 @@ public:
   /// `enough` or s's cell settles (deferred_heuristics.hpp).
   heuristic_estimate estimate(lattice_domain::state_type s, double enough) const {
     const std::uint32_t c = domain_->cell_of(s);
-    // The bound first: it holds for every cell still unsettled when it was written, so a cell
-    // found unsettled after it was read is one of them.
+    if (is_settled(c)) return {dist_[c], true}; // without reading the settler's cache line
+    // The bound holds for every cell still unsettled when it was written, so for c if c is
+    // found unsettled after the bound was read.
     const double below = unsettled_from_.load(std::memory_order_acquire);
     if (is_settled(c)) return {dist_[c], true};
     return below >= enough ? heuristic_estimate{below, false} : settle_towards(c, enough);
