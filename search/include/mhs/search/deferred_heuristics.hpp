@@ -27,7 +27,7 @@
 
 namespace mhs {
 
-/// What estimate(s) gives: h(s) itself (exact), or a lower bound on it.
+/// What estimate(s, enough) gives: h(s) itself (exact), or a lower bound on it.
 struct heuristic_estimate {
   double value;
   bool exact;
