@@ -159,9 +159,6 @@ bucket_queue<std::int32_t> open_list_for(const std::vector<relaxed_move>& moves,
 relaxed_cost_to_go::relaxed_cost_to_go(const lattice_domain& d, int gx, int gy, bool from_source)
     : domain_(&d), moves_(relaxed_moves(d)), from_source_(from_source),
       dist_(d.cells()), travel_(d.cells()), settled_(d.cells(), 0), open_(open_list_for(moves_, d)) {
-  least_move_ = lattice_domain::infinite;
-  for (const relaxed_move& m : moves_)
-    least_move_ = std::min(least_move_, m.base);
   // A blocked cell (the padding's too) starts below every value a move could give it, so the
   // relaxation's one test of its value refuses it without reading its cost.
   const std::uint8_t* cost = d.padded_costs().data();
@@ -182,9 +179,9 @@ bool relaxed_cost_to_go::step() const {
     const std::int32_t v = open_.pop();
     if (settled_[static_cast<std::size_t>(v)]) continue;
     const double dv = dist_[static_cast<std::size_t>(v)];
-    // Every open value lies in dv's bucket or above it, and a bucket is narrower than the least
-    // move; released after the cells settled before it.
-    unsettled_from_.store(std::max(0.0, dv - least_move_), std::memory_order_release);
+    // Every value still to settle is at least the lowest bucket's floor (less rounding's last
+    // bits, as the buckets' test allows); released after the cells settled before it.
+    unsettled_from_.store(open_.floor_key() * (1 - 1e-12), std::memory_order_release);
     if (const std::int32_t* next = open_.next_at_hand()) {
       __builtin_prefetch(settled_.data() + *next);
       for (const relaxed_move& m : moves_)

@@ -109,7 +109,6 @@ private:
   mutable bucket_queue<std::int32_t> open_; ///< buckets as wide as the least move's cost
   mutable std::mutex settling_;           ///< held by whoever steps the Dijkstra
   mutable std::atomic<bool> wanted_{false}; ///< a lookup waits for settling_
-  double least_move_ = 0; ///< the least base cost of a move: the buckets' width, near enough
   /// No cell unsettled now will settle below this (+infinity once every reachable cell is).
   mutable std::atomic<double> unsettled_from_{0.0};
 };
