@@ -51,6 +51,10 @@ inline constexpr std::uint8_t flag_deferred_h = 1u << 5;
 /// one another by rounding's last bits without end.
 inline constexpr std::size_t reestimates_per_choice = 64;
 
+/// The value of h that keys a node of cost g at `key`, under key = g + w1 * h: what a deferred
+/// node at a queue's top is asked for, with the runner-up's key.
+inline double h_keyed_at(double key, double g, double w1) { return (key - g) / w1; }
+
 /// A heuristic itself, where the caller passed it by std::cref.
 template <class H> const std::unwrap_reference_t<H>& unwrapped(const H& h) { return h; }
 

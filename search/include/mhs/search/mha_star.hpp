@@ -158,11 +158,6 @@ private:
 
   bool deferred(node_index i) const { return EvalH::defers && (table_[i].flags & flag_deferred_h); }
 
-  /// The value of h_q that keys node n at `key` in queue q.
-  double h_for_key(const typename table_type::node& n, double key) const {
-    return (key - static_cast<double>(n.g)) / w1_;
-  }
-
   /// Until no queue has a deferred node at its top (deferred_heuristics.hpp): such a node is
   /// estimated again, for a bound that would key it past the runner-up, and keyed by the new
   /// values; if it is still at that top, or once the tops have been estimated again
@@ -179,7 +174,7 @@ private:
           const node_index i = open_[q].top().node;
           if (budget > 0) {
             --budget;
-            estimate_again(eval_h_, table_[i], q, h_for_key(table_[i], open_[q].second_key()));
+            estimate_again(eval_h_, table_[i], q, h_keyed_at(open_[q].second_key(), table_[i].g, w1_));
             keyed_again(i);
           }
           if (!open_[q].empty() && open_[q].top().node == i && deferred(i)) {
@@ -429,11 +424,6 @@ private:
     return EvalH::defers && (tables_[q][i].flags & flag_deferred_h);
   }
 
-  /// The value of h_q that keys node n at `key` in search q's OPEN.
-  double h_for_key(const typename table_type::node& n, double key) const {
-    return (key - static_cast<double>(n.g)) / w1_;
-  }
-
   /// Node i of search q, its values changed, keyed again in q's OPEN.
   void keyed_again(std::size_t q, node_index i) {
     const auto& n = tables_[q][i];
@@ -455,7 +445,7 @@ private:
           auto& n = tables_[q][i];
           if (budget > 0) {
             --budget;
-            estimate_again(eval_h_, n, q, h_for_key(n, open_[q].second_key()));
+            estimate_again(eval_h_, n, q, h_keyed_at(open_[q].second_key(), n.g, w1_));
             keyed_again(q, i);
           }
           if (open_[q].top().node == i && deferred(q, i)) {
