@@ -260,14 +260,16 @@ private:
   /// state generated long before its expansion may have to be solved again. It is a cache,
   /// so the domain stays logically const; like the search that uses it, it serves one thread.
   /// Its slots read as zero (empty) until written: a plan of a few expansions touches a few of
-  /// its pages, not all 200 KB.
+  /// its pages. 512 slots (52 KB, 13 pages): a plan of a few hundred expansions writes every page
+  /// of the memo, and with 2,048 slots its 52 fresh pages per leg cost more than the words they
+  /// saved (cold TPCAP plans 5% faster at 512, docs/benchmarks.md).
   struct remembered_word {
     pose2d from;
     int dir;
     bool filled; // false in a slot never written
     reeds_shepp_path path;
   };
-  static constexpr unsigned memo_bits = 11;
+  static constexpr unsigned memo_bits = 9;
   static std::size_t memo_slot(const car_state& s);
   mutable zeroed_array<remembered_word> memo_; // allocated at the first words_to_goal
 
