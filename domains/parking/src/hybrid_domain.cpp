@@ -105,6 +105,29 @@ bool hybrid_domain::drive(const car_state& s, std::int8_t dir, std::int8_t steer
   return true;
 }
 
+hybrid_domain::arc_steps::arc_steps(const arc& a, double length, int n)
+    : arc_(&a), length_(length), n_(n), cos_(a.cos0), sin_(a.sin0) {
+  if (std::abs(a.k) >= 1e-12) {
+    const double turn = a.k * a.dir * length / n;
+    step_cos_ = std::cos(turn);
+    step_sin_ = std::sin(turn);
+  }
+}
+
+hybrid_domain::arc_point hybrid_domain::arc_steps::at(int i) {
+  const arc& a = *arc_;
+  const double d = length_ * i / n_;
+  if (std::abs(a.k) < 1e-12) return a.at(d);
+  for (; i_ < i; ++i_) {
+    const double c = cos_ * step_cos_ - sin_ * step_sin_;
+    sin_ = sin_ * step_cos_ + cos_ * step_sin_;
+    cos_ = c;
+  }
+  return {{a.from.x + (sin_ - a.sin0) / a.k, a.from.y - (cos_ - a.cos0) / a.k,
+           a.from.theta + a.k * a.dir * d},
+          sin_, cos_};
+}
+
 bool hybrid_domain::arc_free(const arc& a, double length, int n, double& reached,
                              double& blocked) const {
   // No disk centre moves faster than disk_speed per metre of the arc, no footprint point
@@ -121,9 +144,10 @@ bool hybrid_domain::arc_free(const arc& a, double length, int n, double& reached
   // the same outcome as checking them.
   proven_span last{0, 0, false}; // the start, measured if it is needed
   reached = 0;
+  arc_steps steps(a, length, n);
   for (int i = 1; i <= n;) {
     blocked = length * i / n;
-    const arc_point p = a.at(blocked);
+    const arc_point p = steps.at(i);
     const auto c = checker_->check(p.pose, p.cos_theta, p.sin_theta);
     if (c.disk_room < 0) return false;
     proven_span here{blocked,

@@ -233,6 +233,21 @@ private:
     double* start_room = nullptr;
     arc_point at(double d) const { return arc_pose(from, sin0, cos0, dir, k, d); }
   };
+  /// The poses length * i / n along an arc, for i increasing: each heading's sine and cosine come
+  /// from the last by one rotation per step, in place of a sine and a cosine per pose. After n
+  /// steps they are within some n * 1e-16 of the exact ones, a displacement of no more than that
+  /// over the curvature: far below certified_clearance.
+  class arc_steps {
+  public:
+    arc_steps(const arc& a, double length, int n);
+    arc_point at(int i);
+
+  private:
+    const arc* arc_;
+    double length_;
+    int n_, i_ = 0;
+    double step_cos_ = 1, step_sin_ = 0, cos_, sin_;
+  };
   /// A pose `at` metres along an arc that is free, and how far along the arc, either way, its
   /// check proves every pose to clear the obstacles by certified_clearance. `exact`: the cover
   /// comes from footprint_room itself, not from the bounds of the planner's check.
