@@ -41,6 +41,7 @@ expect 2 "planner" -- "$mhs" plan "$case" --planner rrt
 expect 2 "reverse-factor: 'nan' is not a number" -- "$mhs" plan "$case" --reverse-factor nan
 expect 2 "max-memory: 'nan' is not a number" -- "$mhs" plan "$case" --max-memory nan
 expect 2 "margin: -1 is out of range" -- "$mhs" plan "$case" --margin -1
+expect 2 "Case1.csv: min_step: the shortest primitive (2.000000 m) is longer than the longest" -- "$mhs" plan "$case" --max-step 1
 "$mhs" plan "$case" --json "$tmp/ok.json" --svg "$tmp/ok.svg" 2>/dev/null || { echo "FAIL: plan Case1"; fail=1; }
 grep -q '"status": "solved"' "$tmp/ok.json" && grep -q '<svg' "$tmp/ok.svg" || { echo "FAIL: plan outputs"; fail=1; }
 "$mhs" plan --help >/dev/null || { echo "FAIL: plan --help"; fail=1; }

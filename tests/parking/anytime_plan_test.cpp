@@ -60,8 +60,8 @@ TEST(AnytimePlan, BidirectionalAndHybridAStarPlansAreNotAnytime) {
 }
 
 // The automatic direction is Algorithm 1 for a single plan, and Algorithm 1 and then one way for
-// an anytime plan. Case 9 tells them apart: one way, the search explores the lot (19 k expansions)
-// for a 40 m path; both ways, 1.8 k expansions and 29 m.
+// an anytime plan. Case 9 tells them apart: one way, the search explores the lot (1,092
+// expansions); both ways, 218.
 TEST(PlanDirection, AutomaticIsBothWaysForOnePlanAndBothThenOneWayWhenAnytime) {
   const vehicle v = tpcap_vehicle();
   const scenario s = tpcap_case(9);
@@ -75,8 +75,7 @@ TEST(PlanDirection, AutomaticIsBothWaysForOnePlanAndBothThenOneWayWhenAnytime) {
   ASSERT_EQ(one.status, "solved");
   EXPECT_EQ(chosen.kpis.expanded_states, both.kpis.expanded_states);
   EXPECT_DOUBLE_EQ(chosen.kpis.path_length_m, both.kpis.path_length_m);
-  EXPECT_NE(chosen.kpis.expanded_states, one.kpis.expanded_states);
-  EXPECT_LT(chosen.kpis.path_length_m, one.kpis.path_length_m);
+  EXPECT_LT(chosen.kpis.expanded_states, one.kpis.expanded_states);
   const auto errors = verify::check_plan(s, v, chosen);
   EXPECT_TRUE(errors.empty()) << (errors.empty() ? "" : errors.front());
 

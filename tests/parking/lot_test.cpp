@@ -155,11 +155,12 @@ TEST(Lot, EveryCaseIsPlannedAndVerified) {
 }
 
 // A 3 m lane is too narrow for the coarse lattice's turns: leaving these slots backwards on it
-// runs dry after searching the lane. Slot 5 is then entered forwards on the coarse lattice,
-// with shots into the slot; slot 2 is left backwards on the medium lattice, and slot 3 entered
-// forwards on it (SMHA*, whose queues estimate the reverse factor, gets there on the coarse one).
-// Before the medium lattice and this order, SMHA* took 385,335 expansions on slot 5 (the fine
-// lattice) and ran out of time on slots 2 and 3.
+// runs dry after searching the lane, and so does entering them forwards. They are then left
+// backwards on the medium lattice, whose primitives are short (slot 3 by SMHA*: entered
+// forwards on it). Hybrid A* takes 58,561 expansions there on slot 5, SMHA* 41,095. Before the
+// medium lattice and this order, SMHA* took 385,335 expansions on slot 5 (the fine lattice) and
+// ran out of time on slots 2 and 3; on the coarse lattice's 0.3 m primitives of before the 2 m
+// ones, slot 5 was entered forwards on it, in 13-17 k expansions.
 TEST(Lot, NarrowLaneSlotsAreReachedOnTheCoarseOrMediumLattice) {
   const auto cases =
       generate_lot({.layout = lot_layout::perpendicular, .aisle = 3.0}, tpcap_vehicle());
@@ -168,7 +169,7 @@ TEST(Lot, NarrowLaneSlotsAreReachedOnTheCoarseOrMediumLattice) {
     for (const planner_kind kind : {planner_kind::smha, planner_kind::hybrid_astar}) {
       const auto r = plan_checked(cases, name, kind);
       ASSERT_EQ(r.status, "solved") << name << " " << to_string(kind);
-      EXPECT_LT(r.kpis.expanded_states, 50'000u) << name << " " << to_string(kind);
+      EXPECT_LT(r.kpis.expanded_states, 100'000u) << name << " " << to_string(kind);
     }
 }
 

@@ -57,12 +57,13 @@ def test_ctrl_c_stops_a_python_search():
 
 
 def test_ctrl_c_stops_a_parking_plan(data):
-    # A fine lattice with one-way Hybrid A* takes far longer than the interrupt's delay (20 s).
+    # A fine lattice of short primitives with one-way Hybrid A* takes far longer than the
+    # interrupt's delay (20 s).
     interrupt_after(0.3)
     t0 = time.monotonic()
     with pytest.raises(KeyboardInterrupt):
         mhs.parking.plan(str(data / "tpcap/Case7.csv"), planner="hybrid-astar", time_limit=600,
-                         xy_resolution=0.05, heading_bins=720, max_expansions=1e9,
+                         xy_resolution=0.05, heading_bins=720, min_step=0.3, max_expansions=1e9,
                          bidirectional=False)
     assert time.monotonic() - t0 < 5.0
     assert mhs.parking.plan(str(data / "tpcap/Case1.csv")).status == "solved"
@@ -97,9 +98,9 @@ def test_two_threads_plan_at_once(data):
 
     def run(i):
         t0 = time.monotonic()
-        # A fine lattice: each plan runs until its time limit.
+        # A fine lattice of short primitives: each plan runs until its time limit.
         mhs.parking.plan(case, planner="hybrid-astar", time_limit=0.5, xy_resolution=0.05,
-                         heading_bins=720, max_expansions=1e9, bidirectional=False)
+                         heading_bins=720, min_step=0.3, max_expansions=1e9, bidirectional=False)
         spans[i] = (t0, time.monotonic())
 
     threads = [threading.Thread(target=run, args=(i,)) for i in range(2)]

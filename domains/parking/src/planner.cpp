@@ -325,9 +325,10 @@ sample_states(const hybrid_domain& d, const std::vector<car_state>& states, doub
 
 /// One rung of a leg's ladder of lattices, in the order solve_leg climbs it. A lattice that runs
 /// dry proves nothing (one state per cell can lose the way), so a leg retries: on the coarse
-/// lattice shifted by half a cell, then on a medium lattice (half the cell, twice the headings: a
-/// lane too narrow for the coarse one's turns), then with a fine lattice in tight spots (a
-/// pocket with centimetres to spare), first at twice the fine cell and a fifth of its headings,
+/// lattice shifted by half a cell, then on a medium lattice (half the cell, twice the headings,
+/// primitives from one coarse cell on: a lane too narrow for the coarse one's turns), then with
+/// a fine lattice in tight spots (a pocket with centimetres to spare), first at twice the fine
+/// cell and a fifth of its headings,
 /// then at the fine cell, each plain and shifted. A coarser fine lattice has far fewer states to
 /// search or to run dry in, and most pockets are left on it; the finest is for the pockets it
 /// cannot leave. The medium, tight and fine rungs get a bounded share of the expansions, so that
@@ -353,6 +354,9 @@ constexpr attempts levels[] = {coarse, medium, tight, fine};
 domain_options options_for(const rung& r, domain_options opts, const plan_options& o) {
   if (r.shifted) opts.lattice_shift = 0.5;
   if (r.level == rung::lattice::medium) {
+    // A lane too narrow for the coarse lattice's turns is driven in short moves: primitives
+    // from one coarse cell on (docs/parking.md, "Search space and motions").
+    opts.min_step = std::min(opts.min_step, opts.xy_resolution);
     opts.xy_resolution /= 2;
     opts.heading_bins *= 2;
   } else if (r.level == rung::lattice::tight || r.level == rung::lattice::fine) {
@@ -815,6 +819,10 @@ std::string planner_name(const plan_options& o) {
 }
 
 void check_plan_options(const plan_options& o) {
+  if (!(o.domain.min_step <= o.domain.max_step))
+    throw input_error("min_step: the shortest primitive (" + std::to_string(o.domain.min_step) +
+                      " m) is longer than the longest (max_step " +
+                      std::to_string(o.domain.max_step) + " m)");
   if (o.anytime && (o.direction == search_direction::both_ways || o.planner == planner_kind::hybrid_astar))
     throw input_error("anytime: anytime plans are SMHA* or IMHA*, in the automatic direction or one "
                       "way (not bidirectional, not hybrid-astar)");

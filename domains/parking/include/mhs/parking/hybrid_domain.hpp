@@ -39,7 +39,7 @@ struct domain_options {
   double xy_resolution = 0.3; ///< lattice cell, metres
   int heading_bins = 72;      ///< lattice heading bins
   int steering_angles = 3;    ///< odd, >= 3: max left ... straight ... max right
-  double min_step = 0.3;      ///< shortest primitive, metres
+  double min_step = 2.0;      ///< shortest primitive, metres (docs/parking.md)
   double max_step = 3.0;      ///< longest primitive, in free space
   /// In tight spots — where the room beyond the covering disks is below `tight_room` — the
   /// lattice and the shortest step become fine, so that a car in a slot with centimetres to

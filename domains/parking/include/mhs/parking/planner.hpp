@@ -120,9 +120,9 @@ struct plan_result {
   std::vector<solution_record> solutions;
 };
 
-/// Throws mhs::input_error when o cannot be planned with: more extra heuristics than
-/// max_extra_heuristics, or any with Hybrid A*; anytime other than SMHA* or IMHA*, automatic or
-/// one way.
+/// Throws mhs::input_error when o cannot be planned with: a shortest primitive longer than the
+/// longest; more extra heuristics than max_extra_heuristics, or any with Hybrid A*; anytime other
+/// than SMHA* or IMHA*, automatic or one way.
 void check_plan_options(const plan_options& o);
 
 /// Whether a plan with these options runs both ways alone: o.direction, or the automatic choice
