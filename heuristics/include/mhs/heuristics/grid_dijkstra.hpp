@@ -18,6 +18,8 @@
 #include <utility>
 #include <vector>
 
+#include "mhs/search/page_buffer.hpp"
+
 namespace mhs {
 
 class resumable_grid_dijkstra {
@@ -27,8 +29,8 @@ public:
   resumable_grid_dijkstra(int width, int height, std::span<const std::uint8_t> passable,
                           int source_x, int source_y, double cell_size = 1.0)
       : width_(width), height_(height), pw_(width + 2),
-        state_(static_cast<std::size_t>(pw_) * (height + 2), blocked),
-        dist_(new double[state_.size()]), straight_(cell_size),
+        state_(static_cast<std::size_t>(pw_) * (height + 2), blocked), dist_(state_.size()),
+        straight_(cell_size),
         diagonal_(std::sqrt(2.0) * cell_size) {
     // The search runs on a copy framed by one row and column of blocked cells, so a neighbour
     // is one offset away and never out of bounds.
@@ -75,8 +77,9 @@ public:
 
 private:
   // Nonzero: passable. A cell's distance is written when it is first reached, and read only
-  // after: the table is never filled, so a search that settles a corner of a large map touches
-  // only that corner's memory (fresh pages are mapped when first written).
+  // after: the table is never filled. Both arrays are page buffers: from 128 KB on they come in
+  // huge pages, one fault per 2 MB, where a table settled over a lot's lanes took a fault for
+  // every 4 KB of them (docs/benchmarks.md).
   static constexpr std::uint8_t blocked = 0, open = 1, reached = 2, settled = 3;
   struct entry {
     double d;
@@ -125,8 +128,8 @@ private:
 
   int width_, height_;
   std::ptrdiff_t pw_;
-  std::vector<std::uint8_t> state_; // blocked, open, reached or settled; padded layout
-  std::unique_ptr<double[]> dist_;  // padded layout; set from reached on
+  page_buffer<std::uint8_t> state_; // blocked, open, reached or settled; padded layout
+  page_buffer<double> dist_;         // padded layout; set from reached on
   double straight_, diagonal_;
   std::vector<entry> queue_[2];
   std::size_t head_[2] = {0, 0};
