@@ -63,8 +63,8 @@ hybrid_domain::arc_point hybrid_domain::arc_pose(const pose2d& p, double sin0, d
                                                  double k, double d) {
   const double sd = dir * d;
   if (std::abs(k) < 1e-12) return {{p.x + sd * cos0, p.y + sd * sin0, p.theta}, sin0, cos0};
-  const double th = p.theta + k * sd, st = std::sin(th), ct = std::cos(th);
-  return {{p.x + (st - sin0) / k, p.y - (ct - cos0) / k, th}, st, ct};
+  const double th = p.theta + k * sd;
+  return turned_to(p, sin0, cos0, k, th, std::sin(th), std::cos(th));
 }
 
 pose2d hybrid_domain::arc_pose(const pose2d& p, int dir, double k, double d) const {
@@ -123,9 +123,7 @@ hybrid_domain::arc_point hybrid_domain::arc_steps::at(int i) {
     sin_ = sin_ * step_cos_ + cos_ * step_sin_;
     cos_ = c;
   }
-  return {{a.from.x + (sin_ - a.sin0) / a.k, a.from.y - (cos_ - a.cos0) / a.k,
-           a.from.theta + a.k * a.dir * d},
-          sin_, cos_};
+  return turned_to(a.from, a.sin0, a.cos0, a.k, a.from.theta + a.k * (a.dir * d), sin_, cos_);
 }
 
 bool hybrid_domain::arc_free(const arc& a, double length, int n, double& reached,

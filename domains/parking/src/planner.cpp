@@ -328,10 +328,9 @@ sample_states(const hybrid_domain& d, const std::vector<car_state>& states, doub
 /// lattice shifted by half a cell, then on a medium lattice (half the cell, twice the headings,
 /// primitives from one coarse cell on: a lane too narrow for the coarse one's turns), then with
 /// a fine lattice in tight spots (a pocket with centimetres to spare), first at twice the fine
-/// cell and a fifth of its headings,
-/// then at the fine cell, each plain and shifted. A coarser fine lattice has far fewer states to
-/// search or to run dry in, and most pockets are left on it; the finest is for the pockets it
-/// cannot leave. The medium, tight and fine rungs get a bounded share of the expansions, so that
+/// cell and a fifth of its headings, then at the fine cell, each plain and shifted. A coarser
+/// fine lattice has far fewer states to search or to run dry in, and most pockets are left on
+/// it; the finest is for the pockets it cannot leave. The medium, tight and fine rungs get a bounded share of the expansions, so that
 /// what follows keeps its chance.
 struct rung {
   enum class lattice { coarse, medium, tight, fine } level;

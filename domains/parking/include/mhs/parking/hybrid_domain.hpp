@@ -221,6 +221,12 @@ private:
   };
   static arc_point arc_pose(const pose2d& p, double sin0, double cos0, int dir, double curvature,
                             double d);
+  /// The pose of heading th on the curved arc (curvature k != 0) from p, given the sines and
+  /// cosines of both headings: what arc_pose computes once it has them.
+  static arc_point turned_to(const pose2d& p, double sin0, double cos0, double k, double th,
+                             double st, double ct) {
+    return {{p.x + (st - sin0) / k, p.y - (ct - cos0) / k, th}, st, ct};
+  }
 
   /// One arc of a motion: from `from` (its heading's sine and cosine known), in direction dir,
   /// of curvature k. `start_room`, if given, keeps the footprint_room of `from` once measured
